@@ -1,0 +1,6 @@
+# Benchmarks print ratios against a baseline measured in the same process.
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+foreach(b ${bench_srcs})
+  get_filename_component(n ${b} NAME_WE)
+  sp_add_bench(${n} ${b} stylephase_dsl stylephase_engine stylephase_controllers)
+endforeach()

@@ -1,0 +1,16 @@
+// stylephase check
+#include <cstdio>
+
+#include "cli/commands.h"
+
+namespace sp::cli {
+
+void add_check_command(CLI::App& app, int* exit_code) {
+  auto* sub = app.add_subcommand("check", "(not implemented yet)");
+  sub->callback([exit_code] {
+    std::fprintf(stderr, "stylephase check: not implemented yet\n");
+    *exit_code = 2;
+  });
+}
+
+}  // namespace sp::cli

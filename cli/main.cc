@@ -1,0 +1,30 @@
+// stylephase: the command-line program. Subcommands live in cmd_*.cc.
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+#include "stylephase_version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"stylephase: adaptive rhythmic control of humanoids and exoskeletons"};
+  app.set_version_flag("--version", std::string("stylephase ") + STYLEPHASE_VERSION);
+  app.require_subcommand(1);
+  int exit_code = 0;
+  sp::cli::add_check_command(app, &exit_code);
+  sp::cli::add_fmt_command(app, &exit_code);
+  sp::cli::add_run_command(app, &exit_code);
+  sp::cli::add_learn_command(app, &exit_code);
+  sp::cli::add_estimate_command(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stylephase: internal error: %s\n", e.what());
+    return 3;
+  }
+  return exit_code;
+}

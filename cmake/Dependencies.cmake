@@ -1,0 +1,30 @@
+# Every dependency comes from a Debian 12 package (see tools/setup.sh); nothing is downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+
+# Bullet: the double-precision libraries only. BT_USE_DOUBLE_PRECISION must be defined in
+# every translation unit that includes a Bullet header (engine/world/bullet.h checks it).
+add_library(stylephase_bullet INTERFACE)
+target_include_directories(stylephase_bullet SYSTEM INTERFACE /usr/include/bullet)
+target_compile_definitions(stylephase_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
+target_link_libraries(stylephase_bullet INTERFACE
+  BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
+
+add_library(stylephase_sundials INTERFACE)
+target_link_libraries(stylephase_sundials INTERFACE
+  SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial
+  SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense SUNDIALS::sunnonlinsolfixedpoint)
+
+if(STYLEPHASE_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(mujoco QUIET)   # optional: the independent cross-check test
+endif()
+if(STYLEPHASE_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,8 @@
+// Built-in schemas of the physics area. Owned by that area; see dsl/spec/schema.h.
+#include "dsl/spec/schema.h"
+
+namespace sp::spec {
+
+void register_physics_schemas(SchemaRegistry& reg) { (void)reg; }
+
+}  // namespace sp::spec

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package stylephase needs (idempotent), then configures and
+# builds into build/. Usage: tools/setup.sh [--no-build] [--build-type Release|Debug]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git ca-certificates
+  libeigen3-dev libbullet-dev libsundials-dev libcgal-dev libgmp-dev libmpfr-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev libnlopt-dev libnlopt-cxx-dev
+  libmujoco-dev clang libclang-rt-14-dev python3
+)
+
+need=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if ((${#need[@]})); then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+BUILD_TYPE=Release
+[ "${1:-}" = "--build-type" ] && BUILD_TYPE="${2:-Release}"
+JOBS=$(nproc)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" >/dev/null
+cmake --build build -j "$JOBS"
