@@ -1,6 +1,6 @@
 # The engine: never sees the AST, only the checked Spec (dsl/spec).
 sp_add_library(stylephase_engine_core DIRS plugin expr io
-  DEPS stylephase_spec fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS stylephase_spec fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto)
 sp_add_library(stylephase_world DIRS world sensors
   DEPS stylephase_engine_core stylephase_bullet CGAL::CGAL Eigen3::Eigen)
 sp_add_library(stylephase_network DIRS network
