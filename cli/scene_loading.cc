@@ -1,0 +1,112 @@
+#include "cli/scene_loading.h"
+
+#include <cstdio>
+
+#include "controllers/pattern/model_file.h"
+#include "controllers/register.h"
+#include "dsl/load.h"
+#include "engine/plugin/plugin_loader.h"
+#include "engine/run/compile.h"
+
+namespace sp::cli {
+namespace {
+
+std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets, bool* ok) {
+  std::vector<std::pair<std::string, std::string>> out;
+  *ok = true;
+  for (const auto& s : sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::fprintf(stderr, "stylephase: error: --set expects NAME=VALUE, got '%s'\n", s.c_str());
+      *ok = false;
+      continue;
+    }
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
+void ensure_nodes_registered() {
+  static bool done = [] {
+    controllers::register_builtin_nodes(engine::node_registry());
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
+LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets) {
+  LoadedScene out;
+  bool ok = true;
+  dsl::LoadOptions lo;
+  lo.overrides = parse_sets(sets, &ok);
+  if (!ok) {
+    out.exit_code = 2;
+    return out;
+  }
+  dsl::LoadResult r = dsl::load_scene(file, lo);
+  std::string text = r.rendered();
+  if (!text.empty()) std::fputs(text.c_str(), stderr);
+  if (!r.ok() || !r.scene) {
+    out.exit_code = 1;
+    return out;
+  }
+  out.scene = std::move(r.scene);
+  return out;
+}
+
+CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets) {
+  CompiledScene out;
+  LoadedScene l = load_scene_only(file, sets);
+  if (!l.scene) {
+    out.exit_code = l.exit_code;
+    return out;
+  }
+  ensure_nodes_registered();
+  run::CompileOptions co;
+  const spec::Scene& scene = *l.scene;
+  co.style_dim = [&scene](const std::string& node, std::string* error) -> int {
+    const spec::Node* n = scene.find_node(node);
+    if (!n || n->kind != "pattern_model") {
+      *error = "'" + node + "' is not a pattern_model";
+      return -1;
+    }
+    const spec::Value* f = n->param("file");
+    if (!f) {
+      *error = "pattern_model '" + node + "' has no file";
+      return -1;
+    }
+    auto m = pattern::load_model_cached(f->str, error);
+    return m ? m->styles() : -1;
+  };
+  run::CompileResult c = run::compile_model(scene, co);
+  for (const auto& e : c.errors) std::fputs(dsl::render_error(e.span, e.message, e.notes).c_str(), stderr);
+  if (!c.model) {
+    out.exit_code = 1;
+    return out;
+  }
+  out.model = std::move(c.model);
+  return out;
+}
+
+bool load_plugins(const std::vector<std::string>& paths) {
+  for (const auto& p : paths) {
+    std::string err;
+    if (!engine::load_plugin(p, &err)) {
+      std::fprintf(stderr, "stylephase: error: cannot load plugin '%s': %s\n", p.c_str(), err.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+void print_run_failure(const run::Outcome& o) {
+  const std::string msg = o.describe();
+  if (o.span.valid())
+    std::fputs(dsl::render_error(o.span, msg).c_str(), stderr);
+  else
+    std::fprintf(stderr, "stylephase run: error: %s\n", msg.c_str());
+}
+
+}  // namespace sp::cli

@@ -1,0 +1,34 @@
+// Shared by the subcommands that run scenes: load + check (diagnostics printed), compile
+// (late errors rendered at their scene location), plugin loading, failure reports.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/spec/scene.h"
+#include "engine/run/model.h"
+#include "engine/run/run_loop.h"
+
+namespace sp::cli {
+
+struct LoadedScene {
+  std::optional<spec::Scene> scene;
+  int exit_code = 0;   ///< 1 after scene errors (already printed)
+};
+struct CompiledScene {
+  std::unique_ptr<const run::Model> model;
+  int exit_code = 0;
+};
+
+/// Loads and checks FILE with --set overrides; prints diagnostics to stderr.
+LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets);
+/// Loads, checks and compiles; prints diagnostics and compile errors to stderr.
+CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets);
+/// Loads oscillator plugins; prints a clear error and returns false on failure.
+bool load_plugins(const std::vector<std::string>& paths);
+/// Prints a diverged / error outcome to stderr, at its scene location when known.
+void print_run_failure(const run::Outcome& outcome);
+
+}  // namespace sp::cli

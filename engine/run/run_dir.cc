@@ -1,0 +1,63 @@
+#include "engine/run/run_dir.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "engine/io/atomic_file.h"
+#include "engine/io/sha256.h"
+
+namespace sp::run {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+const char* outcome_name(Outcome::Kind k) {
+  switch (k) {
+    case Outcome::Kind::Completed: return "completed";
+    case Outcome::Kind::Fell: return "fell";
+    case Outcome::Kind::Diverged: return "diverged";
+    case Outcome::Kind::Error: return "error";
+  }
+  return "error";
+}
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+}  // namespace
+
+bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
+                   const RunResult& result, const RunInfo& info, std::string* error) {
+  if (!io::make_dirs(dir, error)) return false;
+  if (!io::write_file_atomic(dir + "/signals.csv", recorder.csv(), error)) return false;
+
+  json metrics = json::object();
+  for (const auto& m : result.metrics) metrics[m.name] = m.defined ? number_or_null(m.value) : json(nullptr);
+  if (!io::write_file_atomic(dir + "/metrics.json", metrics.dump(2) + "\n", error)) return false;
+
+  const spec::Scene& sc = model.scene;
+  json manifest;
+  manifest["format"] = "stylephase-run/1";
+  manifest["outcome"] = outcome_name(result.outcome.kind);
+  manifest["outcome_text"] = result.outcome.describe();
+  if (result.outcome.kind != Outcome::Kind::Completed) manifest["stopped_at"] = result.outcome.t;
+  manifest["complete"] = result.outcome.complete();
+  json files = json::array();
+  for (const auto& f : sc.files)
+    files.push_back({{"path", f.path}, {"sha256", f.sha256.empty() ? io::sha256_file(f.path) : f.sha256}});
+  manifest["scene_files"] = files;
+  manifest["experiment"] = {{"name", sc.experiment.name},
+                            {"duration", sc.experiment.duration},
+                            {"step", sc.experiment.step},
+                            {"record_every", sc.experiment.record_every},
+                            {"seed", sc.experiment.seed}};
+  manifest["parameters"] = sc.parameters;
+  manifest["overrides"] = sc.overrides;
+  manifest["recorded_rows"] = recorder.rows();
+  manifest["versions"] = info.versions;
+  manifest["command_line"] = info.command_line;
+  // The only field that differs between two runs of the same scene, seed and build.
+  manifest["wall_time_s"] = result.wall_time;
+  return io::write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n", error);
+}
+
+}  // namespace sp::run
