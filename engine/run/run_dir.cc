@@ -53,6 +53,15 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
   manifest["parameters"] = sc.parameters;
   manifest["overrides"] = sc.overrides;
   manifest["recorded_rows"] = recorder.rows();
+  // The bodies' link trees, so that reports can draw recorded link positions.
+  json bodies = json::array();
+  for (const auto& b : sc.bodies) {
+    json links = json::array();
+    for (const auto& l : b.links)
+      links.push_back({{"name", l.name}, {"parent", l.parent >= 0 ? json(b.links[l.parent].name) : json(nullptr)}});
+    bodies.push_back({{"name", b.name}, {"links", links}});
+  }
+  manifest["bodies"] = bodies;
   manifest["versions"] = info.versions;
   manifest["command_line"] = info.command_line;
   // The only field that differs between two runs of the same scene, seed and build.
