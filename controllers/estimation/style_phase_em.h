@@ -1,0 +1,124 @@
+// The style-phase EM estimator (paper Sec. 3.2, Appendix 3): online estimation of a user's
+// phase phi, phase velocity omega and style w from observed joint angles y, on the learned
+// two-factor observation model y = F(phi) w.
+//   E-step: an extended Kalman filter on x = (phi, omega) with A = [[1, dt], [0, 1]]
+//           (NOTES.md item 4) and the filtered-form gain K = S H^T (H S H^T + R)^-1 (item 3).
+//   M-step: forgetting-factor weighted least squares for w (Eqs. 31-36), regularised by a
+//           weak pull toward the model's mean style.
+// All changing values live in a flat block of doubles (EmLayout), so a run state or a CLI
+// loop owns them and copies are cheap; the estimator object itself is configuration only.
+#pragma once
+
+#include <Eigen/Dense>
+#include <span>
+
+#include "controllers/pattern/observation_model.h"
+
+namespace sp::estimation {
+
+/// Parameters of the EM estimator. Units are SI (rad, s); y is in the model's units.
+struct EmConfig {
+  /// Process noise densities: phase [rad^2/s] and phase velocity [rad^2/s^3]; the per-step
+  /// covariance is diag(q_phi, q_omega) * dt, so results do not depend on the step.
+  double q_phi = 0.05;
+  double q_omega = 2.0;
+  /// Observation noise density [y^2 s]; the per-step covariance is (r / dt) I. Large on
+  /// purpose: the model error is strongly correlated in time, not white.
+  double r = 0.2;
+  /// Forgetting time constant of the M-step [s]; lambda per step = exp(-dt / forget_time).
+  /// Set lambda > 0 to give the per-step factor directly instead (the paper's lambda).
+  double forget_time = 0.15;
+  double lambda = 0.0;
+  /// Strength of the pull of w toward the mean style, relative to trace(<F^T F>) / J.
+  double style_pull = 0.02;
+  /// Initial state and its standard deviations.
+  double phi0 = 0.0, omega0 = 6.0;
+  double sd_phi0 = 1.0, sd_omega0 = 3.0;
+  /// Guard band for omega [rad/s]: keeps omega from collapsing to 0 or running away.
+  double omega_min = 1.5, omega_max = 25.0;
+  /// Prediction horizon for phase_pred and the predicted pattern [s] (paper Eq. 12).
+  double predict_horizon = 0.0;
+  /// Largest phase correction of one update [rad] (keeps the EKF local).
+  double max_phase_step = 0.5;
+  /// Global phase acquisition: grid search at the first sample, and a periodic check of
+  /// phase-offset hypotheses that re-locks when the estimate has slipped by a whole lobe.
+  bool acquire = true;
+  int hypotheses = 16;            ///< offsets 2 pi k / hypotheses, k = 1..hypotheses-1
+  int check_every = 6;            ///< steps between hypothesis evaluations
+  double hypothesis_time = 0.4;   ///< averaging time of the hypothesis residuals [s]
+  double switch_ratio = 0.5;      ///< jump when an offset fits this much better
+  double min_hold = 0.6;          ///< time between jumps [s]
+  /// Converged: sd(phi) below converge_sd [rad] and (with acquisition) the averaged residual
+  /// at the current phase below converge_residual times that of the worst phase offset.
+  double converge_sd = 0.3;
+  double converge_residual = 0.25;
+};
+
+/// Offsets of every quantity in the flat state block of one estimator.
+struct EmLayout {
+  int J = 0, G = 0;
+  int phi = 0, omega = 1, p00 = 2, p01 = 3, p11 = 4;
+  int w = 5, A = 0, b = 0, eta = 0, time = 0, init = 0, last_jump = 0, res = 0, checks = 0, steps = 0,
+      hyp = 0, converged = 0, size = 0;
+  EmLayout(int styles, int hypotheses);
+};
+
+/// Everything one update produces (a snapshot; the state block holds the rest).
+struct EmOutput {
+  double phase = 0.0;          ///< unwrapped phase [rad]
+  double omega = 0.0;          ///< [rad/s]
+  double phase_pred = 0.0;     ///< phase + omega * horizon, unwrapped [rad]
+  double var_phase = 0.0, var_omega = 0.0, cov_phase_omega = 0.0;
+  bool converged = false;
+};
+
+/// Scratch matrices for one update; reused so that updates do not allocate.
+struct EmWorkspace {
+  Eigen::MatrixXd F, dF, A;
+  Eigen::VectorXd yhat, h, e, b, w;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  void resize(int D, int J);
+};
+
+class StylePhaseEm {
+ public:
+  /// The model must outlive the estimator. Throws std::invalid_argument naming the bad value.
+  StylePhaseEm(const pattern::ObservationModel& model, EmConfig cfg);
+
+  const EmLayout& layout() const { return layout_; }
+  const EmConfig& config() const { return cfg_; }
+  const pattern::ObservationModel& model() const { return model_; }
+  int state_size() const { return layout_.size; }
+
+  /// Writes the initial state (phi0, omega0, mean style, empty sums).
+  void init(std::span<double> state) const;
+  /// One E-step + M-step with observation y (size D, finite) after a step dt > 0 [s].
+  /// Never produces NaN: a non-finite y or dt is rejected with false and the state is kept.
+  bool update(std::span<double> state, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
+              EmWorkspace& ws, EmOutput* out = nullptr) const;
+  /// Reads the current output from a state block.
+  EmOutput output(std::span<const double> state) const;
+  /// Current style estimate (size J).
+  Eigen::Map<const Eigen::VectorXd> style(std::span<const double> state) const;
+  /// Predicted joint pattern F(phase_pred) w (size D) into y_pred.
+  void predicted_pattern(std::span<const double> state, Eigen::Ref<Eigen::VectorXd> y_pred,
+                         EmWorkspace& ws) const;
+
+ private:
+  double lambda_for(double dt) const;
+  void acquire_initial_phase(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                             EmWorkspace& ws) const;
+  void check_hypotheses(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                        double dt, EmWorkspace& ws) const;
+  void e_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
+              EmWorkspace& ws) const;
+  void m_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
+              EmWorkspace& ws) const;
+
+  const pattern::ObservationModel& model_;
+  EmConfig cfg_;
+  EmLayout layout_;
+  Eigen::VectorXd mean_style_;
+};
+
+}  // namespace sp::estimation

@@ -1,0 +1,249 @@
+// Style-phase EM estimator on synthetic data with known phase and style.
+#include "controllers/estimation/style_phase_em.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "controllers/estimation/phase_metrics.h"
+#include "tests/estimation/fourier_model.h"
+#include "tests/estimation/synthetic_gait.h"
+
+namespace sp::estimation {
+namespace {
+
+using testing::FourierModel;
+using testing::make_gait;
+using testing::scalar;
+using testing::Schedule;
+
+constexpr double kPi = std::numbers::pi;
+
+struct Trace {
+  std::vector<double> phase, omega, style_err, sd_phase;
+  std::vector<bool> converged;
+};
+
+Trace run(const StylePhaseEm& em, const testing::SyntheticGait& g, double dt) {
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  Trace tr;
+  for (size_t i = 0; i < g.t.size(); ++i) {
+    EmOutput o;
+    EXPECT_TRUE(em.update(s, g.y[i], dt, ws, &o));
+    tr.phase.push_back(o.phase);
+    tr.omega.push_back(o.omega);
+    tr.style_err.push_back((em.style(s) - g.w[i]).norm() / g.w[i].norm());
+    tr.converged.push_back(o.converged);
+    tr.sd_phase.push_back(std::sqrt(o.var_phase));
+  }
+  return tr;
+}
+
+// Largest |phase error| in % of the cycle over [from, to).
+double max_error(const testing::SyntheticGait& g, const Trace& tr, double from, double to) {
+  double m = 0;
+  for (size_t i = 0; i < g.t.size(); ++i)
+    if (g.t[i] >= from && g.t[i] < to)
+      m = std::max(m, 50.0 / kPi * std::abs(phase_difference(tr.phase[i], g.phi[i])));
+  return m;
+}
+
+double mean_of(const std::vector<double>& v, const testing::SyntheticGait& g, double from, double to) {
+  double s = 0;
+  int n = 0;
+  for (size_t i = 0; i < g.t.size(); ++i)
+    if (g.t[i] >= from && g.t[i] < to) s += v[i], ++n;
+  return s / n;
+}
+
+Eigen::VectorXd style_a(const FourierModel& m) { return m.mean_style(); }
+Eigen::VectorXd style_b(const FourierModel& m) {
+  Eigen::VectorXd w = m.mean_style();
+  w(1) = 0.4;
+  w(2) = -0.3;
+  w(0) = 0.8;
+  return w;
+}
+
+TEST(StylePhaseEm, ConvergesFromWrongPhaseAndFrequencyWithoutAcquisition) {
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  auto g = make_gait(m, 10.0, dt, {{0}, {scalar(2 * kPi)}}, {{0}, {style_a(m)}}, 0.05, 0.0);
+  EmConfig cfg;
+  cfg.acquire = false;
+  cfg.phi0 = 0.8;                 // 13 % of the cycle off
+  cfg.omega0 = 2 * kPi * 0.75;    // 25 % too slow
+  StylePhaseEm em(m, cfg);
+  Trace tr = run(em, g, dt);
+  EXPECT_LT(max_error(g, tr, 3.0, 10.0), 3.0);
+  EXPECT_NEAR(mean_of(tr.omega, g, 5.0, 10.0), 2 * kPi, 0.1);
+  EXPECT_TRUE(tr.converged.back()) << "sd(phi) " << tr.sd_phase.back();
+}
+
+TEST(StylePhaseEm, AcquisitionConvergesFromAnyStartingPhase) {
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  for (double true_phi0 : {0.5, 2.0, 3.1, 4.4, 5.9}) {
+    auto g = make_gait(m, 4.0, dt, {{0}, {scalar(2 * kPi * 1.2)}}, {{0}, {style_a(m)}}, 0.05,
+                       true_phi0);
+    EmConfig cfg;
+    cfg.phi0 = 0.0;
+    cfg.omega0 = 2 * kPi;   // 20 % off
+    StylePhaseEm em(m, cfg);
+    Trace tr = run(em, g, dt);
+    EXPECT_LT(max_error(g, tr, 1.5, 4.0), 10.0) << "true initial phase " << true_phi0;
+  }
+}
+
+TEST(StylePhaseEm, TracksFrequencyStepAndStyleSwitch) {
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  // Frequency 1 Hz -> 1.3 Hz at 20 s; style a -> b at 40 s (the paper's switch times).
+  auto g = make_gait(m, 60.0, dt, {{0, 20}, {scalar(2 * kPi), scalar(2 * kPi * 1.3)}},
+                     {{0, 40}, {style_a(m), style_b(m)}}, 0.05);
+  EmConfig cfg;
+  StylePhaseEm em(m, cfg);
+  Trace tr = run(em, g, dt);
+  EXPECT_LT(max_error(g, tr, 5.0, 20.0), 3.0);
+  EXPECT_LT(max_error(g, tr, 22.0, 40.0), 3.0);
+  EXPECT_LT(max_error(g, tr, 42.0, 60.0), 3.0);
+  EXPECT_NEAR(mean_of(tr.omega, g, 25.0, 40.0), 2 * kPi * 1.3, 0.15);
+  EXPECT_LT(mean_of(tr.style_err, g, 45.0, 60.0), 0.1);
+}
+
+// lambda per step at 100 Hz: 0.7 forgets in ~3 steps, 0.9 in ~10, 1.0 never. After a style
+// switch the faster forgetting re-adapts sooner; without noise on the phase its steady
+// style estimate is noisier.
+TEST(StylePhaseEm, ForgettingFactorTradesAdaptationSpeedForNoise) {
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  auto g = make_gait(m, 30.0, dt, {{0}, {scalar(2 * kPi)}}, {{0, 20}, {style_a(m), style_b(m)}},
+                     0.1);
+  std::vector<double> after_switch, steady_jitter;
+  for (double lambda : {0.7, 0.9, 1.0}) {
+    EmConfig cfg;
+    cfg.lambda = lambda;
+    cfg.style_pull = 1e-4;
+    cfg.acquire = false;
+    StylePhaseEm em(m, cfg);
+    Trace tr = run(em, g, dt);
+    double recovered = INFINITY;   // first time after the switch with style error < 15 %
+    for (size_t i = 0; i < g.t.size(); ++i)
+      if (g.t[i] > 20.0 && tr.style_err[i] < 0.15) {
+        recovered = g.t[i] - 20.0;
+        break;
+      }
+    after_switch.push_back(recovered);
+    steady_jitter.push_back(mean_of(tr.style_err, g, 10.0, 20.0));
+  }
+  EXPECT_LT(after_switch[0], after_switch[1]);
+  EXPECT_LT(after_switch[1], after_switch[2]);
+  EXPECT_GT(after_switch[2], 5.0);     // lambda = 1 averages over all 20 s before the switch
+  EXPECT_GT(steady_jitter[0], steady_jitter[1]);
+  EXPECT_GT(steady_jitter[1], steady_jitter[2]);
+}
+
+TEST(StylePhaseEm, ResultsDoNotDependOnTheStep) {
+  FourierModel m(8, 3);
+  std::vector<double> err;
+  for (double dt : {0.005, 0.02}) {
+    auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi * 1.1)}}, {{0}, {style_b(m)}}, 0.0);
+    EmConfig cfg;
+    cfg.acquire = false;
+    cfg.phi0 = 0.6;
+    StylePhaseEm em(m, cfg);
+    Trace tr = run(em, g, dt);
+    err.push_back(max_error(g, tr, 1.0, 1.2));   // still converging: compare the transients
+  }
+  EXPECT_NEAR(err[0], err[1], 0.3 * std::max(err[0], err[1]) + 0.2);
+}
+
+TEST(StylePhaseEm, RejectsNonFiniteInputAndKeepsState) {
+  FourierModel m(6, 2);
+  StylePhaseEm em(m, {});
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(6);
+  y(2) = NAN;
+  std::vector<double> before = s;
+  EXPECT_FALSE(em.update(s, y, 0.01, ws));
+  EXPECT_FALSE(em.update(s, Eigen::VectorXd::Zero(5), 0.01, ws));
+  EXPECT_FALSE(em.update(s, Eigen::VectorXd::Zero(6), 0.0, ws));
+  EXPECT_EQ(s, before);
+}
+
+TEST(StylePhaseEm, StaysFiniteOnIllConditionedModelAndHugeInputs) {
+  FourierModel m(6, 3, 11, /*collinear=*/true);
+  StylePhaseEm em(m, {});
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::VectorXd y = Eigen::VectorXd::Constant(6, i % 2 ? 1e6 : -1e6);
+    if (i % 100 == 0) y.setZero();
+    ASSERT_TRUE(em.update(s, y, 0.01, ws));
+  }
+  for (double v : s) ASSERT_TRUE(std::isfinite(v));
+  EmOutput o = em.output(s);
+  EXPECT_GT(o.var_phase, 0);
+  EXPECT_GT(o.var_phase * o.var_omega - o.cov_phase_omega * o.cov_phase_omega, 0);
+  EXPECT_GE(o.omega, em.config().omega_min);
+  EXPECT_LE(o.omega, em.config().omega_max);
+}
+
+TEST(StylePhaseEm, OmegaGuardHoldsWhenTheSignalStops) {
+  FourierModel m(6, 2);
+  EmConfig cfg;
+  cfg.omega0 = 6.0;
+  StylePhaseEm em(m, cfg);
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  Eigen::MatrixXd F(6, 2);
+  m.bases(1.0, F, nullptr);
+  Eigen::VectorXd y = F * m.mean_style();   // a frozen pose
+  for (int i = 0; i < 3000; ++i) em.update(s, y, 0.01, ws);
+  EXPECT_GE(em.output(s).omega, cfg.omega_min);
+}
+
+TEST(StylePhaseEm, PredictionAddsOmegaTimesHorizon) {
+  FourierModel m(6, 2);
+  EmConfig cfg;
+  cfg.predict_horizon = 0.1;
+  StylePhaseEm em(m, cfg);
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  EmOutput o;
+  Eigen::MatrixXd F(6, 2);
+  m.bases(0.3, F, nullptr);
+  em.update(s, F * m.mean_style(), 0.01, ws, &o);
+  EXPECT_DOUBLE_EQ(o.phase_pred, o.phase + 0.1 * o.omega);
+  Eigen::VectorXd yp(6), expect(6);
+  em.predicted_pattern(s, yp, ws);
+  m.bases(o.phase_pred, F, nullptr);
+  expect = F * em.style(s);
+  EXPECT_LT((yp - expect).norm(), 1e-12);
+}
+
+TEST(StylePhaseEm, RejectsBadConfigurationWithAMessage) {
+  FourierModel m(6, 2);
+  EmConfig cfg;
+  cfg.r = 0;
+  EXPECT_THROW({ StylePhaseEm em(m, cfg); }, std::invalid_argument);
+  cfg = {};
+  cfg.omega0 = 100;
+  try {
+    StylePhaseEm em(m, cfg);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sp::estimation
