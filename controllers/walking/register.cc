@@ -1,8 +1,13 @@
 // Node kinds of controllers/walking, registered explicitly (see controllers/register.cc).
+#include "controllers/walking/sine_walker_node.h"
 #include "engine/plugin/node.h"
 
 namespace sp::controllers {
 
-void register_walking_nodes(engine::NodeRegistry& reg) { (void)reg; }
+void register_walking_nodes(engine::NodeRegistry& reg) {
+  reg.add("sine_walker", walking::make_sine_walker);
+  reg.add("observed_motion", walking::make_observed_motion);
+  reg.add("tracking_error", walking::make_tracking_error);
+}
 
 }  // namespace sp::controllers

@@ -1,8 +1,110 @@
-// Built-in schemas of the controller area. Owned by that area; see dsl/spec/schema.h.
+// Built-in schemas of the controller area (controllers/walking). Owned by that area; see
+// dsl/spec/schema.h. docs/walking.md describes every parameter.
 #include "dsl/spec/schema.h"
 
-namespace sp::spec {
+#include <tuple>
 
-void register_controller_schemas(SchemaRegistry& reg) { (void)reg; }
+namespace sp::spec {
+namespace {
+
+ParamSchema number(const std::string& name, Dim dim, double fallback, const std::string& doc) {
+  ParamSchema p;
+  p.name = name;
+  p.kind = Value::Kind::Expr;
+  p.dim = dim;
+  p.fallback = Value{};
+  p.fallback->expr = Expr::constant(fallback);
+  p.fallback->dim = dim;
+  p.doc = doc;
+  return p;
+}
+
+ParamSchema name_param(const std::string& name, Value::Kind kind, bool required, const std::string& doc) {
+  ParamSchema p;
+  p.name = name;
+  p.kind = kind;
+  p.required = required;
+  p.doc = doc;
+  return p;
+}
+
+ParamSchema vector_param(const std::string& name, Dim dim, const std::string& doc) {
+  ParamSchema p;
+  p.name = name;
+  p.kind = Value::Kind::Vector;
+  p.dim = dim;
+  p.doc = doc;
+  return p;
+}
+
+NodeSchema sine_walker_schema() {
+  NodeSchema s;
+  s.kind = "sine_walker";
+  s.category = Node::Category::Controller;
+  s.doc = "Sinusoidal walking pattern (Morimoto et al. 2008) of a phase signal: joint targets y for a pd node";
+  s.params = {
+      name_param("body", Value::Kind::String, true, "the body whose joints are driven"),
+      name_param("phase", Value::Kind::Signal, true, "the controller phase (an oscillator coupled to the CoP phase)"),
+      number("roll_amplitude", dims::none, 0.0, "lateral sway: hip roll +A sin(phi), ankle roll -A sin(phi)"),
+      number("lift_amplitude", dims::none, 0.0, "foot lift in the leg's half-wave (hip -A, knee +2A, ankle -A)"),
+      number("step_amplitude", dims::none, 0.0, "hip pitch swing +-A cos(phi), the ankle compensating"),
+      number("arm_swing", dims::none, 0.0, "shoulder pitch swing against the leg on the same side"),
+      number("lift_offset", dims::none, 0.0, "phase of stepping relative to the sway"),
+      number("hip_pitch_bias", dims::none, 0.0, "stance hip pitch (flexion negative)"),
+      number("knee_bias", dims::none, 0.0, "stance knee (flexion positive)"),
+      number("ankle_pitch_bias", dims::none, 0.0, "stance ankle pitch"),
+      number("lean", dims::none, 0.0, "forward shift of the body over the feet (ankle -lean, hip +lean)"),
+      number("hip_roll_bias", dims::none, 0.0, "leg spread (abduction positive)"),
+      number("torso_pitch_bias", dims::none, 0.0, "torso pitch"),
+      number("shoulder_pitch_bias", dims::none, 0.0, "shoulder pitch"),
+      number("shoulder_roll_bias", dims::none, 0.0, "arm abduction (positive)"),
+      number("elbow_bias", dims::none, 0.0, "elbow angle"),
+  };
+  for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
+                                   std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
+    s.params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
+    s.params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
+  }
+  s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"}};
+  return s;
+}
+
+NodeSchema observed_motion_schema() {
+  NodeSchema s;
+  s.kind = "observed_motion";
+  s.category = Node::Category::Estimator;
+  s.doc = "Synthetic observed walker y = g(phi_h, w_h) with styles and speeds switched at given times";
+  s.params = {
+      name_param("model", Value::Kind::String, true, "the pattern_model node"),
+      vector_param("training_rows", dims::none, "styles as rows of the model's training set, one per segment"),
+      vector_param("styles", dims::none, "styles as explicit vectors, J numbers per segment"),
+      vector_param("omega", dims::frequency, "walking speed per segment (or one for all) [rad/s]"),
+      vector_param("switch_at", dims::time, "times of the switches, one fewer than segments [s]"),
+      number("blend", dims::time, 0.5, "style blending time after a switch"),
+      number("initial_phase", dims::none, 0.0, "observed phase at t = 0"),
+  };
+  s.outputs = {{"y", -1, "observed joint angles"}, {"phase", 1, "true observed phase"},
+               {"omega", 1, "observed speed"}, {"style", -1, "observed style"}};
+  return s;
+}
+
+NodeSchema tracking_error_schema() {
+  NodeSchema s;
+  s.kind = "tracking_error";
+  s.category = Node::Category::Controller;
+  s.doc = "E(t) = |a - b| / D between two joint vectors (Fig. 11)";
+  s.params = {name_param("a", Value::Kind::Signal, true, "first joint vector"),
+              name_param("b", Value::Kind::Signal, true, "second joint vector, same size")};
+  s.outputs = {{"error", 1, "E(t) [rad]"}};
+  return s;
+}
+
+}  // namespace
+
+void register_controller_schemas(SchemaRegistry& reg) {
+  reg.add(sine_walker_schema());
+  reg.add(observed_motion_schema());
+  reg.add(tracking_error_schema());
+}
 
 }  // namespace sp::spec

@@ -1,0 +1,25 @@
+// Factories of the walking area's node kinds (registered in controllers/walking/register.cc).
+#pragma once
+
+#include <memory>
+
+#include "controllers/walking/node_params.h"
+#include "controllers/walking/sine_pattern.h"
+#include "engine/plugin/node.h"
+
+namespace sp::walking {
+
+/// Reads every sine_pattern parameter of a node (angles rad, times s); false after errors.
+bool read_sine_pattern(NodeParams& r, SinePatternParams* p);
+
+/// `sine_walker`: joint targets y of the sinusoidal walking pattern of a phase signal.
+std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::BuildContext& ctx);
+
+/// `observed_motion`: a synthetic observed walker, y = g(phi_h, w_h) of a pattern model with
+/// styles and speeds switched at given times (the test data of Sec. 4.3).
+std::unique_ptr<engine::Node> make_observed_motion(const spec::Node& n, engine::BuildContext& ctx);
+
+/// `tracking_error`: E(t) = |a - b| / D of two joint vectors (Fig. 11).
+std::unique_ptr<engine::Node> make_tracking_error(const spec::Node& n, engine::BuildContext& ctx);
+
+}  // namespace sp::walking
