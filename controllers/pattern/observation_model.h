@@ -36,3 +36,11 @@ class ObservationModel {
 };
 
 }  // namespace sp::pattern
+
+// The learned model, its file and the learner (declared here too, so that users of the
+// interface find load_model / learn from this one header). learned_model.h includes this
+// header for the base class only and so skips these.
+#ifndef SP_PATTERN_BASE_ONLY
+#include "controllers/pattern/learn.h"
+#include "controllers/pattern/model_file.h"
+#endif

@@ -1,0 +1,35 @@
+// Phase alignment of demonstrations (paper Eq. 20, NOTES.md item 7): each sequence's period
+// T^s, its offset h^s by cross-correlation against the shortest-period sequence b (or at the
+// first event when an event column is given), and one period resampled to C phases, so that
+// row c of every aligned cycle is phase 2 pi c / C.
+#pragma once
+
+#include <vector>
+
+#include "controllers/pattern/sequence.h"
+
+namespace sp::pattern {
+
+/// The aligned data set.
+struct AlignedData {
+  int samples = 0;                      ///< C, phases per cycle
+  int reference = -1;                   ///< b, the shortest-period sequence
+  std::vector<double> periods;          ///< T^s [samples]
+  std::vector<double> offsets;          ///< h^s [samples], fractional
+  std::vector<Eigen::MatrixXd> cycles;  ///< per sequence, C x D
+};
+
+/// Samples y (L x D) at the fractional indices start + c * period / C, c = 0..C-1, by linear
+/// interpolation (C x D).
+Eigen::MatrixXd resample_period(const Eigen::MatrixXd& y, double start, double period, int C);
+
+/// Offset h in [0, period) whose resampled cycle has the largest inner product with `ref`
+/// (C x D), refined below one sample.
+double best_offset(const Eigen::MatrixXd& y, double period, const Eigen::MatrixXd& ref);
+
+/// Aligns every sequence. `samples` = 0 takes C = round(T^b). Uses each sequence's first
+/// event (Sequence::events) as its offset when `use_events`. False + *error naming the file.
+bool align(const std::vector<Sequence>& data, int samples, bool use_events, AlignedData* out,
+           std::string* error);
+
+}  // namespace sp::pattern

@@ -1,0 +1,152 @@
+#include "controllers/pattern/csv.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace sp::pattern {
+namespace {
+
+std::string trim(const std::string& s) {
+  size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  size_t b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+// Splits "name[deg]" or "name (deg)" into name and unit.
+void split_unit(const std::string& cell, std::string* name, std::string* unit) {
+  std::string c = trim(cell);
+  unit->clear();
+  for (auto [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
+    size_t o = c.rfind(open);
+    if (o != std::string::npos && !c.empty() && c.back() == close) {
+      *unit = trim(c.substr(o + 1, c.size() - o - 2));
+      *name = trim(c.substr(0, o));
+      return;
+    }
+  }
+  *name = c;
+}
+
+// Splits one line at commas, remembering the 1-based column where each cell starts.
+void split_cells(const std::string& line, std::vector<std::string>* cells, std::vector<int>* cols) {
+  cells->clear();
+  cols->clear();
+  size_t start = 0;
+  while (true) {
+    size_t comma = line.find(',', start);
+    cells->push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    cols->push_back(static_cast<int>(start) + 1);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+}
+
+bool parse_number(const std::string& cell, double* v) {
+  std::string c = trim(cell);
+  if (c.empty() || c == "nan" || c == "NaN" || c == "NAN") {
+    *v = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  const char* b = c.c_str();
+  char* end = nullptr;
+  errno = 0;
+  *v = std::strtod(b, &end);
+  return end == b + c.size() && errno != ERANGE;
+}
+
+std::string where(const std::string& path, int line, int col) {
+  return path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": ";
+}
+
+}  // namespace
+
+int CsvTable::find(const std::string& name) const {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string CsvTable::unit_of(int i) const {
+  if (i >= 0 && i < static_cast<int>(units.size()) && !units[i].empty()) return units[i];
+  return file_units;
+}
+
+bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
+               std::string* error) {
+  *out = CsvTable{};
+  out->path = path;
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  bool have_header = false;
+  std::vector<std::string> cells;
+  std::vector<int> cols;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::string t = trim(line);
+    if (t.empty()) continue;
+    if (t[0] == '#') {
+      std::string body = trim(t.substr(1));
+      if (body.rfind("units:", 0) == 0) out->file_units = trim(body.substr(6));
+      continue;
+    }
+    split_cells(line, &cells, &cols);
+    if (!have_header) {
+      for (const auto& c : cells) {
+        std::string name, unit;
+        split_unit(c, &name, &unit);
+        if (name.empty()) {
+          *error = where(path, lineno, cols[out->names.size()]) + "empty column name in the header";
+          return false;
+        }
+        if (out->find(name) >= 0) {
+          *error = where(path, lineno, cols[out->names.size()]) + "duplicate column '" + name + "'";
+          return false;
+        }
+        out->names.push_back(name);
+        out->units.push_back(unit);
+      }
+      out->columns.assign(out->names.size(), {});
+      have_header = true;
+      continue;
+    }
+    if (cells.size() != out->names.size()) {
+      *error = where(path, lineno, 1) + "expected " + std::to_string(out->names.size()) +
+               " cells, found " + std::to_string(cells.size());
+      return false;
+    }
+    for (size_t i = 0; i < cells.size(); ++i) {
+      double v;
+      if (!parse_number(cells[i], &v)) {
+        *error = where(path, lineno, cols[i]) + "column '" + out->names[i] + "': '" +
+                 trim(cells[i]) + "' is not a number";
+        return false;
+      }
+      out->columns[i].push_back(v);
+    }
+    out->lines.push_back(lineno);
+  }
+  if (!have_header) {
+    *error = path + ": no header row (the file is empty)";
+    return false;
+  }
+  return true;
+}
+
+bool read_csv(const std::string& path, CsvTable* out, std::string* error) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    *error = path + ": cannot open the file";
+    return false;
+  }
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_csv(ss.str(), path, out, error);
+}
+
+}  // namespace sp::pattern

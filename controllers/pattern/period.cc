@@ -1,0 +1,87 @@
+#include "controllers/pattern/period.h"
+
+#include <cmath>
+#include <vector>
+
+namespace sp::pattern {
+namespace {
+
+// Offset in (-1, 1) of the vertex of the parabola through r[p-1], r[p], r[p+1].
+double parabolic_offset(const Eigen::VectorXd& r, int p) {
+  double a = r[p - 1], b = r[p], c = r[p + 1];
+  double den = a - 2 * b + c;
+  if (!(den < 0)) return 0.0;
+  double d = 0.5 * (a - c) / den;
+  return std::clamp(d, -1.0, 1.0);
+}
+
+}  // namespace
+
+Eigen::VectorXd autocorrelation(const Eigen::MatrixXd& y, int max_lag) {
+  const int L = static_cast<int>(y.rows());
+  Eigen::MatrixXd x = y.rowwise() - y.colwise().mean();
+  Eigen::VectorXd r(max_lag + 1);
+  for (int j = 0; j <= max_lag; ++j) {
+    const int n = L - j;
+    double acc = 0.0;
+    for (int d = 0; d < x.cols(); ++d) acc += x.col(d).head(n).dot(x.col(d).segment(j, n));
+    r[j] = acc / n;
+  }
+  if (r[0] > 0) r /= r[0];
+  return r;
+}
+
+bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* error) {
+  const int L = static_cast<int>(y.rows());
+  if (L < 8) {
+    *error = "too short for two periods (" + std::to_string(L) + " samples)";
+    return false;
+  }
+  const int half = L / 2;
+  const int max_lag = std::max(half, (3 * L) / 4);
+  Eigen::VectorXd r = autocorrelation(y, max_lag);
+  int zero = 1;
+  while (zero <= half && r[zero] > 0) ++zero;
+  if (zero > half) {
+    *error = "no period found: the autocorrelation stays positive up to half the length "
+             "(too short for two periods, or not periodic)";
+    return false;
+  }
+  std::vector<int> peaks;
+  double best = -1.0;
+  for (int j = zero + 1; j < half; ++j)
+    if (r[j] > r[j - 1] && r[j] >= r[j + 1] && r[j] > 0) {
+      peaks.push_back(j);
+      best = std::max(best, r[j]);
+    }
+  if (peaks.empty()) {
+    *error = "no period found: no autocorrelation peak within half the length "
+             "(too short for two periods, or not periodic)";
+    return false;
+  }
+  int p = peaks.front();
+  for (int j : peaks)
+    if (r[j] >= 0.85 * best) {
+      p = j;
+      break;
+    }
+  const double t1 = p + parabolic_offset(r, p);
+  // Least squares through the peaks near k * t1, weighted by the overlap (L - lag).
+  double num = 0.0, den = 0.0;
+  for (int k = 1;; ++k) {
+    int c = static_cast<int>(std::lround(k * t1));
+    if (c + 3 > max_lag) break;
+    int q = c;
+    for (int j = std::max(1, c - 2); j <= c + 2; ++j)
+      if (r[j] > r[q]) q = j;
+    if (q <= 0 || q >= max_lag || r[q] < 0.5 * r[p]) break;
+    double pk = q + parabolic_offset(r, q);
+    double w = L - pk;
+    num += w * k * pk;
+    den += w * k * k;
+  }
+  *period = den > 0 ? num / den : t1;
+  return true;
+}
+
+}  // namespace sp::pattern
