@@ -9,7 +9,7 @@ PACKAGES=(
   libeigen3-dev libbullet-dev libsundials-dev libcgal-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libnlopt-dev libnlopt-cxx-dev
-  libmujoco-dev clang libclang-rt-14-dev libssl-dev python3
+  libmujoco-dev libqhull-dev clang libclang-rt-14-dev libssl-dev python3
 )
 
 need=()
