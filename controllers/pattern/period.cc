@@ -15,6 +15,22 @@ double parabolic_offset(const Eigen::VectorXd& r, int p) {
   return std::clamp(d, -1.0, 1.0);
 }
 
+// Vertex of a least-squares parabola through r[p-w..p+w] (w >= 1): robust to noise on the
+// broad peaks of long periods, where three points would not be. Falls back to p.
+double refine_peak(const Eigen::VectorXd& r, int p, int w) {
+  w = std::max(1, std::min({w, p, static_cast<int>(r.size()) - 1 - p}));
+  if (w < 1) return p;
+  Eigen::MatrixXd A(2 * w + 1, 3);
+  Eigen::VectorXd b(2 * w + 1);
+  for (int i = -w; i <= w; ++i) {
+    A.row(i + w) << 1.0, i, double(i) * i;
+    b[i + w] = r[p + i];
+  }
+  Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
+  if (!(c[2] < 0)) return p + parabolic_offset(r, p);
+  return p + std::clamp(-c[1] / (2 * c[2]), -1.0, 1.0);
+}
+
 }  // namespace
 
 Eigen::VectorXd autocorrelation(const Eigen::MatrixXd& y, int max_lag) {
@@ -65,7 +81,8 @@ bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* erro
       p = j;
       break;
     }
-  const double t1 = p + parabolic_offset(r, p);
+  const int w = std::max(1, p / 10);  // a tenth of a period each side
+  const double t1 = refine_peak(r, p, w);
   // Least squares through the peaks near k * t1, weighted by the overlap (L - lag).
   double num = 0.0, den = 0.0;
   for (int k = 1;; ++k) {
@@ -75,7 +92,7 @@ bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* erro
     for (int j = std::max(1, c - 2); j <= c + 2; ++j)
       if (r[j] > r[q]) q = j;
     if (q <= 0 || q >= max_lag || r[q] < 0.5 * r[p]) break;
-    double pk = q + parabolic_offset(r, q);
+    double pk = refine_peak(r, q, w);
     double w = L - pk;
     num += w * k * pk;
     den += w * k * k;

@@ -1,8 +1,48 @@
-// Built-in schemas of the pattern area. Owned by that area; see dsl/spec/schema.h.
+// Built-in schemas of the pattern area. Owned by that area; see dsl/spec/schema.h and
+// docs/learning.md.
 #include "dsl/spec/schema.h"
 
 namespace sp::spec {
+namespace {
 
-void register_pattern_schemas(SchemaRegistry& reg) { (void)reg; }
+ParamSchema param(std::string name, Value::Kind kind, bool required, std::string doc) {
+  ParamSchema p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.required = required;
+  p.doc = std::move(doc);
+  return p;
+}
+
+}  // namespace
+
+void register_pattern_schemas(SchemaRegistry& reg) {
+  NodeSchema model;
+  model.kind = "pattern_model";
+  model.category = Node::Category::Model;
+  model.doc = "A learned style-phase observation model (a file written by `stylephase learn`).";
+  model.params = {param("file", Value::Kind::String, true,
+                        "model file, relative to the scene file that names it")};
+  reg.add(std::move(model));
+
+  NodeSchema pg;
+  pg.kind = "pattern";
+  pg.category = Node::Category::Controller;
+  pg.doc = "Adaptive pattern generator y = g(phi, w) = sum_j w_j f_j(phi) (paper Eq. 2).";
+  ParamSchema exact = param("exact", Value::Kind::Bool, false,
+                            "evaluate the GP bases exactly instead of the fast table");
+  exact.fallback = Value{.kind = Value::Kind::Bool, .flag = false};
+  pg.params = {
+      param("model", Value::Kind::String, true, "name of a pattern_model node"),
+      param("phase", Value::Kind::Signal, true, "phase signal phi [rad], e.g. pg.phase"),
+      param("style", Value::Kind::Signal, true, "style vector signal w (size J of the model)"),
+      param("rate", Value::Kind::Signal, false,
+            "phase velocity dphi/dt [1/s]; when given, ydot = dF/dphi w dphi/dt, else ydot = 0"),
+      exact,
+  };
+  pg.outputs = {{"y", -1, "joint-angle references [rad], size D of the model"},
+                {"ydot", -1, "their time derivatives [rad/s], size D"}};
+  reg.add(std::move(pg));
+}
 
 }  // namespace sp::spec

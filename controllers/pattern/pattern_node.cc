@@ -1,0 +1,97 @@
+#include "controllers/pattern/pattern_node.h"
+
+#include <cmath>
+
+#include "controllers/pattern/model_file.h"
+
+namespace sp::pattern {
+namespace {
+
+class PatternNode : public engine::Node {
+ public:
+  struct Slots {
+    engine::InputId phase = -1, style = -1, rate = -1;
+    engine::SignalSlot y, ydot;
+  };
+  PatternNode(std::shared_ptr<const LearnedModel> m, Slots s, std::string name)
+      : model_(std::move(m)), s_(s), name_(std::move(name)) {}
+  engine::Stage stage() const override { return engine::Stage::Controller; }
+
+  engine::StepStatus step(const engine::StepContext& ctx) const override {
+    const int D = model_->channels(), J = model_->styles();
+    thread_local Eigen::MatrixXd F, dF;  // sized once per thread, then reused
+    if (F.rows() != D || F.cols() != J) F.resize(D, J);
+    const double phi = ctx.in1(s_.phase);
+    auto w_in = ctx.in(s_.style);
+    Eigen::Map<const Eigen::VectorXd> w(w_in.data(), J);
+    Eigen::Map<Eigen::VectorXd> y(ctx.signals.data() + s_.y.offset, D);
+    Eigen::Map<Eigen::VectorXd> ydot(ctx.signals.data() + s_.ydot.offset, D);
+    const bool with_rate = s_.rate >= 0;
+    model_->bases(phi, F, with_rate ? &dF : nullptr);
+    y.noalias() = F * w;
+    if (with_rate) ydot.noalias() = ctx.in1(s_.rate) * (dF * w);
+    else ydot.setZero();
+    if (!std::isfinite(phi) || !w.allFinite() || !y.allFinite() || !ydot.allFinite())
+      return engine::StepStatus::fail("pattern '" + name_ + "': non-finite output at t = " +
+                                      std::to_string(ctx.t) + " s (phase " + std::to_string(phi) + ")");
+    return engine::StepStatus::fine();
+  }
+
+ private:
+  std::shared_ptr<const LearnedModel> model_;
+  Slots s_;
+  std::string name_;
+};
+
+const spec::Value* signal_param(const spec::Node& n, const char* key, bool required,
+                                engine::BuildContext& ctx) {
+  const spec::Value* v = n.param(key);
+  if (!v || v->str.empty()) {
+    if (required) ctx.error(n.span, "pattern '" + n.name + "': missing parameter '" + key + "'");
+    return nullptr;
+  }
+  return v;
+}
+
+}  // namespace
+
+std::shared_ptr<const LearnedModel> model_of_scene_node(const std::string& model_node,
+                                                       const spec::Span& span,
+                                                       engine::BuildContext& ctx) {
+  const spec::Node* m = ctx.scene().find_node(model_node);
+  if (!m || m->category != spec::Node::Category::Model) {
+    ctx.error(span, "no pattern model named '" + model_node + "'");
+    return nullptr;
+  }
+  const spec::Value* f = m->param("file");
+  if (!f || f->str.empty()) {
+    ctx.error(m->span, "model '" + model_node + "' names no file");
+    return nullptr;
+  }
+  std::string err;
+  auto model = load_model_cached(ctx.resolve_path(f->str, f->span), &err);
+  if (!model) ctx.error(f->span, "model '" + model_node + "': " + err);
+  return model;
+}
+
+std::unique_ptr<engine::Node> make_pattern_node(const spec::Node& n, engine::BuildContext& ctx) {
+  const spec::Value* model_name = signal_param(n, "model", true, ctx);
+  const spec::Value* phase = signal_param(n, "phase", true, ctx);
+  const spec::Value* style = signal_param(n, "style", true, ctx);
+  const spec::Value* rate = signal_param(n, "rate", false, ctx);
+  if (!model_name || !phase || !style) return nullptr;
+  auto model = model_of_scene_node(model_name->str, model_name->span, ctx);
+  if (!model) return nullptr;
+  const spec::Value* exact = n.param("exact");
+  if (exact && exact->flag)
+    model = std::make_shared<const LearnedModel>(model->with_evaluation(Evaluation::Exact));
+  PatternNode::Slots s;
+  s.phase = ctx.input(phase->str, 1, phase->span);
+  s.style = ctx.input(style->str, model->styles(), style->span);
+  if (rate) s.rate = ctx.input(rate->str, 1, rate->span);
+  s.y = ctx.output(n.name, "y", model->channels(), false, n.span);
+  s.ydot = ctx.output(n.name, "ydot", model->channels(), false, n.span);
+  return std::make_unique<PatternNode>(std::move(model), s, n.name);
+}
+
+}  // namespace sp::pattern

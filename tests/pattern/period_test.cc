@@ -1,0 +1,78 @@
+// Period by autocorrelation: accuracy below one sample, noise, harmonics, too-short input.
+#include "controllers/pattern/period.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace sp::pattern {
+namespace {
+
+// D channels: a fundamental of amplitude a1 and a 2nd and 3rd harmonic, plus white noise.
+Eigen::MatrixXd signal(int L, double T, double a1, double a2, double a3, double noise, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, noise);
+  const int D = 3;
+  Eigen::MatrixXd y(L, D);
+  for (int i = 0; i < L; ++i)
+    for (int d = 0; d < D; ++d) {
+      double p = 2 * std::numbers::pi * i / T;
+      y(i, d) = a1 * std::sin(p + d) + a2 * std::sin(2 * p + 0.7 * d) + a3 * std::cos(3 * p - d) +
+                0.2 * d + n(rng);
+    }
+  return y;
+}
+
+TEST(Period, NonIntegerPeriodsWithNoiseAndHarmonicsWithinHalfAPercent) {
+  int cases = 0;
+  for (double T : {23.7, 57.31, 88.0, 115.2, 149.9})
+    for (double noise : {0.0, 0.1, 0.3})
+      for (auto [a2, a3] : {std::pair{0.0, 0.0}, std::pair{0.5, 0.3}, std::pair{1.0, 0.6}}) {
+        Eigen::MatrixXd y = signal(static_cast<int>(std::ceil(10.3 * T)), T, 1.0, a2, a3, noise, cases++);
+        double est = 0;
+        std::string err;
+        ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
+        EXPECT_NEAR(est, T, 0.005 * T) << "T " << T << " noise " << noise << " a2 " << a2;
+      }
+}
+
+TEST(Period, ADominantSecondHarmonicIsNotTakenForThePeriod) {
+  // The 2nd harmonic carries 2.5x the fundamental's amplitude: r(T/2) = (6.25 - 1) / 7.25 = 0.72.
+  const double T = 80.4;
+  Eigen::MatrixXd y = signal(900, T, 1.0, 2.5, 0.0, 0.05, 7);
+  double est = 0;
+  std::string err;
+  ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
+  EXPECT_NEAR(est, T, 0.005 * T);
+}
+
+TEST(Period, ShortPeriodIsNotTakenForItsMultiple) {
+  // Only two and a half periods: the peak at 2T is near r(T); T must win.
+  const double T = 100.0;
+  Eigen::MatrixXd y = signal(250, T, 1.0, 0.4, 0.2, 0.02, 3);
+  double est = 0;
+  std::string err;
+  ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
+  EXPECT_NEAR(est, T, 0.005 * T);
+}
+
+TEST(Period, LessThanTwoPeriodsIsAnError) {
+  Eigen::MatrixXd y = signal(150, 100.0, 1.0, 0.0, 0.0, 0.0, 1);
+  double est = 0;
+  std::string err;
+  EXPECT_FALSE(estimate_period(y, &est, &err));
+  EXPECT_NE(err.find("two periods"), std::string::npos) << err;
+}
+
+TEST(Period, AutocorrelationIsOneAtZeroLagAndMinusOneAtHalfAPeriod) {
+  Eigen::MatrixXd y = signal(1000, 50.0, 1.0, 0.0, 0.0, 0.0, 1);
+  Eigen::VectorXd r = autocorrelation(y, 100);
+  EXPECT_DOUBLE_EQ(r[0], 1.0);
+  EXPECT_NEAR(r[25], -1.0, 0.02);
+  EXPECT_NEAR(r[50], 1.0, 0.02);
+}
+
+}  // namespace
+}  // namespace sp::pattern
