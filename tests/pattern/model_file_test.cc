@@ -1,0 +1,106 @@
+// Model files: round trip, and clear messages for another version, truncation, corruption,
+// content errors and mismatched columns.
+#include "controllers/pattern/model_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "controllers/pattern/learn.h"
+#include "tests/pattern/synthetic.h"
+
+namespace sp::pattern {
+namespace {
+
+using ::testing::HasSubstr;
+
+const LearnedModel& small_model() {
+  static LearnedModel m = [] {
+    std::vector<Sequence> data;
+    for (int s = 0; s < 4; ++s)
+      data.push_back(testing::make_sequence(400, 60.0 + 5 * s, 0.0, 3, 0.5 + 0.1 * s, 0.1, 0.001, s, "f" + std::to_string(s)));
+    LearnOptions o;
+    o.restarts = 0;
+    o.styles = 2;
+    o.table_points = 64;
+    std::string err;
+    return *learn(data, o, nullptr, &err);
+  }();
+  return m;
+}
+
+std::string text() { return serialize_model(small_model()); }
+
+TEST(ModelFile, RoundTripKeepsMetadataAndArrays) {
+  std::string err;
+  auto m = parse_model(text(), "m.model", &err);
+  ASSERT_TRUE(m) << err;
+  EXPECT_EQ(m->channel_names(), small_model().channel_names());
+  EXPECT_EQ(m->styles(), 2);
+  EXPECT_EQ(m->table_points(), 64);
+  EXPECT_EQ(m->info().samples, small_model().info().samples);
+  EXPECT_FALSE(m->info().mean_removed);
+  EXPECT_NEAR(m->info().energy_kept, small_model().info().energy_kept, 1e-15);
+  EXPECT_THAT(m->info().provenance_json, HasSubstr("f3"));
+  EXPECT_EQ(serialize_model(*m).substr(0, 60), text().substr(0, 60));
+}
+
+TEST(ModelFile, AnotherVersionIsRefusedByName) {
+  std::string t = text();
+  t.replace(t.find(" 1\n"), 3, " 2\n");
+  std::string err;
+  EXPECT_FALSE(parse_model(t, "old.model", &err));
+  EXPECT_THAT(err, HasSubstr("old.model"));
+  EXPECT_THAT(err, HasSubstr("version 2 is not supported"));
+}
+
+TEST(ModelFile, TruncationIsReported) {
+  std::string t = text();
+  std::string err;
+  EXPECT_FALSE(parse_model(t.substr(0, t.size() / 2), "cut.model", &err));
+  EXPECT_THAT(err, HasSubstr("cut.model: truncated"));
+  EXPECT_FALSE(parse_model(t.substr(0, 30), "cut.model", &err));
+  EXPECT_THAT(err, HasSubstr("truncated"));
+}
+
+TEST(ModelFile, ACorruptByteFailsTheChecksum) {
+  std::string t = text();
+  size_t at = t.find("\"b2\"") + 8;
+  t[at] = t[at] == '1' ? '2' : '1';
+  std::string err;
+  EXPECT_FALSE(parse_model(t, "bad.model", &err));
+  EXPECT_THAT(err, HasSubstr("checksum"));
+}
+
+TEST(ModelFile, NotAModelFile) {
+  std::string err;
+  EXPECT_FALSE(parse_model("time,a,b\n0,1,2\n", "data.csv", &err));
+  EXPECT_THAT(err, HasSubstr("not a stylephase pattern model"));
+  EXPECT_FALSE(load_model("/nonexistent/x.model", &err));
+  EXPECT_THAT(err, HasSubstr("/nonexistent/x.model: cannot open"));
+}
+
+TEST(ModelFile, ColumnsThatDoNotMatchTheSceneAreNamed) {
+  std::string err;
+  EXPECT_TRUE(check_model_columns(small_model(), {"j0", "j1", "j2"}, "m.model", &err));
+  EXPECT_FALSE(check_model_columns(small_model(), {"j0", "knee", "j2"}, "m.model", &err));
+  EXPECT_THAT(err, HasSubstr("channel 2 of the model is 'j1', the scene expects 'knee'"));
+  EXPECT_FALSE(check_model_columns(small_model(), {"j0"}, "m.model", &err));
+  EXPECT_THAT(err, HasSubstr("3 channels"));
+}
+
+TEST(ModelFile, SaveLoadAndCacheShareOneModel) {
+  const std::string path = (std::filesystem::temp_directory_path() / "sp_model_file_test.model").string();
+  std::string err;
+  ASSERT_TRUE(save_model(small_model(), path, &err)) << err;
+  auto a = load_model_cached(path, &err);
+  auto b = load_model_cached(path, &err);
+  ASSERT_TRUE(a) << err;
+  EXPECT_EQ(a.get(), b.get());
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace sp::pattern
