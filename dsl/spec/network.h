@@ -52,10 +52,15 @@ struct CustomType {
 
 struct Integrator {
   enum class Method { CvodeBdf, CvodeAdams, ArkodeErk, ArkodeDirk, ArkodeImex, Rk4 };
-  Method method = Method::CvodeAdams;
+  /// Default: one classical RK4 step of ARKODE ERK per co-simulation step (fast, and
+  /// accurate enough for the paper's network; see docs/network.md).
+  Method method = Method::ArkodeErk;
   double rtol = 1e-8;
   double atol = 1e-10;
-  double fixed_step = 0.0;   ///< > 0: fixed internal step [s] (ARKODE); 0: adaptive
+  /// > 0: fixed internal step [s] (ARKODE, rk4; CVODE: maximum step). 0: arkode_erk and
+  /// rk4 step once per co-simulation step, the other methods are adaptive.
+  double fixed_step = 0.0;
+  bool adaptive = false;     ///< arkode_erk: adaptive steps with rtol/atol instead of fixed
   Span span;
 };
 

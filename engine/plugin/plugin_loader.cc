@@ -1,0 +1,69 @@
+#include "engine/plugin/plugin_loader.h"
+
+#include <dlfcn.h>
+
+#include <set>
+
+#include "engine/plugin/oscillator_plugin.h"
+
+namespace sp::plugin {
+
+void OscillatorPlugins::add_oscillator(std::unique_ptr<OscillatorKind> kind) {
+  if (!kind) return;
+  spec::NodeSchema s = kind->schema();
+  s.oscillator = true;
+  std::string name = s.kind;
+  spec::schemas().add(std::move(s));
+  for (auto& [k, existing] : kinds_)
+    if (k == name) {
+      existing = std::move(kind);
+      return;
+    }
+  kinds_.emplace_back(name, std::move(kind));
+}
+
+const OscillatorKind* OscillatorPlugins::find(const std::string& kind) const {
+  for (const auto& [k, p] : kinds_)
+    if (k == kind) return p.get();
+  return nullptr;
+}
+
+std::vector<std::string> OscillatorPlugins::kinds() const {
+  std::vector<std::string> out;
+  for (const auto& [k, _] : kinds_) out.push_back(k);
+  return out;
+}
+
+OscillatorPlugins& oscillator_plugins() {
+  static OscillatorPlugins* reg = new OscillatorPlugins;   // outlives plugin kinds' users
+  return *reg;
+}
+
+std::string load_plugin(const std::string& path) {
+  static std::set<std::string> loaded;
+  if (loaded.count(path)) return {};
+  void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!h) {
+    const char* e = dlerror();
+    return "cannot load plugin '" + path + "': " + (e ? e : "unknown error");
+  }
+  using AbiFn = int (*)();
+  using RegisterFn = void (*)(PluginHost*);
+  auto abi = reinterpret_cast<AbiFn>(dlsym(h, "stylephase_plugin_abi"));
+  auto reg = reinterpret_cast<RegisterFn>(dlsym(h, "stylephase_plugin_register"));
+  if (!abi || !reg) {
+    dlclose(h);
+    return "plugin '" + path + "' does not export stylephase_plugin_abi and stylephase_plugin_register"
+           " (declare them extern \"C\"; see engine/plugin/oscillator_plugin.h)";
+  }
+  if (int v = abi(); v != kOscillatorPluginAbi) {
+    dlclose(h);
+    return "plugin '" + path + "' was built for plugin ABI " + std::to_string(v) + ", this stylephase has ABI " +
+           std::to_string(kOscillatorPluginAbi) + "; rebuild it against this version's headers";
+  }
+  reg(&oscillator_plugins());   // the library stays loaded: its kinds are in use
+  loaded.insert(path);
+  return {};
+}
+
+}  // namespace sp::plugin
