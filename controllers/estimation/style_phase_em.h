@@ -20,17 +20,17 @@ namespace sp::estimation {
 struct EmConfig {
   /// Process noise densities: phase [rad^2/s] and phase velocity [rad^2/s^3]; the per-step
   /// covariance is diag(q_phi, q_omega) * dt, so results do not depend on the step.
-  double q_phi = 0.05;
+  double q_phi = 0.02;
   double q_omega = 2.0;
   /// Observation noise density [y^2 s]; the per-step covariance is (r / dt) I. Large on
   /// purpose: the model error is strongly correlated in time, not white.
-  double r = 0.2;
+  double r = 0.03;
   /// Forgetting time constant of the M-step [s]; lambda per step = exp(-dt / forget_time).
   /// Set lambda > 0 to give the per-step factor directly instead (the paper's lambda).
   double forget_time = 0.15;
   double lambda = 0.0;
   /// Strength of the pull of w toward the mean style, relative to trace(<F^T F>) / J.
-  double style_pull = 0.02;
+  double style_pull = 0.1;
   /// Initial state and its standard deviations.
   double phi0 = 0.0, omega0 = 6.0;
   double sd_phi0 = 1.0, sd_omega0 = 3.0;

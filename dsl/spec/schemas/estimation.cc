@@ -58,7 +58,7 @@ NodeSchema style_phase_em() {
       num("r", dims::time, std::nullopt, "observation noise density [rad^2 s]", 0.0),
       num("lambda", dims::none, std::nullopt, "forgetting factor per estimator step (Eq. 36)", 0.0, 1.0),
       num("forget_time", dims::time, 0.15, "forgetting time constant [s] when lambda is absent", 0.0),
-      num("style_pull", dims::none, 0.02, "pull of the style toward the mean training style", 0.0),
+      num("style_pull", dims::none, 0.1, "pull of the style toward the mean training style", 0.0),
       num("rate", dims::frequency, 150.0, "estimator rate [Hz]; updates run at most this often", 0.0),
       num("initial_phase", dims::none, 0.0, "initial phase [rad]"),
       num("initial_omega", dims::frequency, 6.0, "initial phase velocity [rad/s]", 0.0),

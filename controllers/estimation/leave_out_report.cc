@@ -1,0 +1,100 @@
+// Markdown report of the leave-subjects-out evaluation; see leave_out_table.h.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "controllers/estimation/leave_out_table.h"
+
+namespace sp::estimation {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double maximum(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+
+struct Stats {
+  std::vector<double> rmse, pred, conv;
+};
+
+}  // namespace
+
+std::string format_table(const TableOptions& opt, const std::vector<TableRow>& rows,
+                         const std::string& command) {
+  std::string md;
+  md += "# Estimation on real running data (leave-subjects-out)\n\n";
+  md += "Produced by `" + command + "`; do not edit by hand.\n\n";
+  md += "Data: `fukuchi2017_running` (20 runners x 2.5/3.5/4.5 m/s, 150 Hz). Runners are split in two "
+        "folds by sorted name (even/odd); the model is learned (`stylephase learn` pipeline, phase 0 at `" +
+        opt.event + "`) on one fold and the estimators run on the other, then the folds swap. The four IK-"
+        "artefact trials named in the data README are kept out of learning but evaluated. Phase error is "
+        "against the phase interpolated between `" + opt.event + "` events, in % of the gait cycle, after "
+        "the first two cycles. `em` = style-phase EM estimator from joint angles alone; `afo` = adaptive "
+        "frequency oscillator on `" + opt.base.afo_channel + "`, its phase offset taken from the model's "
+        "fundamental (no ground truth); `time` = time-based estimator fed with the true heel strikes.\n\n";
+  std::map<std::string, std::map<Method, Stats>> by;   // speed label -> method -> stats
+  auto label = [](double v) { return v == 0.0 ? std::string("splice") : fmt("%.1f m/s", v); };
+  for (const auto& r : rows) {
+    for (const std::string& key : {label(r.speed), std::string("all trials")}) {
+      if (key == "all trials" && r.speed == 0.0) continue;
+      auto& s = by[key][r.method];
+      s.rmse.push_back(r.acc.rmse_percent);
+      s.pred.push_back(r.acc.pred_rmse_percent);
+      s.conv.push_back(r.worst_converge);
+    }
+  }
+  md += "## Summary\n\n| set | method | n | median RMSE [%] | max RMSE [%] | median " +
+        fmt("%.0f", opt.predict * 1000) + " ms prediction RMSE [%] | worst time to < 10 % from " +
+        std::to_string(opt.start_offsets) + " starting phases [s] |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, methods] : by)
+    for (const auto& [m, s] : methods)
+      md += "| " + key + " | " + method_name(m) + " | " + std::to_string(s.rmse.size()) + " | " +
+            fmt("%.2f", median(s.rmse)) + " | " + fmt("%.2f", maximum(s.rmse)) + " | " +
+            fmt("%.2f", median(s.pred)) + " | " +
+            (m == Method::Time ? std::string("(event-fed)") : fmt("%.2f", maximum(s.conv))) + " |\n";
+  // Goals of the issue against the EM estimator on all single-speed trials.
+  const Stats& em = by["all trials"][Method::Em];
+  const Stats& afo = by["all trials"][Method::Afo];
+  int better = 0, n = 0;
+  std::map<std::string, double> afo_of;
+  for (const auto& r : rows)
+    if (r.method == Method::Afo) afo_of[r.trial] = r.acc.rmse_percent;
+  for (const auto& r : rows)
+    if (r.method == Method::Em && r.speed != 0.0) ++n, better += r.acc.rmse_percent < afo_of[r.trial];
+  auto verdict = [](bool ok) { return ok ? std::string("met") : std::string("**not met**"); };
+  md += "\n## Goals (EM estimator, single-speed trials)\n\n| goal | measured | |\n|---|---|---|\n";
+  md += "| median RMSE <= 1.2 % (aim 0.9 %) | " + fmt("%.2f %%", median(em.rmse)) + " | " +
+        verdict(median(em.rmse) <= 1.2) + " |\n";
+  md += "| no trial above 3.5 % | max " + fmt("%.2f %%", maximum(em.rmse)) + " | " +
+        verdict(maximum(em.rmse) <= 3.5) + " |\n";
+  md += "| " + fmt("%.0f", opt.predict * 1000) + " ms prediction <= 1.4 % (median) | " +
+        fmt("%.2f %%", median(em.pred)) + " | " + verdict(median(em.pred) <= 1.4) + " |\n";
+  md += "| < 10 % error within 1.5 s from any starting phase | worst " + fmt("%.2f s", maximum(em.conv)) +
+        " | " + verdict(maximum(em.conv) <= 1.5) + " |\n";
+  md += "| better than the AFO | EM better on " + std::to_string(better) + " of " + std::to_string(n) +
+        " trials; median " + fmt("%.2f", median(em.rmse)) + " vs " + fmt("%.2f %%", median(afo.rmse)) + " | " +
+        verdict(better == n) + " |\n";
+  md += "\nPublished figures for comparison: EKF with a data-driven model 4.8 %, adaptive oscillators about "
+        "2.5-4.4 %, CNN estimators about 5 %.\n";
+  md += "\n## Every trial\n\n| trial | method | RMSE [%] | max [%] | prediction RMSE [%] | converged (< 10 %) at [s] "
+        "| worst from other starts [s] |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    md += "| " + r.trial + " | " + method_name(r.method) + " | " + fmt("%.2f", r.acc.rmse_percent) + " | " +
+          fmt("%.1f", r.acc.max_percent) + " | " + fmt("%.2f", r.acc.pred_rmse_percent) + " | " +
+          (r.acc.converge_time ? fmt("%.2f", *r.acc.converge_time) : std::string("never")) + " | " +
+          (r.method == Method::Time ? std::string("-") : fmt("%.2f", r.worst_converge)) + " |\n";
+  return md;
+}
+
+}  // namespace sp::estimation

@@ -1,0 +1,148 @@
+// Leave-subjects-out evaluation on the running data; see leave_out_table.h.
+#include "controllers/estimation/leave_out_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "controllers/pattern/learn.h"
+
+namespace sp::estimation {
+namespace {
+
+struct Trial {
+  std::string path, stem, subject;
+  double speed = 0.0;
+  pattern::Sequence seq;
+};
+
+// IK artefacts named in the data set's README; kept out of learning, still evaluated.
+const std::set<std::string> kArtefacts = {"RBDS08_run45", "RBDS013_run45", "RBDS019_run45",
+                                          "RBDS018_run45"};
+
+std::vector<std::string> default_columns() {
+  return {"pelvis_tilt", "pelvis_list", "pelvis_rotation", "r_hip_flex", "r_hip_add", "r_hip_rot",
+          "r_knee_flex", "r_ankle_dorsi", "l_hip_flex", "l_hip_add", "l_hip_rot", "l_knee_flex",
+          "l_ankle_dorsi"};
+}
+
+pattern::Sequence crop(const pattern::Sequence& s, int start) {
+  pattern::Sequence c = s;
+  c.y = s.y.bottomRows(s.y.rows() - start);
+  c.events.clear();
+  for (int e : s.events)
+    if (e >= start) c.events.push_back(e - start);
+  return c;
+}
+
+pattern::Sequence splice(const std::vector<const pattern::Sequence*>& parts, const std::string& name) {
+  pattern::Sequence out = *parts[0];
+  out.source = name;
+  int rows = 0;
+  for (auto* p : parts) rows += static_cast<int>(p->y.rows());
+  out.y.resize(rows, parts[0]->y.cols());
+  out.events.clear();
+  int at = 0;
+  for (auto* p : parts) {
+    out.y.middleRows(at, p->y.rows()) = p->y;
+    for (int e : p->events)
+      if (out.events.empty() || at + e > out.events.back() + 1) out.events.push_back(at + e);
+    at += static_cast<int>(p->y.rows());
+  }
+  return out;
+}
+
+}  // namespace
+
+bool run_leave_out_table(const TableOptions& opt_in, std::vector<TableRow>* rows, std::string* error,
+                         void (*log)(const std::string&)) {
+  namespace fs = std::filesystem;
+  TableOptions opt = opt_in;
+  if (opt.columns.empty()) opt.columns = default_columns();
+  std::vector<Trial> trials;
+  std::error_code ec;
+  const std::regex name_re(R"((RBDS\d+)_run(\d\d)\.csv)");
+  for (const auto& entry : fs::directory_iterator(opt.data_dir, ec)) {
+    std::smatch m;
+    std::string fname = entry.path().filename().string();
+    if (!std::regex_match(fname, m, name_re)) continue;
+    trials.push_back({entry.path().string(), entry.path().stem().string(), m[1], std::stod(m[2]) / 10.0, {}});
+  }
+  if (ec || trials.empty()) {
+    *error = opt.data_dir + ": no RBDS*_run*.csv files";
+    return false;
+  }
+  std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.stem < b.stem; });
+  std::vector<std::string> subjects;
+  for (const auto& t : trials)
+    if (subjects.empty() || subjects.back() != t.subject) subjects.push_back(t.subject);
+  if (opt.max_subjects > 0 && static_cast<int>(subjects.size()) > opt.max_subjects)
+    subjects.resize(opt.max_subjects);
+  std::map<std::string, int> fold;
+  for (size_t i = 0; i < subjects.size(); ++i) fold[subjects[i]] = static_cast<int>(i % 2);
+  std::erase_if(trials, [&](const Trial& t) { return !fold.count(t.subject); });
+  pattern::SequenceOptions so{opt.columns, "deg", opt.event};
+  for (auto& t : trials)
+    if (!pattern::load_sequence(t.path, so, &t.seq, error)) return false;
+
+  for (int f = 0; f < 2; ++f) {
+    // Learn on the other fold.
+    std::vector<pattern::Sequence> train;
+    for (const auto& t : trials)
+      if (fold[t.subject] != f && !kArtefacts.count(t.stem)) train.push_back(t.seq);
+    pattern::LearnOptions lo;
+    lo.columns = opt.columns;
+    lo.units = "deg";
+    lo.event_column = opt.event;
+    pattern::LearnReport rep;
+    if (log) log("fold " + std::to_string(f + 1) + ": learning on " + std::to_string(train.size()) + " trials");
+    auto model = pattern::learn(train, lo, &rep, error);
+    if (!model) return false;
+    if (log) log("  J = " + std::to_string(model->styles()));
+    auto evaluate = [&](const pattern::Sequence& seq, const std::string& stem, const std::string& subj,
+                        double speed) -> bool {
+      for (Method m : {Method::Em, Method::Afo, Method::Time}) {
+        RecordedOptions ro = opt.base;
+        ro.method = m;
+        ro.predict = opt.predict;
+        RecordedEstimate est;
+        TableRow row{stem, subj, speed, m, {}, 0.0};
+        if (!estimate_recorded(*model, seq, ro, &est, error)) return false;
+        if (!recorded_accuracy(seq, est, opt.predict, -1.0, &row.acc, error)) return false;
+        // From several starting phases: crop the start by fractions of the first cycle.
+        if (m != Method::Time && seq.events.size() > 2) {
+          int cycle = seq.events[1] - seq.events[0];
+          for (int k = 0; k < opt.start_offsets; ++k) {
+            pattern::Sequence c = crop(seq, seq.events[0] + k * cycle / opt.start_offsets + 1);
+            RecordedEstimate e2;
+            RecordedAccuracy a2;
+            if (!estimate_recorded(*model, c, ro, &e2, error)) return false;
+            if (c.events.size() < 2 || !recorded_accuracy(c, e2, 0.0, -1.0, &a2, error)) continue;
+            double conv = a2.converge_time ? *a2.converge_time : INFINITY;
+            row.worst_converge = std::max(row.worst_converge, conv);
+          }
+        }
+        rows->push_back(row);
+      }
+      return true;
+    };
+    for (const auto& t : trials)
+      if (fold[t.subject] == f && !evaluate(t.seq, t.stem, t.subject, t.speed)) return false;
+    // Spliced 2.5 -> 3.5 -> 4.5 m/s sequences of each held-out runner.
+    for (const auto& subj : subjects) {
+      if (fold[subj] != f) continue;
+      std::vector<const pattern::Sequence*> parts;
+      for (double v : {2.5, 3.5, 4.5})
+        for (const auto& t : trials)
+          if (t.subject == subj && std::abs(t.speed - v) < 1e-9) parts.push_back(&t.seq);
+      if (parts.size() != 3) continue;
+      if (!evaluate(splice(parts, subj + "_splice"), subj + "_splice", subj, 0.0)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace sp::estimation

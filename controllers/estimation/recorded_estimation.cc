@@ -1,0 +1,167 @@
+// Estimators over recorded sequences; see recorded_estimation.h.
+#include "controllers/estimation/recorded_estimation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controllers/estimation/heel_strike_timer.h"
+#include "controllers/estimation/phase_metrics.h"
+
+namespace sp::estimation {
+
+std::optional<Method> parse_method(const std::string& s) {
+  if (s == "em") return Method::Em;
+  if (s == "afo") return Method::Afo;
+  if (s == "time") return Method::Time;
+  return std::nullopt;
+}
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::Em: return "em";
+    case Method::Afo: return "afo";
+    case Method::Time: return "time";
+  }
+  return "?";
+}
+
+namespace {
+
+void run_em(const pattern::ObservationModel& model, const pattern::Sequence& seq,
+            const RecordedOptions& opt, RecordedEstimate* out) {
+  EmConfig cfg = opt.em;
+  cfg.predict_horizon = opt.predict;
+  StylePhaseEm em(model, cfg);
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  const int L = static_cast<int>(seq.y.rows());
+  out->style.resize(L, model.styles());
+  Eigen::VectorXd y(model.channels());
+  for (int i = 0; i < L; ++i) {
+    y = seq.y.row(i).transpose();
+    EmOutput o;
+    if (!em.update(s, y, seq.dt, ws, &o)) o = em.output(s);
+    out->phase.push_back(o.phase);
+    out->omega.push_back(o.omega);
+    out->phase_pred.push_back(o.phase_pred);
+    out->style.row(i) = em.style(s).transpose();
+    if (o.omega <= cfg.omega_min * (1 + 1e-9) || o.omega >= cfg.omega_max * (1 - 1e-9))
+      ++out->omega_at_guard;
+  }
+}
+
+void run_afo(const pattern::ObservationModel& model, const pattern::Sequence& seq, int channel,
+             const RecordedOptions& opt, RecordedEstimate* out) {
+  AdaptiveOscillator afo(opt.afo);
+  std::vector<double> s(afo.state_size());
+  afo.init(s);
+  const double delta_m = model_fundamental_phase(model, channel);
+  for (int i = 0; i < seq.y.rows(); ++i) {
+    AfoOutput o;
+    afo.update(s, seq.y(i, channel), seq.dt, &o);
+    double phase = aligned_phase(o, delta_m);
+    out->phase.push_back(phase);
+    out->omega.push_back(o.omega);
+    out->phase_pred.push_back(phase + o.omega * opt.predict);
+    if (o.omega <= opt.afo.omega_min * (1 + 1e-9) || o.omega >= opt.afo.omega_max * (1 - 1e-9))
+      ++out->omega_at_guard;
+  }
+}
+
+void run_time(const pattern::Sequence& seq, const RecordedOptions& opt, RecordedEstimate* out) {
+  HeelStrikeTimer timer(opt.em.omega0);
+  std::vector<double> s(HeelStrikeTimer::state_size());
+  timer.init(s);
+  size_t next = 0;
+  for (int i = 0; i < seq.y.rows(); ++i) {
+    bool event = next < seq.events.size() && seq.events[next] == i;
+    if (event) ++next;
+    double phase = timer.update(s, i * seq.dt, event);
+    out->phase.push_back(phase);
+    out->omega.push_back(timer.omega(s));
+    out->phase_pred.push_back(phase + timer.omega(s) * opt.predict);
+  }
+}
+
+}  // namespace
+
+bool estimate_recorded(const pattern::ObservationModel& model, const pattern::Sequence& seq,
+                       const RecordedOptions& opt, RecordedEstimate* out, std::string* error) {
+  const auto& names = model.channel_names();
+  if (seq.columns != names) {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (i >= seq.columns.size() || seq.columns[i] != names[i]) {
+        *error = seq.source + ": the model's channel " + std::to_string(i + 1) + " '" + names[i] +
+                 "' is not column " + std::to_string(i + 1) + " of the data";
+        return false;
+      }
+    *error = seq.source + ": the data has more channels than the model";
+    return false;
+  }
+  if (!(seq.dt > 0)) {
+    *error = seq.source + ": sample interval must be > 0";
+    return false;
+  }
+  RecordedEstimate r;
+  for (int i = 0; i < seq.y.rows(); ++i) r.t.push_back(i * seq.dt);
+  try {
+    switch (opt.method) {
+      case Method::Em: run_em(model, seq, opt, &r); break;
+      case Method::Afo: {
+        auto it = std::find(names.begin(), names.end(), opt.afo_channel);
+        if (it == names.end()) {
+          *error = "afo: channel '" + opt.afo_channel + "' is not a channel of the model";
+          return false;
+        }
+        run_afo(model, seq, static_cast<int>(it - names.begin()), opt, &r);
+        break;
+      }
+      case Method::Time:
+        if (seq.events.size() < 2) {
+          *error = seq.source + ": the time-based estimator needs at least two events";
+          return false;
+        }
+        run_time(seq, opt, &r);
+        break;
+    }
+  } catch (const std::invalid_argument& e) {
+    *error = e.what();
+    return false;
+  }
+  *out = std::move(r);
+  return true;
+}
+
+bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est, double predict,
+                       double from, RecordedAccuracy* out, std::string* error) {
+  if (seq.events.size() < 2) {
+    *error = seq.source + ": need at least two events for a true phase";
+    return false;
+  }
+  std::vector<double> flags(est.t.size(), 0.0);
+  for (int e : seq.events)
+    if (e >= 0 && e < static_cast<int>(flags.size())) flags[e] = 1.0;
+  std::vector<double> truth = phase_from_events(est.t, flags);
+  if (from < 0) from = seq.events.size() > 2 ? est.t[seq.events[2]] : est.t[seq.events.back()];
+  PhaseAccuracy a = phase_accuracy(est.t, est.phase, truth, from);
+  RecordedAccuracy r;
+  r.rmse_percent = a.rmse_percent;
+  r.max_percent = a.max_percent;
+  r.samples = a.samples;
+  r.converge_time = a.converge_time;
+  r.from = from;
+  // Prediction: phase_pred at sample i against the truth at sample i + shift.
+  const int shift = static_cast<int>(std::lround(predict / seq.dt));
+  std::vector<double> t2, pred2, truth2;
+  for (size_t i = 0; i + shift < est.t.size(); ++i) {
+    t2.push_back(est.t[i]);
+    pred2.push_back(est.phase_pred[i]);
+    truth2.push_back(truth[i + shift]);
+  }
+  r.pred_rmse_percent = phase_accuracy(t2, pred2, truth2, from).rmse_percent;
+  *out = r;
+  return true;
+}
+
+}  // namespace sp::estimation

@@ -1,0 +1,55 @@
+// Running the estimators over a recorded sequence (`stylephase estimate`, the real-data
+// table): one call per method on a pattern::Sequence, and its accuracy against the phase
+// interpolated between the sequence's events.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/estimation/adaptive_oscillator.h"
+#include "controllers/estimation/style_phase_em.h"
+#include "controllers/pattern/sequence.h"
+
+namespace sp::estimation {
+
+enum class Method { Em, Afo, Time };
+
+/// Parses "em" | "afo" | "time".
+std::optional<Method> parse_method(const std::string& s);
+const char* method_name(Method m);
+
+struct RecordedOptions {
+  Method method = Method::Em;
+  EmConfig em;                 ///< predict_horizon is taken from `predict`
+  AfoConfig afo;
+  std::string afo_channel = "r_hip_flex";  ///< the channel the AFO follows (a model channel)
+  double predict = 0.0;        ///< prediction horizon [s]
+};
+
+/// Estimates at every sample: phases unwrapped [rad], omega [rad/s], style (L x J; EM only).
+struct RecordedEstimate {
+  std::vector<double> t, phase, omega, phase_pred;
+  Eigen::MatrixXd style;
+  int omega_at_guard = 0;      ///< samples with omega on the guard band (frequency out of range)
+};
+
+/// Runs the chosen method; the time-based one uses the sequence's events (heel strikes).
+/// False + *error for a channel mismatch or bad options (message names the channel).
+bool estimate_recorded(const pattern::ObservationModel& model, const pattern::Sequence& seq,
+                       const RecordedOptions& opt, RecordedEstimate* out, std::string* error);
+
+struct RecordedAccuracy {
+  double rmse_percent = 0.0, max_percent = 0.0;
+  double pred_rmse_percent = 0.0;   ///< phase_pred(t) against the truth at t + predict
+  double from = 0.0;                ///< start of the compared stretch [s]
+  int samples = 0;
+  std::optional<double> converge_time;   ///< |error| < 10 % from then on [s]
+};
+
+/// Accuracy against the events of `seq` from `from` on (< 0: the third event, i.e. after
+/// the first two cycles). False + *error when there are fewer than 2 events.
+bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est, double predict,
+                       double from, RecordedAccuracy* out, std::string* error);
+
+}  // namespace sp::estimation
