@@ -19,6 +19,7 @@ struct Shape {
 struct Joint {
   enum class Type { Fixed, Revolute, Prismatic, Spherical };
   Type type = Type::Fixed;
+  std::string name;      ///< joint name for signals ("r_knee"); empty: the link's name
   Vec3 axis{0, 0, 1};    ///< unit vector in the (parent-parallel) link frame
   bool limited = false;
   double lower = 0.0;    ///< [rad] or [m]

@@ -17,6 +17,10 @@ struct SourceFile {
 struct Scene {
   std::vector<SourceFile> files;      ///< the main file first, then imports
   Vec3 gravity{0, 0, -9.81};
+  /// Bullet's integrator for the bodies: semi-implicit Euler (Bullet's default; what the
+  /// stabilised PD and contact damping assume) or classical RK4 (forces held over the step).
+  enum class PhysicsIntegrator { SemiImplicitEuler, Rk4 };
+  PhysicsIntegrator physics_integrator = PhysicsIntegrator::SemiImplicitEuler;
   std::vector<Body> bodies;
   Ground ground;
   std::vector<Coupling> couplings;

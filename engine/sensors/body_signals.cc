@@ -1,0 +1,47 @@
+#include "engine/sensors/body_signals.h"
+
+#include "engine/world/world_model.h"
+
+namespace sp::sensors {
+
+BodySignals declare_body_signals(const world::BodyModel& b, bool contact_sensors, engine::BuildContext& ctx) {
+  BodySignals s;
+  const std::string& n = b.name;
+  auto out = [&](const std::string& name, int size) { return ctx.output(n, name, size, false, b.span); };
+  const int nj = static_cast<int>(b.joints.size());
+  s.joints_angle = out("joints.angle", nj);
+  s.joints_velocity = out("joints.velocity", nj);
+  s.joints_torque = out("joints.torque", nj);
+  s.torque_total = out("torque_total", 1);
+  for (const auto& j : b.joints) {
+    s.joint_angle.push_back(ctx.output(n, j.name + ".angle", 1, false, j.span));
+    s.joint_velocity.push_back(ctx.output(n, j.name + ".velocity", 1, false, j.span));
+    s.joint_torque.push_back(ctx.output(n, j.name + ".torque", 1, false, j.span));
+  }
+  s.base_position = out("base.position", 3);
+  s.base_height = out("base.height", 1);
+  s.base_quat = out("base.quat", 4);
+  s.base_rpy = out("base.rpy", 3);
+  s.base_velocity = out("base.linear_velocity", 3);
+  s.base_omega = out("base.angular_velocity", 3);
+  s.com = out("com", 3);
+  s.mass = out("mass", 1);
+  for (const auto& l : b.links)
+    s.links.push_back({out(l.name + ".position", 3), out(l.name + ".quat", 4), out(l.name + ".linear_velocity", 3),
+                       out(l.name + ".angular_velocity", 3)});
+  if (!contact_sensors || b.n_contact_points == 0) return s;
+  for (const auto& p : b.points)
+    s.point_force.push_back(p.contact ? out(b.links[p.link].name + "." + p.name + ".force", 3) : engine::SignalSlot{});
+  for (const auto& cl : b.contact_links) {
+    const std::string& ln = b.links[cl.link].name;
+    s.contact_links.push_back({out(ln + ".contact_force", 3), out(ln + ".cop", 2)});
+  }
+  s.contact_force = out("contact_force", 3);
+  s.cop = out("cop", 2);
+  s.support_count = out("support.count", 1);
+  s.support_polygon = out("support.polygon", 2 * b.n_contact_points);
+  s.cop_margin = out("cop_margin", 1);
+  return s;
+}
+
+}  // namespace sp::sensors

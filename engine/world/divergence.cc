@@ -1,0 +1,67 @@
+#include "engine/world/divergence.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace sp::world {
+namespace {
+
+std::string where(const BodyModel& b, int link) { return "body '" + b.name + "', link '" + b.links[link].name + "'"; }
+
+std::string num(double v, const char* unit) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g %s", v, unit);
+  return buf;
+}
+
+bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+}  // namespace
+
+std::string check_divergence(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin,
+                             const spec::Ground& ground) {
+  const double cap = BulletSettings::max_coordinate_velocity * DivergenceLimits::pinned_fraction;
+  const btQuaternion r = mb.getWorldToBaseRot();
+  if (!finite(mb.getBasePos()) || !std::isfinite(r.x() + r.y() + r.z() + r.w()))
+    return where(b, 0) + ": base pose is NaN";
+  const char* base_names[6] = {"angular velocity x", "angular velocity y", "angular velocity z",
+                               "velocity x", "velocity y", "velocity z"};
+  const btScalar* v = mb.getVelocityVector();
+  for (int k = 0; k < 6 && !b.fixed_base; ++k) {
+    if (!std::isfinite(v[k])) return where(b, 0) + ": base " + base_names[k] + " is NaN";
+    if (std::abs(v[k]) >= cap)
+      return where(b, 0) + ": base " + base_names[k] + " pinned at Bullet's " +
+             num(BulletSettings::max_coordinate_velocity, "cap") + " (" + num(v[k], ")");
+  }
+  for (const JointModel& j : b.joints) {
+    const double q = mb.getJointPosMultiDof(j.link - 1)[0];
+    const double qd = v[6 + j.dof];
+    if (!std::isfinite(q)) return where(b, j.link) + ": angle of joint '" + j.name + "' is NaN";
+    if (!std::isfinite(qd)) return where(b, j.link) + ": speed of joint '" + j.name + "' is NaN";
+    if (std::abs(qd) >= cap)
+      return where(b, j.link) + ": speed of joint '" + j.name + "' pinned at the " +
+             num(BulletSettings::max_coordinate_velocity, "rad/s cap") + " (" + num(qd, "rad/s)");
+  }
+  for (int d = 0; d < b.n_dofs; ++d)
+    if (!std::isfinite(v[6 + d]) || std::abs(v[6 + d]) >= cap)
+      return "body '" + b.name + "': speed of a spherical joint dof diverged (" + num(v[6 + d], "rad/s)");
+  for (size_t i = 0; i < kin.links().size(); ++i) {
+    const LinkState& l = kin.links()[i];
+    if (!finite(l.com) || !finite(l.vel)) return where(b, static_cast<int>(i)) + ": position or velocity is NaN";
+    const double speed = l.vel.length();
+    if (speed > DivergenceLimits::max_link_speed)
+      return where(b, static_cast<int>(i)) + ": exploding velocity (" + num(speed, "m/s") + ", limit " +
+             num(DivergenceLimits::max_link_speed, "m/s)");
+  }
+  if (ground.model != spec::Ground::Model::SpringDamper) return {};
+  for (const PointModel& p : b.points) {
+    if (!p.contact) continue;
+    const double depth = ground.height - kin.point(p.link, p.r_com).z();
+    if (depth > DivergenceLimits::max_penetration)
+      return where(b, p.link) + ": runaway penetration of contact point '" + p.name + "' (" + num(depth, "m") +
+             " below the ground, limit " + num(DivergenceLimits::max_penetration, "m)");
+  }
+  return {};
+}
+
+}  // namespace sp::world

@@ -1,0 +1,26 @@
+// The paper's ground model (Sec. 4.1, Eqs. 16-18) at every contact point below the ground
+// plane: vertical spring-damper and viscous horizontal friction. The spring is explicit;
+// the dampers are linearly implicit per contact link (a 6x6 solve with that link's own
+// rigid-body inertia), because 2500 N s/m per corner on a 1 kg foot diverges explicitly
+// at 0.5 ms (docs/physics.md).
+#pragma once
+
+#include <vector>
+
+#include "engine/world/body_kinematics.h"
+
+namespace sp::world {
+
+/// Contact forces of one body for the current state, world frame.
+struct BodyContact {
+  std::vector<btVector3> point_force;   ///< per BodyModel::points entry (zero if not in contact)
+  std::vector<char> in_contact;         ///< per BodyModel::points entry
+  std::vector<btVector3> link_force;    ///< per BodyModel::contact_links entry
+  std::vector<btVector3> link_torque;   ///< about the link COM, per contact_links entry
+};
+
+/// Computes the contact forces of body `b` at its current kinematics for a step of dt.
+void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const spec::Ground& g, double dt,
+                            BodyContact& out);
+
+}  // namespace sp::world

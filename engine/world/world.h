@@ -1,0 +1,63 @@
+// The physics world of a run: the checked scene's bodies, ground, couplings and actuators
+// compiled once into an immutable WorldModel, and a WorldSim that owns one run's
+// btMultiBodyDynamicsWorld. The run loop (engine/run) calls exactly this API; Bullet types
+// stay out of this header.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dsl/spec/scene.h"
+#include "engine/plugin/node.h"
+#include "engine/plugin/signals.h"
+
+namespace sp::world {
+
+// Immutable: layout, indices, gains, actuator and sensor configuration. Built once.
+class WorldModel;
+
+/// Declares every published physics signal in `ctx` (signal "robot.r_knee.angle" is output
+/// "r_knee.angle" of node "robot"), requests actuator inputs, and reports scene errors at
+/// their spans. Returns null after errors.
+std::unique_ptr<const WorldModel> compile_world(const spec::Scene& scene, engine::BuildContext& ctx);
+
+/// True for node kinds the world implements ("pd", "joint_torque"): the run compiler skips them.
+bool handles_node_kind(const std::string& kind);
+
+/// Mutable workspace owning the btMultiBodyDynamicsWorld of one run. Everything that
+/// determines the future lives in the flat state vector (save_state/load_state).
+class WorldSim {
+ public:
+  explicit WorldSim(const WorldModel& model);
+  ~WorldSim();
+  WorldSim(const WorldSim&) = delete;
+  WorldSim& operator=(const WorldSim&) = delete;
+
+  /// Doubles in the run state: base pose/twist, q and qdot of every body, PD inertia cache.
+  int state_size() const;
+  /// Copies the current state out (cheap: a flat vector).
+  void save_state(std::span<double> out) const;
+  /// Sets the simulation to a saved state and refreshes the kinematics.
+  void load_state(std::span<const double> in);
+  /// The state from the scene's initial positions and velocities.
+  void initial_state(std::span<double> out) const;
+
+  /// Stage 1 of the run loop: writes every sensor signal for the current state at time t.
+  void publish_sensors(double t, std::span<double> signals);
+  /// Stage 5: reads actuator inputs (InputIds resolved in `inputs`), applies joint torques,
+  /// contact and coupling forces, steps Bullet by dt, and checks divergence (NaN, exploding
+  /// velocity, speed pinned at the cap, runaway penetration), naming body, link and quantity.
+  engine::StepStatus step(double t, double dt, std::span<double> signals,
+                          const std::vector<engine::SignalSlot>& inputs);
+
+  /// The model this simulation runs.
+  const WorldModel& model() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sp::world

@@ -1,0 +1,226 @@
+// WorldSim: one run's btMultiBodyDynamicsWorld, its state I/O and the fixed step.
+#include <cmath>
+#include <cstdio>
+
+#include "engine/sensors/publish_body.h"
+#include "engine/world/body_kinematics.h"
+#include "engine/world/bullet.h"
+#include "engine/world/bullet_ground.h"
+#include "engine/world/coupling_force.h"
+#include "engine/world/divergence.h"
+#include "engine/world/ground_contact.h"
+#include "engine/world/inverse_inertia.h"
+#include "engine/world/joint_actuation.h"
+#include "engine/world/multibody_factory.h"
+#include "engine/world/world_model.h"
+
+namespace sp::world {
+
+struct WorldSim::Impl {
+  const WorldModel& model;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btMultiBody>> bodies;
+  std::unique_ptr<BulletGround> bullet_ground;
+  std::vector<BodyKinematics> kin;
+  std::vector<std::vector<double>> inv_inertia;     // PD cache per body (part of the state)
+  std::vector<BodyContact> contact;                 // for the current state, if forces_valid
+  std::vector<CouplingForce> coupling;
+  bool forces_valid = false;
+  double forces_dt = 0.0;
+  std::vector<double> initial;
+  std::vector<std::vector<double>> tau;             // actuator torques of the last step
+  std::vector<std::vector<double>> q, qd;           // joint state scratch per body
+  std::vector<JointState> joint_state;
+
+  explicit Impl(const WorldModel& m) : model(m) {
+    world.setGravity(to_bt(m.gravity));
+    for (const BodyModel& b : m.bodies) {
+      bodies.push_back(make_multibody(b, m.rk4));
+      world.addMultiBody(bodies.back().get());
+    }
+    if (m.ground.model == spec::Ground::Model::Bullet) bullet_ground = std::make_unique<BulletGround>(m, bodies, world);
+    kin.resize(m.bodies.size());
+    contact.resize(m.bodies.size());
+    coupling.resize(m.couplings.size());
+    inv_inertia.resize(m.bodies.size());
+    q.resize(m.bodies.size());
+    qd.resize(m.bodies.size());
+    tau.resize(m.bodies.size());
+    for (size_t i = 0; i < m.bodies.size(); ++i) {
+      inv_inertia[i].assign(m.bodies[i].n_dofs, 0.0);
+      tau[i].assign(m.bodies[i].joints.size(), 0.0);
+    }
+    initial.assign(m.state_size, 0.0);
+    for (const BodyModel& b : m.bodies) initial_body_state(b, block(initial, b));
+    load(initial);
+    refresh_inverse_inertia();
+    save(initial);
+  }
+
+  ~Impl() {
+    bullet_ground.reset();
+    for (auto& mb : bodies) world.removeMultiBody(mb.get());
+  }
+
+  static std::span<double> block(std::span<double> s, const BodyModel& b) {
+    return s.subspan(b.state_offset, b.state_size());
+  }
+
+  void load(std::span<const double> s) {
+    for (size_t i = 0; i < model.bodies.size(); ++i) {
+      const BodyModel& b = model.bodies[i];
+      std::span<const double> blk = s.subspan(b.state_offset, b.state_size());
+      write_multibody_state(b, blk, *bodies[i]);
+      const int c = inertia_cache_offset(b);
+      std::copy(blk.begin() + c, blk.begin() + c + b.n_dofs, inv_inertia[i].begin());
+    }
+    refresh_kinematics();
+  }
+
+  void save(std::span<double> s) const {
+    for (size_t i = 0; i < model.bodies.size(); ++i) {
+      const BodyModel& b = model.bodies[i];
+      std::span<double> blk = block(s, b);
+      read_multibody_state(b, *bodies[i], blk);
+      std::copy(inv_inertia[i].begin(), inv_inertia[i].end(), blk.begin() + inertia_cache_offset(b));
+    }
+  }
+
+  void refresh_kinematics() {
+    for (size_t i = 0; i < bodies.size(); ++i) kin[i].refresh(*bodies[i]);
+    if (bullet_ground) bullet_ground->sync_colliders(bodies);
+    forces_valid = false;
+  }
+
+  void refresh_inverse_inertia() {
+    for (size_t i = 0; i < bodies.size(); ++i)
+      if (model.bodies[i].n_dofs > 0) inverse_inertia_diagonal(*bodies[i], inv_inertia[i]);
+  }
+
+  // Contact and coupling forces depend only on the state (and dt): computed once per step,
+  // by publish_sensors or by step, whichever comes first.
+  void ensure_forces(double dt) {
+    if (forces_valid && forces_dt == dt) return;
+    if (model.ground.model == spec::Ground::Model::SpringDamper)
+      for (size_t i = 0; i < bodies.size(); ++i)
+        compute_ground_contact(model.bodies[i], kin[i], model.ground, dt, contact[i]);
+    for (size_t c = 0; c < model.couplings.size(); ++c) coupling[c] = compute_coupling(model.couplings[c], kin);
+    forces_valid = true;
+    forces_dt = dt;
+  }
+
+  // Adds force f at world point p on a link (Bullet applies link forces at the COM).
+  void add_force(int body, int link, const btVector3& f, const btVector3& p) {
+    btMultiBody& mb = *bodies[body];
+    const btVector3 torque = (p - kin[body].links()[link].com).cross(f);
+    if (link == 0) {
+      mb.addBaseForce(f);
+      mb.addBaseTorque(torque);
+    } else {
+      mb.addLinkForce(link - 1, f);
+      mb.addLinkTorque(link - 1, torque);
+    }
+  }
+
+  void apply_contact_and_couplings(std::span<double> signals) {
+    if (model.ground.model == spec::Ground::Model::SpringDamper)
+      for (size_t i = 0; i < bodies.size(); ++i) {
+        const BodyModel& b = model.bodies[i];
+        for (size_t c = 0; c < b.contact_links.size(); ++c) {
+          const int link = b.contact_links[c].link;
+          const btVector3& f = contact[i].link_force[c];
+          const btVector3& t = contact[i].link_torque[c];
+          btMultiBody& mb = *bodies[i];
+          if (link == 0) {
+            mb.addBaseForce(f);
+            mb.addBaseTorque(t);
+          } else {
+            mb.addLinkForce(link - 1, f);
+            mb.addLinkTorque(link - 1, t);
+          }
+        }
+      }
+    for (size_t c = 0; c < model.couplings.size(); ++c) {
+      const CouplingModel& cm = model.couplings[c];
+      const CouplingForce& f = coupling[c];
+      add_force(cm.body_b, cm.link_b, f.force_b, f.point_b);
+      add_force(cm.body_a, cm.link_a, -f.force_b, f.point_a);
+      signals[cm.force.offset] = f.force_b.x();
+      signals[cm.force.offset + 1] = f.force_b.y();
+      signals[cm.force.offset + 2] = f.force_b.z();
+    }
+  }
+
+  void apply_joint_torques(double dt, std::span<double> signals, const std::vector<engine::SignalSlot>& inputs) {
+    joint_state.resize(bodies.size());
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      const BodyModel& b = model.bodies[i];
+      q[i].resize(b.n_pos_vars);
+      qd[i].resize(b.n_dofs);
+      const btScalar* v = bodies[i]->getVelocityVector();
+      std::copy(v + 6, v + 6 + b.n_dofs, qd[i].begin());
+      for (const JointModel& j : b.joints) q[i][j.cfg] = bodies[i]->getJointPosMultiDof(j.link - 1)[0];
+      joint_state[i] = {q[i], qd[i], inv_inertia[i]};
+    }
+    compute_actuator_torques(model, joint_state, dt, signals, inputs, tau);
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      const BodyModel& b = model.bodies[i];
+      const sensors::BodySignals& s = b.signals;
+      double total = 0.0;
+      for (size_t k = 0; k < b.joints.size(); ++k) {
+        const JointModel& j = b.joints[k];
+        bodies[i]->addJointTorque(j.link - 1, tau[i][k] + joint_damping_torque(j, joint_state[i], dt));
+        signals[s.joints_torque.offset + k] = tau[i][k];
+        signals[s.joint_torque[k].offset] = tau[i][k];
+        total += std::abs(tau[i][k]);
+      }
+      signals[s.torque_total.offset] = total;
+    }
+  }
+};
+
+WorldSim::WorldSim(const WorldModel& model) : impl_(std::make_unique<Impl>(model)) {}
+WorldSim::~WorldSim() = default;
+
+int WorldSim::state_size() const { return impl_->model.state_size; }
+void WorldSim::save_state(std::span<double> out) const { impl_->save(out); }
+void WorldSim::load_state(std::span<const double> in) { impl_->load(in); }
+void WorldSim::initial_state(std::span<double> out) const { std::copy(impl_->initial.begin(), impl_->initial.end(), out.begin()); }
+const WorldModel& WorldSim::model() const { return impl_->model; }
+
+void WorldSim::publish_sensors(double t, std::span<double> signals) {
+  Impl& m = *impl_;
+  const bool contact = m.model.ground.model == spec::Ground::Model::SpringDamper;
+  if (contact || !m.model.couplings.empty()) m.ensure_forces(m.forces_valid ? m.forces_dt : m.model.step);
+  for (size_t i = 0; i < m.bodies.size(); ++i)
+    sensors::publish_body(m.model.bodies[i], *m.bodies[i], m.kin[i], contact ? &m.contact[i] : nullptr,
+                          m.model.ground, signals);
+}
+
+engine::StepStatus WorldSim::step(double t, double dt, std::span<double> signals,
+                                  const std::vector<engine::SignalSlot>& inputs) {
+  Impl& m = *impl_;
+  if (!(dt > 0) || !std::isfinite(dt)) return engine::StepStatus::fail("world step: dt must be positive");
+  const long k = std::lround(t / dt);
+  if (k % BulletSettings::inertia_refresh_steps == 0 && k > 0) m.refresh_inverse_inertia();
+  m.ensure_forces(dt);
+  m.apply_joint_torques(dt, signals, inputs);
+  m.apply_contact_and_couplings(signals);
+  m.world.stepSimulation(dt, 0, dt);
+  m.refresh_kinematics();
+  for (size_t i = 0; i < m.bodies.size(); ++i) {
+    std::string what = check_divergence(m.model.bodies[i], *m.bodies[i], m.kin[i], m.model.ground);
+    if (!what.empty()) {
+      char when[64];
+      std::snprintf(when, sizeof when, "at t = %.6g s: ", t + dt);
+      return engine::StepStatus::fail(when + what);
+    }
+  }
+  return engine::StepStatus::fine();
+}
+
+}  // namespace sp::world

@@ -1,0 +1,47 @@
+// The paper's ground model: a box resting on its corners sinks m g / (n kp_z).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/world/scene_builder.h"
+#include "tests/world/test_context.h"
+
+namespace sp::world::testing {
+namespace {
+
+TEST(GroundContact, RestingBoxSinksWeightOverContactStiffness) {
+  const double m = 20.0, kp = 30000.0, g = 9.81, h = 0.2;
+  spec::Scene s;
+  s.gravity = {0, 0, -g};
+  s.ground = spring_damper_ground(kp, 1000.0, 2500.0);
+  s.bodies.push_back(contact_box("box", m, {0.4, 0.3, h}, {0.0, 0.0, 0.5 * h + 0.01}));
+  Harness hs(s);
+  ASSERT_TRUE(hs.compile()) << (hs.ctx.errors.empty() ? "" : hs.ctx.errors[0]);
+  while (hs.t < 3.0) ASSERT_TRUE(hs.step().ok) << "t = " << hs.t;
+  const int n = 4;  // the bottom corners touch
+  const double expected = m * g / (n * kp);
+  const double sink = -(hs.get("box.base.position[2]") - 0.5 * h);
+  EXPECT_NEAR(sink / expected, 1.0, 0.01) << "sink " << sink << " m, expected " << expected << " m";
+  EXPECT_NEAR(hs.get("box.contact_force[2]"), m * g, 1e-3 * m * g);
+  EXPECT_EQ(hs.get("box.support.count"), 4.0);
+  // The CoP of a level box is under its centre, 0.15 m from the nearest (long) edge.
+  EXPECT_NEAR(hs.get("box.cop[0]"), 0.0, 1e-6);
+  EXPECT_NEAR(hs.get("box.cop_margin"), 0.15, 1e-6);
+}
+
+TEST(GroundContact, SlidingBoxIsSlowedByViscousFriction) {
+  // Horizontal friction is purely viscous (Eqs. 17-18): a box pushed sideways stops.
+  spec::Scene s;
+  s.ground = spring_damper_ground(30000.0, 1000.0, 2500.0);
+  spec::Body b = contact_box("box", 20.0, {0.4, 0.3, 0.2}, {0.0, 0.0, 0.099});
+  b.base_lin_vel = {1.0, 0.0, 0.0};
+  s.bodies.push_back(b);
+  Harness hs(s);
+  ASSERT_TRUE(hs.compile());
+  while (hs.t < 1.0) ASSERT_TRUE(hs.step().ok);
+  EXPECT_LT(std::abs(hs.get("box.base.linear_velocity[0]")), 1e-3);
+  EXPECT_GT(hs.get("box.base.position[0]"), 0.0);
+}
+
+}  // namespace
+}  // namespace sp::world::testing
