@@ -1,16 +1,57 @@
-// stylephase check
+// stylephase check FILE... [--set NAME=VALUE]...: parse and check scenes, print diagnostics.
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "dsl/load.h"
 
 namespace sp::cli {
 
+namespace {
+struct CheckArgs {
+  std::vector<std::string> files;
+  std::vector<std::string> sets;
+  int max_errors = 50;
+  bool quiet = false;
+};
+
+int check_files(const CheckArgs& a) {
+  dsl::LoadOptions lo;
+  lo.max_errors = a.max_errors;
+  for (const auto& s : a.sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::fprintf(stderr, "stylephase check: error: --set expects NAME=VALUE, got '%s'\n", s.c_str());
+      return 2;
+    }
+    lo.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  int status = 0;
+  for (const auto& f : a.files) {
+    dsl::LoadResult r = dsl::load_scene(f, lo);
+    std::string text = r.rendered();
+    if (!text.empty()) std::fputs(text.c_str(), stderr);
+    if (!r.ok()) {
+      status = 1;
+      continue;
+    }
+    if (!a.quiet) {
+      const auto& s = *r.scene;
+      std::printf("%s: ok (%zu bodies, %zu nodes, %zu oscillators, %zu couplings)\n", f.c_str(), s.bodies.size(),
+                  s.nodes.size(), s.network.oscillators.size(), s.couplings.size());
+    }
+  }
+  return status;
+}
+}  // namespace
+
 void add_check_command(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("check", "(not implemented yet)");
-  sub->callback([exit_code] {
-    std::fprintf(stderr, "stylephase check: not implemented yet\n");
-    *exit_code = 2;
-  });
+  auto args = std::make_shared<CheckArgs>();
+  auto* sub = app.add_subcommand("check", "Parse and check scene files; print every error with its location");
+  sub->add_option("files", args->files, "Scene files (.sps)")->required();
+  sub->add_option("--set", args->sets, "Override a parameter, checked like the file: NAME=VALUE (repeatable)");
+  sub->add_option("--max-errors", args->max_errors, "Stop after this many errors")->check(CLI::Range(1, 10000));
+  sub->add_flag("-q,--quiet", args->quiet, "Print nothing when a scene is fine");
+  sub->callback([args, exit_code] { *exit_code = check_files(*args); });
 }
 
 }  // namespace sp::cli

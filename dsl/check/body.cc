@@ -1,0 +1,435 @@
+// Bodies: template instances, links, joints, shapes, inertia, named and contact points.
+#include <cmath>
+
+#include "dsl/check/checker_impl.h"
+#include "dsl/parse/parser.h"
+#include "dsl/source/suggest.h"
+#include "dsl/units/units.h"
+
+namespace sp::dsl {
+
+namespace {
+
+// Inertia about the COM of a uniform solid, link-frame axes (capsules/cylinders along z).
+spec::Mat3 shape_inertia(const spec::Shape& s, double m) {
+  using K = spec::Shape::Kind;
+  switch (s.kind) {
+    case K::Box: {
+      double x = s.size[0], y = s.size[1], z = s.size[2];
+      return spec::diag3(m * (y * y + z * z) / 12, m * (x * x + z * z) / 12, m * (x * x + y * y) / 12);
+    }
+    case K::Sphere: return spec::scalar3(0.4 * m * s.radius * s.radius);
+    case K::Cylinder: {
+      double r = s.radius, h = s.length;
+      double ixx = m * (3 * r * r + h * h) / 12;
+      return spec::diag3(ixx, ixx, 0.5 * m * r * r);
+    }
+    case K::Capsule: {
+      // Cylinder plus two hemispheres, mass split by volume.
+      double r = s.radius, h = s.length;
+      double vc = M_PI * r * r * h, vh = 2.0 / 3.0 * M_PI * r * r * r;
+      double mc = m * vc / (vc + 2 * vh), mh = m * vh / (vc + 2 * vh);
+      double izz = 0.5 * mc * r * r + 2 * 0.4 * mh * r * r;
+      double ixx = mc * (3 * r * r + h * h) / 12 +
+                   2 * mh * (0.4 * r * r + 0.5 * h * h + 3.0 / 8.0 * h * r);
+      return spec::diag3(ixx, ixx, izz);
+    }
+    default: return {};
+  }
+}
+
+spec::Span decl_span(const ast::Stmt& s) { return join(s.keyword_span, s.name.span); }
+
+}  // namespace
+
+void Checker::body(const ast::Stmt& s, const Env& env) {
+  auto n = resolve(s.name, env);
+  if (!n) return;
+  spec::Body b;
+  b.name = *n;
+  b.span = decl_span(s);
+  if (!claim(*n, s.name.span, "body")) return;
+  parents_.clear();
+  auto stmt = [&](const ast::Stmt& x, const Env& e) { body_statement(b, x, e); };
+  if (s.value) {
+    const ast::Expr& v = *s.value;
+    std::string tname;
+    const std::vector<ast::Arg>* args = nullptr;
+    static const std::vector<ast::Arg> no_args;
+    if (v.kind == ast::Expr::Kind::Call) {
+      tname = v.text;
+      args = &v.args;
+    } else if (v.kind == ast::Expr::Kind::Path && v.path.size() == 1) {
+      auto t = resolve(v.path[0], env);
+      if (!t) return;
+      tname = *t;
+      args = &no_args;
+    } else {
+      diags_.error(v.span, "expected a template instance `template_name(arg = value, ...)` after '='");
+      return;
+    }
+    auto it = templates_.find(tname);
+    if (it == templates_.end()) {
+      std::vector<std::string> names;
+      for (const auto& [k, _] : templates_) names.push_back(k);
+      diags_.error(v.span, "unknown template '" + tname + "'", did_you_mean(tname, names));
+      return;
+    }
+    const ast::Stmt& t = *it->second;
+    Env tenv(&globals_);
+    std::vector<std::string> pnames;
+    for (const auto& p : t.params) {
+      if (!p.name.empty()) pnames.push_back(p.name);
+      else if (p.value->kind == ast::Expr::Kind::Path && p.value->path.size() == 1)
+        pnames.push_back(p.value->path[0].raw());
+    }
+    std::map<std::string, QVal> given;
+    size_t positional = 0;
+    for (const auto& a : *args) {
+      std::string pn;
+      spec::Span at = a.name.empty() ? a.value->span : a.name_span;
+      if (a.name.empty()) {
+        if (positional >= pnames.size()) {
+          diags_.error(a.value->span, "too many arguments for template '" + tname + "'");
+          continue;
+        }
+        pn = pnames[positional++];
+      } else {
+        pn = a.name;
+        if (std::find(pnames.begin(), pnames.end(), pn) == pnames.end()) {
+          diags_.error(at, "template '" + tname + "' has no parameter '" + pn + "'", did_you_mean(pn, pnames));
+          continue;
+        }
+      }
+      if (given.count(pn)) {
+        diags_.error(at, "argument '" + pn + "' given twice");
+        continue;
+      }
+      QVal val = eval(*a.value, env);
+      if (val.ok()) given[pn] = val;
+    }
+    bool ok = true;
+    for (const auto& p : t.params) {
+      bool has_default = !p.name.empty();
+      std::string pn = has_default ? p.name : p.value->path[0].raw();
+      QVal def;
+      if (has_default) def = eval(*p.value, tenv);
+      auto g = given.find(pn);
+      if (g != given.end()) {
+        if (has_default && def.ok() && def.k == QVal::K::Num && g->second.k == QVal::K::Num && !def.zero &&
+            !g->second.zero && def.dim != g->second.dim) {
+          diags_.error(g->second.span, "argument '" + pn + "' of template '" + tname + "': expected " +
+                                           dim_text(def.dim) + ", got " + dim_text(g->second.dim),
+                       {"the default is " + dim_text(def.dim) + " (at " + at_text(p.value->span) + ")"});
+          ok = false;
+        }
+        tenv.bind(pn, g->second);
+      } else if (has_default) {
+        if (def.ok()) tenv.bind(pn, def);
+        else ok = false;
+      } else {
+        diags_.error(v.span, "missing argument '" + pn + "' of template '" + tname + "'");
+        ok = false;
+      }
+    }
+    if (!ok) return;
+    each_stmt(t.block, tenv, stmt);
+  }
+  if (s.has_block) each_stmt(s.block, env, stmt);
+  finish_body(b);
+  scene_.bodies.push_back(std::move(b));
+}
+
+void Checker::body_statement(spec::Body& b, const ast::Stmt& s, const Env& env) {
+  const std::string where = "body '" + b.name + "'";
+  if (s.kind == ast::Stmt::Kind::Decl && s.keyword == "link") return link(b, s, env);
+  if (s.kind != ast::Stmt::Kind::Assign) return not_allowed(s, where);
+  auto key = resolve(s.name, env);
+  if (!key) return;
+  QVal v = eval(*s.value, env);
+  if (!v.ok()) return;
+  if (*key == "fixed_base") {
+    if (v.k != QVal::K::Bool) diags_.error(v.span, "'fixed_base' must be true or false, not " + describe(v));
+    else b.fixed_base = v.flag;
+  } else if (*key == "position") {
+    if (auto p = vec3(v, spec::dims::length, "position")) b.base_pos = *p;
+  } else if (*key == "velocity") {
+    if (auto p = vec3(v, spec::dims::velocity, "velocity")) b.base_lin_vel = *p;
+  } else if (*key == "orientation") {
+    if (v.k == QVal::K::Ctor && v.text == "rpy" && v.items.size() == 3 && v.named.empty()) {
+      double a[3];
+      for (int i = 0; i < 3; ++i) {
+        auto x = constant(v.items[i], spec::dims::none, "orientation");
+        if (!x) return;
+        a[i] = *x;
+      }
+      // Roll about x, then pitch about y, then yaw about z (extrinsic), as a quaternion.
+      double cr = std::cos(a[0] / 2), sr = std::sin(a[0] / 2), cp = std::cos(a[1] / 2), sp = std::sin(a[1] / 2),
+             cy = std::cos(a[2] / 2), sy = std::sin(a[2] / 2);
+      b.base_quat = {sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+                     cr * cp * cy + sr * sp * sy};
+    } else {
+      diags_.error(v.span, "'orientation' must be rpy(roll, pitch, yaw), not " + describe(v));
+    }
+  } else {
+    diags_.error(s.name.span, "unknown setting '" + *key + "' in " + where,
+                 did_you_mean(*key, {"fixed_base", "position", "velocity", "orientation"}));
+  }
+}
+
+void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
+  auto n = resolve(s.name, env);
+  if (!n) return;
+  if (s.value) diags_.error(s.value->span, "a link is written `link name { ... }`");
+  int existing = b.find_link(*n);
+  if (existing >= 0) {
+    diags_.error(s.name.span, "duplicate link '" + *n + "' in body '" + b.name + "'",
+                 {"first defined at " + at_text(b.links[existing].span)});
+    return;
+  }
+  spec::Link l;
+  l.name = *n;
+  l.span = decl_span(s);
+  const std::string where = "link '" + *n + "'";
+  bool has_mass = false, has_com = false;
+  std::string parent;
+  spec::Span parent_span;
+  Fields f;
+  f["parent"] = {[&](const QVal& v) {
+    if (auto p = name(v, "parent")) {
+      parent = *p;
+      parent_span = v.span;
+    }
+  }, std::nullopt};
+  f["origin"] = {[&](const QVal& v) { if (auto p = vec3(v, spec::dims::length, "origin")) l.origin = *p; }, std::nullopt};
+  f["shape_offset"] = {[&](const QVal& v) { if (auto p = vec3(v, spec::dims::length, "shape_offset")) l.shape_offset = *p; }, std::nullopt};
+  f["com"] = {[&](const QVal& v) {
+    if (auto p = vec3(v, spec::dims::length, "com")) {
+      l.com = *p;
+      has_com = true;
+    }
+  }, std::nullopt};
+  f["mass"] = {[&](const QVal& v) {
+    auto m = constant(v, spec::dims::mass, "mass");
+    if (!m) {
+      has_mass = true;  // reported
+      return;
+    }
+    has_mass = true;
+    if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + std::to_string(*m) + " kg");
+    l.mass = *m;
+  }, std::nullopt};
+  f["inertia"] = {[&](const QVal& v) {
+    QVal m = v;
+    if (v.k == QVal::K::Vec && v.nums.size() == 3) {
+      m.k = QVal::K::Mat;
+      m.rows = m.cols = 3;
+      m.nums = {v.nums[0], 0, 0, 0, v.nums[1], 0, 0, 0, v.nums[2]};
+    }
+    auto i = mat3(m, spec::dims::inertia, "inertia");
+    if (!i) return;
+    l.inertia = *i;
+    l.inertia_given = true;
+    const auto& I = *i;
+    if (I[0] <= 0 || I[4] <= 0 || I[8] <= 0)
+      diags_.error(v.span, "inertia must have positive diagonal elements");
+    else if (I[1] != I[3] || I[2] != I[6] || I[5] != I[7])
+      diags_.error(v.span, "inertia must be symmetric");
+    else if (I[0] + I[4] < I[8] || I[0] + I[8] < I[4] || I[4] + I[8] < I[0])
+      diags_.error(v.span, "inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...)");
+  }, std::nullopt};
+  f["joint"] = {[&](const QVal& v) { joint(l, v, env); }, std::nullopt};
+  f["shape"] = {[&](const QVal& v) { shape(l, v); }, std::nullopt};
+  assign_block(s.block, env, where, f, "", [&](const ast::Stmt& x, const Env& e) {
+    if (x.kind != ast::Stmt::Kind::Decl || (x.keyword != "point" && x.keyword != "contact")) return false;
+    auto pn = resolve(x.name, e);
+    if (!pn) return true;
+    if (!x.value || x.has_block) {
+      diags_.error(x.span, "a point is written `" + x.keyword + " " + *pn + " = [x, y, z] m`");
+      return true;
+    }
+    for (const auto& p : l.points)
+      if (p.name == *pn) {
+        diags_.error(x.name.span, "duplicate point '" + *pn + "' in " + where, {"first defined at " + at_text(p.span)});
+        return true;
+      }
+    QVal v = eval(*x.value, e);
+    auto pos = vec3(v, spec::dims::length, x.keyword);
+    if (!pos) return true;
+    l.points.push_back({*pn, *pos, x.keyword == "contact", decl_span(x)});
+    return true;
+  });
+  if (!has_mass) diags_.error(l.span, where + " has no mass", {"add `mass = ... kg`"});
+  if (!has_com) l.com = l.shape_offset;
+  if (!l.inertia_given) {
+    if (l.shape.kind == spec::Shape::Kind::None) {
+      if (has_mass) diags_.error(l.span, where + " needs a shape or an inertia");
+    } else {
+      l.inertia = shape_inertia(l.shape, l.mass);
+    }
+  }
+  if (!parent.empty()) parents_.push_back({static_cast<int>(b.links.size()), parent, parent_span});
+  else parents_.push_back({static_cast<int>(b.links.size()), "", l.span});
+  b.links.push_back(std::move(l));
+}
+
+void Checker::joint(spec::Link& l, const QVal& v, const Env& env) {
+  using T = spec::Joint::Type;
+  static const std::map<std::string, T> types = {
+      {"fixed", T::Fixed}, {"revolute", T::Revolute}, {"prismatic", T::Prismatic}, {"spherical", T::Spherical}};
+  std::string kind;
+  if (v.k == QVal::K::Name || v.k == QVal::K::Block) kind = v.text;
+  auto it = types.find(kind);
+  if (it == types.end()) {
+    if (kind.empty())
+      diags_.error(v.span, "'joint' must be fixed, revolute { ... }, prismatic { ... } or spherical { ... }, not " + describe(v));
+    else
+      diags_.error(v.span, "unknown joint type '" + kind + "'", did_you_mean(kind, {"fixed", "revolute", "prismatic", "spherical"}));
+    return;
+  }
+  auto& j = l.joint;
+  j.type = it->second;
+  j.span = v.span;
+  if (v.k != QVal::K::Block) return;
+  bool lin = j.type == T::Prismatic;
+  spec::Dim pos = lin ? spec::dims::length : spec::dims::none;
+  spec::Dim damp = lin ? spec::dims::damping_lin : spec::dims::damping_rot;
+  spec::Dim arm = lin ? spec::dims::mass : spec::dims::inertia;
+  spec::Dim eff = lin ? spec::dims::force : spec::dims::torque;
+  auto nonneg = [this](double* out, spec::Dim d, const char* what) {
+    return Field{[this, out, d, what](const QVal& q) {
+                   auto x = constant(q, d, what);
+                   if (!x) return;
+                   if (*x < 0) diags_.error(q.span, std::string("'") + what + "' must not be negative");
+                   *out = *x;
+                 },
+                 std::nullopt};
+  };
+  Fields f;
+  f["damping"] = nonneg(&j.damping, damp, "damping");
+  f["armature"] = nonneg(&j.armature, arm, "armature");
+  if (j.type == T::Revolute || j.type == T::Prismatic) {
+    f["effort_limit"] = nonneg(&j.effort_limit, eff, "effort_limit");
+    f["axis"] = {[&](const QVal& q) {
+      auto a = vec3(q, spec::dims::none, "axis");
+      if (!a) return;
+      double n = std::sqrt((*a)[0] * (*a)[0] + (*a)[1] * (*a)[1] + (*a)[2] * (*a)[2]);
+      if (n < 1e-12) {
+        diags_.error(q.span, "joint axis must not be zero");
+        return;
+      }
+      j.axis = {(*a)[0] / n, (*a)[1] / n, (*a)[2] / n};
+    }, std::nullopt};
+    f["initial"] = {[&, pos](const QVal& q) { if (auto x = constant(q, pos, "initial")) j.initial = *x; }, std::nullopt};
+    f["limits"] = {[&, pos](const QVal& q) {
+      if (q.k != QVal::K::Vec || q.nums.size() != 2) {
+        diags_.error(q.span, "'limits' must be [lower, upper], not " + describe(q));
+        return;
+      }
+      bool ok = true;
+      QVal probe = q;
+      probe.zero = q.nums[0] == 0 && q.nums[1] == 0;
+      expect_dim(probe, pos, "limits", &ok);
+      if (!ok) return;
+      if (q.nums[0] > q.nums[1]) {
+        diags_.error(q.span, "reversed joint limits: lower " + std::to_string(q.nums[0]) + " > upper " +
+                                 std::to_string(q.nums[1]) + (lin ? " m" : " rad"));
+        return;
+      }
+      j.limited = true;
+      j.lower = q.nums[0];
+      j.upper = q.nums[1];
+    }, std::nullopt};
+  }
+  std::string where = kind + " joint of link '" + l.name + "'";
+  assign_block(*v.block, env, where, f, "", nullptr);
+  if (j.limited && (j.initial < j.lower || j.initial > j.upper))
+    diags_.error(v.span, "initial position of link '" + l.name + "' is outside its joint limits");
+}
+
+void Checker::shape(spec::Link& l, const QVal& v) {
+  using K = spec::Shape::Kind;
+  auto& sh = l.shape;
+  sh.span = v.span;
+  if (v.k == QVal::K::Name && v.text == "none") {
+    sh.kind = K::None;
+    return;
+  }
+  static const std::map<std::string, std::pair<K, std::vector<std::string>>> kinds = {
+      {"box", {K::Box, {"x", "y", "z"}}},
+      {"sphere", {K::Sphere, {"radius"}}},
+      {"capsule", {K::Capsule, {"radius", "length"}}},
+      {"cylinder", {K::Cylinder, {"radius", "length"}}}};
+  auto it = v.k == QVal::K::Ctor ? kinds.find(v.text) : kinds.end();
+  if (it == kinds.end()) {
+    if (v.k == QVal::K::Ctor)
+      diags_.error(v.span, "unknown shape '" + v.text + "'", did_you_mean(v.text, {"box", "sphere", "capsule", "cylinder"}));
+    else
+      diags_.error(v.span, "'shape' must be box(x, y, z), sphere(radius), capsule(radius, length) or "
+                           "cylinder(radius, length), not " + describe(v));
+    return;
+  }
+  const auto& names = it->second.second;
+  std::vector<std::optional<double>> vals(names.size());
+  if (v.items.size() > names.size()) {
+    diags_.error(v.span, "'" + v.text + "' takes " + std::to_string(names.size()) + " arguments");
+    return;
+  }
+  for (size_t i = 0; i < v.items.size(); ++i) vals[i] = constant(v.items[i], spec::dims::length, v.text + " " + names[i]);
+  for (size_t i = 0; i < v.named.size(); ++i) {
+    auto pos = std::find(names.begin(), names.end(), v.named[i].first);
+    if (pos == names.end()) {
+      diags_.error(v.named_spans[i], "'" + v.text + "' has no argument '" + v.named[i].first + "'",
+                   did_you_mean(v.named[i].first, names));
+      return;
+    }
+    vals[pos - names.begin()] = constant(v.named[i].second, spec::dims::length, v.text + " " + names[pos - names.begin()]);
+  }
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!vals[i]) {
+      if (i >= v.items.size() && std::none_of(v.named.begin(), v.named.end(), [&](auto& p) { return p.first == names[i]; }))
+        diags_.error(v.span, "'" + v.text + "' needs '" + names[i] + "'");
+      return;
+    }
+    if (*vals[i] <= 0) {
+      diags_.error(v.span, "'" + v.text + "' " + names[i] + " must be positive");
+      return;
+    }
+  }
+  sh.kind = it->second.first;
+  if (sh.kind == K::Box) sh.size = {*vals[0], *vals[1], *vals[2]};
+  else sh.radius = *vals[0];
+  if (sh.kind == K::Capsule || sh.kind == K::Cylinder) sh.length = *vals[1];
+}
+
+void Checker::finish_body(spec::Body& b) {
+  if (b.links.empty()) {
+    diags_.error(b.span, "body '" + b.name + "' has no links");
+    return;
+  }
+  std::vector<std::string> names;
+  for (const auto& l : b.links) names.push_back(l.name);
+  for (const auto& p : parents_) {
+    auto& l = b.links[p.link];
+    if (p.link == 0) {
+      if (!p.name.empty())
+        diags_.error(p.span, "link '" + l.name + "' is the base of body '" + b.name + "' (its first link) and cannot have a parent");
+      continue;
+    }
+    if (p.name.empty()) {
+      diags_.error(l.span, "link '" + l.name + "' needs a parent", {"only the first link of a body is its base"});
+      continue;
+    }
+    int idx = b.find_link(p.name);
+    if (idx < 0) {
+      diags_.error(p.span, "unknown link '" + p.name + "' in body '" + b.name + "'", did_you_mean(p.name, names));
+    } else if (idx >= p.link) {
+      diags_.error(p.span, "parent '" + p.name + "' of link '" + l.name + "' must be defined before it",
+                   {"'" + p.name + "' is defined at " + at_text(b.links[idx].span)});
+    } else {
+      l.parent = idx;
+    }
+  }
+}
+
+}  // namespace sp::dsl

@@ -1,0 +1,25 @@
+// Units of the scene language: names, their SI factor and dimension, and unit products.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/spec/value.h"
+
+namespace sp::dsl {
+
+/// A unit (or product of units) as an SI factor and a dimension.
+struct Unit {
+  double factor = 1.0;
+  spec::Dim dim;
+};
+
+/// The unit called `name` (m, cm, mm, km, kg, g, s, ms, us, min, Hz, kHz, rad, deg, N, kN, W, J).
+std::optional<Unit> find_unit(const std::string& name);
+/// Every unit name, for suggestions.
+std::vector<std::string> unit_names();
+/// Human-readable dimension, e.g. "kg*m^2/s^2" or "1" for dimensionless.
+std::string dim_text(const spec::Dim& d);
+
+}  // namespace sp::dsl
