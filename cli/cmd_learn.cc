@@ -1,13 +1,17 @@
 // stylephase learn DATA... -o MODEL [--energy 0.98 | --styles J] [--columns a,b,...]
-//                  [--event COLUMN] [--units deg|rad]
-// Learns the style-phase observation model from demonstrations and writes a model file.
+//                  [--event COLUMN] [--units deg|rad] [--holdout-groups REGEX]
+// Learns the style-phase observation model from demonstrations and writes a model file;
+// with --holdout-groups, evaluates leave-one-group-out reconstruction instead.
+#include <cmath>
 #include <cstdio>
+#include <regex>
 #include <filesystem>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "controllers/pattern/holdout.h"
 #include "controllers/pattern/learn.h"
 #include "controllers/pattern/model_file.h"
 
@@ -19,6 +23,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 struct LearnArgs {
   std::vector<std::string> data;
   std::string output;
+  std::string holdout;  // regex naming the group in each file name
   pattern::LearnOptions opt;
 };
 
@@ -54,12 +59,59 @@ void print_report(const pattern::LearnReport& r, const std::vector<pattern::Sequ
   }
 }
 
+// Leave-one-group-out: per group, J and energy of the model without it and the RMSE [deg]
+// of each of its sequences with the best-fitting style.
+int run_holdout(const LearnArgs& a, const std::vector<pattern::Sequence>& data) {
+  std::string err;
+  std::regex re;
+  try {
+    re = std::regex(a.holdout);
+  } catch (const std::regex_error& e) {
+    std::fprintf(stderr, "stylephase learn: --holdout-groups '%s' is not a valid regex: %s\n", a.holdout.c_str(), e.what());
+    return 2;
+  }
+  std::vector<std::string> groups;
+  std::vector<pattern::HoldoutGroup> out;
+  if (!pattern::group_sequences(data, re, &groups, &err) ||
+      !pattern::leave_one_group_out(data, groups, a.opt, &out, &err)) {
+    std::fprintf(stderr, "stylephase learn: %s\n", err.c_str());
+    return 1;
+  }
+  std::printf("leave-one-group-out over %zu groups; RMSE over all samples of each held-out sequence, "
+              "best-fitting style, phase %s\n", out.size(),
+              a.opt.event_column.empty() ? "from the period and the model's mean cycle"
+                                         : ("linear between events of '" + a.opt.event_column + "'").c_str());
+  std::printf("%-12s %4s %10s  %-24s %14s %14s\n", "group", "J", "energy[%]", "sequence", "held out[deg]", "in train[deg]");
+  double sq = 0, sq_own = 0;
+  int n = 0;
+  for (const auto& g : out)
+    for (size_t i = 0; i < g.sources.size(); ++i) {
+      std::printf("%-12s %4d %10.3f  %-24s %14.3f %14.3f\n", g.group.c_str(), g.styles, 100 * g.energy_kept,
+                  base_name(g.sources[i]).c_str(), g.rmse[i] * kDeg, g.rmse_own[i] * kDeg);
+      sq += g.rmse[i] * g.rmse[i];
+      sq_own += g.rmse_own[i] * g.rmse_own[i];
+      ++n;
+    }
+  std::printf("\nall %d held-out sequences: RMSE %.3f deg (%.3f deg when the group is in the training set)\n", n,
+              std::sqrt(sq / n) * kDeg, std::sqrt(sq_own / n) * kDeg);
+  return 0;
+}
+
 void run_learn(const LearnArgs& a, int* exit_code) {
   std::string err;
   std::vector<pattern::Sequence> data;
   if (!pattern::load_sequences(a.data, a.opt, &data, &err)) {
     std::fprintf(stderr, "stylephase learn: %s\n", err.c_str());
     *exit_code = 1;
+    return;
+  }
+  if (!a.holdout.empty()) {
+    *exit_code = run_holdout(a, data);
+    return;
+  }
+  if (a.output.empty()) {
+    std::fprintf(stderr, "stylephase learn: -o MODEL is required (or --holdout-groups REGEX)\n");
+    *exit_code = 2;
     return;
   }
   pattern::LearnReport report;
@@ -86,7 +138,10 @@ void add_learn_command(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand("learn", "Learn the style-phase observation model from demonstrations");
   sub->add_option("data", args->data, "demonstration CSV files (time column, then joint columns) or run directories")
       ->required();
-  sub->add_option("-o,--output", args->output, "model file to write")->required();
+  sub->add_option("-o,--output", args->output, "model file to write");
+  sub->add_option("--holdout-groups", args->holdout,
+                  "evaluate leave-one-group-out instead of writing a model; the group of a file is "
+                  "the first match of this regex in its name (e.g. 'RBDS[0-9]+')");
   auto* energy = sub->add_option("--energy", args->opt.energy, "share of squared singular values to keep (default 0.98)")
                      ->check(CLI::Range(1e-9, 1.0));
   sub->add_option("--styles", args->opt.styles, "number of styles J (instead of --energy)")

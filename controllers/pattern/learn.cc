@@ -88,14 +88,14 @@ std::optional<LearnedModel> learn(const std::vector<Sequence>& data, const Learn
   info.energy = f.energy;
   info.energy_kept = f.energy_kept;
 
-  nlohmann::json prov;
+  nlohmann::ordered_json prov;
   prov["created_utc"] = utc_now();
   prov["tool"] = "stylephase learn";
   prov["options"] = {{"energy", opt.energy}, {"styles", opt.styles}, {"event_column", opt.event_column},
                      {"units", opt.units}, {"restarts", opt.restarts}, {"samples", opt.samples},
                      {"seed", opt.seed}};
   prov["reference_sequence"] = data[a.reference].source;
-  nlohmann::json seqs = nlohmann::json::array();
+  nlohmann::ordered_json seqs = nlohmann::ordered_json::array();
   LearnedModel model(info, bases, f.w, opt.table_points);
   Eigen::MatrixXd F(static_cast<int>(info.columns.size()), J);
   for (size_t s = 0; s < data.size(); ++s) {

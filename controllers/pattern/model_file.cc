@@ -13,7 +13,7 @@
 namespace sp::pattern {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // keeps key order, so files round-trip byte for byte
 
 std::vector<double> to_vec(const Eigen::MatrixXd& m) {  // column-major
   return std::vector<double>(m.data(), m.data() + m.size());
@@ -99,7 +99,7 @@ uint64_t fnv1a64(std::string_view bytes) {
 
 std::string serialize_model(const LearnedModel& m) {
   const ModelInfo& info = m.info();
-  json j;
+  json j;  // metadata first, arrays last, in this order
   j["format"] = kModelMagic;
   j["version"] = kModelFormatVersion;
   j["columns"] = info.columns;
@@ -116,6 +116,8 @@ std::string serialize_model(const LearnedModel& m) {
                                              info.singular_values.data() + info.singular_values.size());
   j["kernel"] = "k(z_p, z_q) = b1 exp(-b2/2 |z_p - z_q|^2) + delta_pq / b3, z = (cos phi, sin phi)";
   j["table_points"] = m.table_points();
+  j["provenance"] = json::parse(info.provenance_json.empty() ? "{}" : info.provenance_json,
+                                                  nullptr, false);
   const auto& bases = m.gp_bases();
   j["phases"] = to_vec(bases.at(0).phases());
   j["layout"] = "values: C x D column-major (row c = phase c); training_styles: S x J column-major";
@@ -128,8 +130,14 @@ std::string serialize_model(const LearnedModel& m) {
   }
   j["bases"] = jb;
   j["training_styles"] = to_vec(m.training_styles());
-  j["provenance"] = json::parse(info.provenance_json.empty() ? "{}" : info.provenance_json, nullptr, false);
-  std::string payload = j.dump(1) + "\n";
+  // One top-level key per line, each value compact: readable metadata, compact arrays.
+  std::string payload = "{\n";
+  bool first = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    payload += (first ? " " : ",\n ") + json(it.key()).dump() + ": " + it.value().dump();
+    first = false;
+  }
+  payload += "\n}\n";
   char head[128];
   std::snprintf(head, sizeof head, "%s %d\npayload %zu fnv1a64 %016" PRIx64 "\n", kModelMagic,
                 kModelFormatVersion, payload.size(), fnv1a64(payload));

@@ -44,7 +44,7 @@ TEST(ModelFile, RoundTripKeepsMetadataAndArrays) {
   EXPECT_FALSE(m->info().mean_removed);
   EXPECT_NEAR(m->info().energy_kept, small_model().info().energy_kept, 1e-15);
   EXPECT_THAT(m->info().provenance_json, HasSubstr("f3"));
-  EXPECT_EQ(serialize_model(*m).substr(0, 60), text().substr(0, 60));
+  EXPECT_EQ(serialize_model(*m), text());  // byte for byte
 }
 
 TEST(ModelFile, AnotherVersionIsRefusedByName) {
