@@ -66,14 +66,19 @@ void GpBasis::eval_impl(double phi, Eigen::Ref<Eigen::VectorXd> f,
   const double c = std::cos(phi), s = std::sin(phi);
   f.setZero();
   if constexpr (kDeriv) df->setZero();
-  for (Eigen::Index i = 0; i < phases_.size(); ++i) {
-    const double zz = c * cos_[i] + s * sin_[i];      // cos(phi - phi_i)
-    const double k = hyper_.b1 * std::exp(-hyper_.b2 * (1.0 - zz));
-    f.noalias() += k * alpha_t_.col(i);
-    if constexpr (kDeriv) {
-      const double sd = s * cos_[i] - c * sin_[i];    // sin(phi - phi_i)
-      df->noalias() += (-hyper_.b2 * sd * k) * alpha_t_.col(i);
+  // Kernel values in blocks on the stack (no allocation), each block one matrix-vector product.
+  constexpr Eigen::Index kBlock = 64;
+  double k[kBlock], dk[kBlock];
+  const Eigen::Index C = phases_.size();
+  for (Eigen::Index b = 0; b < C; b += kBlock) {
+    const Eigen::Index n = std::min(kBlock, C - b);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double zz = c * cos_[b + i] + s * sin_[b + i];   // cos(phi - phi_i)
+      k[i] = hyper_.b1 * std::exp(-hyper_.b2 * (1.0 - zz));
+      if constexpr (kDeriv) dk[i] = -hyper_.b2 * (s * cos_[b + i] - c * sin_[b + i]) * k[i];  // sin(phi - phi_i)
     }
+    f.noalias() += alpha_t_.middleCols(b, n) * Eigen::Map<const Eigen::VectorXd>(k, n);
+    if constexpr (kDeriv) df->noalias() += alpha_t_.middleCols(b, n) * Eigen::Map<const Eigen::VectorXd>(dk, n);
   }
 }
 
