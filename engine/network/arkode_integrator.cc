@@ -119,6 +119,9 @@ class ArkodeIntegrator : public Integrator {
     return 0;
   }
 
+  // Every ARKODE stepper reuses f(t_n, y_n) from the end of the previous step as its first
+  // stage; after a jump of the held inputs that value is stale, so every method restarts.
+  bool restarts_on_input_jump() const override { return true; }
   std::string name() const override {
     return method_ == Method::ArkodeErk ? "arkode_erk" : method_ == Method::ArkodeDirk ? "arkode_dirk" : "arkode_imex";
   }

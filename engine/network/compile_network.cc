@@ -70,6 +70,7 @@ class NetworkLinker : public Linker {
       ctx_.error(s.valid() ? s : e.span, what + ": " + msg);
     });
     p.is_const = p.expr.is_constant();
+    m_.reads_signals_ = m_.reads_signals_ || p.expr.uses_signals();
     p.constant = p.is_const ? p.expr.constant_value() : 0.0;
     if (p.expr.latch_count() > 0) {
       p.latch_offset = m_.latch_size_;

@@ -31,6 +31,9 @@ class Integrator {
   virtual int advance(double t, double dt, double* y, std::string* message) = 0;
   /// Method name for reports.
   virtual std::string name() const = 0;
+  /// Whether the method keeps history (multistep, step-size control) that a jump of the
+  /// held inputs invalidates: such methods restart at every step whose inputs changed.
+  virtual bool restarts_on_input_jump() const { return true; }
 };
 
 /// Builds the integrator the scene chose; null with *error set when SUNDIALS refuses.

@@ -49,6 +49,7 @@ class NetworkModel {
   spec::Integrator integrator_;
   bool has_jacobian_ = true;
   bool has_stiff_ = false;
+  bool reads_signals_ = false;   ///< some parameter expression reads signals (may jump each step)
 };
 
 /// Compiles the scene's network; errors go to ctx.error with source spans and the result
@@ -88,7 +89,7 @@ class NetworkSim {
  private:
   const NetworkModel& model_;
   std::unique_ptr<Integrator> integrator_;
-  std::vector<double> y_, held_, latches_, scratch_;
+  std::vector<double> y_, held_, prev_held_, latches_;
   mutable std::vector<double> unwrap_;
   std::span<double> signals_;
   const std::vector<engine::SignalSlot>* inputs_ = nullptr;

@@ -19,7 +19,7 @@ static std::string time_text(double t) {
 
 NetworkSim::NetworkSim(const NetworkModel& m)
     : model_(m), y_(m.ode_size_), held_(m.held_size_), latches_(m.latch_size_, 0.0),
-      scratch_(m.ode_size_), unwrap_(m.unwrap_size_, 0.0) {
+      unwrap_(m.unwrap_size_, 0.0) {
   initial_state(y_);
   OdeProblem p{m.ode_size_, this, m.has_jacobian_, m.has_stiff_};
   if (m.ode_size_ > 0) integrator_ = make_integrator(m.integrator_, p, &error_);
@@ -128,7 +128,11 @@ engine::StepStatus NetworkSim::advance(double t, double dt, std::span<double> si
                      {latches_.data() + first, size_t(e.latch_count())});
   if (model_.ode_size_ > 0) {
     if (!integrator_) return engine::StepStatus::fail("oscillator network: integrator not available: " + error_);
-    if (restart_ || std::abs(t - t_) > 1e-9 * std::max(1.0, std::abs(t))) {
+    // Held inputs are piecewise constant: a method with history restarts where they jump.
+    bool jumped = model_.reads_signals_ || held_ != prev_held_;
+    if (jumped) prev_held_ = held_;
+    if (restart_ || std::abs(t - t_) > 1e-9 * std::max(1.0, std::abs(t)) ||
+        (jumped && integrator_->restarts_on_input_jump())) {
       integrator_->reset(t, y_.data());
       restart_ = false;
     }

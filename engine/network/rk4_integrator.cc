@@ -30,6 +30,7 @@ class Rk4Integrator : public Integrator {
   }
 
   std::string name() const override { return "rk4"; }
+  bool restarts_on_input_jump() const override { return false; }
 
  private:
   int step(double t, double h, double* y) {
