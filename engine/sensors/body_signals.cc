@@ -18,29 +18,30 @@ BodySignals declare_body_signals(const world::BodyModel& b, bool contact_sensors
     s.joint_velocity.push_back(ctx.output(n, j.name + ".velocity", 1, false, j.span));
     s.joint_torque.push_back(ctx.output(n, j.name + ".torque", 1, false, j.span));
   }
-  s.base_position = out("base.position", 3);
+  s.base_position = out("base.pos", 3);
   s.base_height = out("base.height", 1);
   s.base_quat = out("base.quat", 4);
   s.base_rpy = out("base.rpy", 3);
-  s.base_velocity = out("base.linear_velocity", 3);
-  s.base_omega = out("base.angular_velocity", 3);
+  s.base_velocity = out("base.linvel", 3);
+  s.base_omega = out("base.angvel", 3);
   s.com = out("com", 3);
   s.mass = out("mass", 1);
   for (const auto& l : b.links)
-    s.links.push_back({out(l.name + ".position", 3), out(l.name + ".quat", 4), out(l.name + ".linear_velocity", 3),
-                       out(l.name + ".angular_velocity", 3)});
+    s.links.push_back({out(l.name + ".pos", 3), out(l.name + ".quat", 4), out(l.name + ".linvel", 3),
+                       out(l.name + ".angvel", 3)});
   if (!contact_sensors || b.n_contact_points == 0) return s;
   for (const auto& p : b.points)
-    s.point_force.push_back(p.contact ? out(b.links[p.link].name + "." + p.name + ".force", 3) : engine::SignalSlot{});
+    s.point_force.push_back(p.contact ? out(p.name + ".force", 3) : engine::SignalSlot{});
   for (const auto& cl : b.contact_links) {
     const std::string& ln = b.links[cl.link].name;
-    s.contact_links.push_back({out(ln + ".contact_force", 3), out(ln + ".cop", 2)});
+    s.contact_links.push_back({out(ln + ".force", 3), out(ln + ".fz", 1), out(ln + ".cop", 2)});
   }
   s.contact_force = out("contact_force", 3);
   s.cop = out("cop", 2);
   s.support_count = out("support.count", 1);
   s.support_polygon = out("support.polygon", 2 * b.n_contact_points);
-  s.cop_margin = out("cop_margin", 1);
+  s.support_area = out("support.area", 1);
+  s.cop_margin = out("support.margin", 1);
   return s;
 }
 

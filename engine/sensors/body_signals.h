@@ -21,6 +21,7 @@ struct LinkSlots {
 /// Slots of one link that carries ground-contact points (a foot).
 struct ContactLinkSlots {
   engine::SignalSlot force;   ///< total contact force on the link [N], world frame
+  engine::SignalSlot fz;      ///< its vertical component [N]
   engine::SignalSlot cop;     ///< centre of pressure (x, y) [m]
 };
 
@@ -35,7 +36,7 @@ struct BodySignals {
   // Ground contact (spring-damper model only).
   std::vector<engine::SignalSlot> point_force;  ///< per BodyModel::points entry (invalid if not a contact point) [N]
   std::vector<ContactLinkSlots> contact_links;  ///< per link with contact points
-  engine::SignalSlot contact_force, cop, support_count, support_polygon, cop_margin;
+  engine::SignalSlot contact_force, cop, support_count, support_polygon, support_area, cop_margin;
 };
 
 /// Declares body `b`'s signals in ctx (node name = body name) and returns their slots.

@@ -70,6 +70,7 @@ void publish_contact(const BodyModel& b, const world::BodyKinematics& kin, const
   }
   for (size_t i = 0; i < b.contact_links.size(); ++i) {
     w.vec(s.contact_links[i].force, c.link_force[i]);
+    w.scalar(s.contact_links[i].fz, c.link_force[i].z());
     w.xy(s.contact_links[i].cop, centre_of_pressure(b, kin, c, b.contact_links[i].points));
   }
   w.vec(s.contact_force, total);
@@ -82,6 +83,7 @@ void publish_contact(const BodyModel& b, const world::BodyKinematics& kin, const
     w.sig[s.support_polygon.offset + 2 * k] = hull[k][0];
     w.sig[s.support_polygon.offset + 2 * k + 1] = hull[k][1];
   }
+  w.scalar(s.support_area, polygon_area(hull));
   w.scalar(s.cop_margin, signed_distance(hull, cop));
 }
 

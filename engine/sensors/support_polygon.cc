@@ -34,6 +34,16 @@ std::vector<Point2> support_polygon(const std::vector<Point2>& points) {
   return hull;
 }
 
+double polygon_area(const std::vector<Point2>& hull) {
+  double twice = 0.0;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Point2& a = hull[i];
+    const Point2& b = hull[(i + 1) % hull.size()];
+    twice += a[0] * b[1] - a[1] * b[0];
+  }
+  return 0.5 * twice;
+}
+
 double signed_distance(const std::vector<Point2>& hull, const Point2& p) {
   const size_t n = hull.size();
   if (n == 0) return -std::numeric_limits<double>::infinity();

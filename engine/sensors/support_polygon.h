@@ -12,6 +12,9 @@ using Point2 = std::array<double, 2>;
 /// Convex hull of `points`, counter-clockwise, without repeated or collinear vertices.
 std::vector<Point2> support_polygon(const std::vector<Point2>& points);
 
+/// Area of a counter-clockwise polygon (0 for fewer than three vertices) [m^2].
+double polygon_area(const std::vector<Point2>& hull);
+
 /// Signed distance from p to the polygon's boundary: positive inside, negative outside.
 /// A hull of one or two vertices (a point or a segment) has no inside: the result is minus
 /// the distance to it. An empty hull gives -infinity.

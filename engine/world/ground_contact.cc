@@ -8,6 +8,12 @@ namespace {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
+// The solve sees the contact link with half its mass and inertia. The link is not free:
+// the stabilised PD damping of its joints acts on the same motion, and two dampers each
+// stabilised up to the explicit bound add up past it (the standing humanoid diverged at
+// t = 0.38 s in the foot-roll mode at the Nyquist frequency with the full inertia).
+constexpr double kFootInertiaScale = 0.5;
+
 Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -58,7 +64,7 @@ void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const
     if (active == 0) continue;
     Vec6 u;
     u << eig(ls.vel), eig(ls.omega);
-    const Vec6 u_next = (M + dt * C).ldlt().solve(M * u);
+    const Vec6 u_next = (kFootInertiaScale * M + dt * C).ldlt().solve(kFootInertiaScale * M * u);
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
     for (int a = 0; a < active; ++a) {
       const Eigen::Vector3d f = spring[a] - damping.cwiseProduct(J[a] * u_next);

@@ -1,8 +1,8 @@
 // The paper's ground model (Sec. 4.1, Eqs. 16-18) at every contact point below the ground
 // plane: vertical spring-damper and viscous horizontal friction. The spring is explicit;
-// the dampers are linearly implicit per contact link (a 6x6 solve with that link's own
-// rigid-body inertia), because 2500 N s/m per corner on a 1 kg foot diverges explicitly
-// at 0.5 ms (docs/physics.md).
+// the dampers are linearly implicit per contact link (a 6x6 solve with that link's
+// rigid-body inertia, halved for margin), because 2500 N s/m per corner on a 1 kg foot
+// diverges explicitly at 0.5 ms (docs/physics.md).
 #pragma once
 
 #include <vector>

@@ -36,7 +36,7 @@ TEST(Coupling, TwoBodiesOscillateAtSqrtKOverReducedMass) {
   s.couplings.push_back(c);
   Harness h(s);
   ASSERT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
-  auto stretch = [&] { return h.get("b.base.position[0]") - h.get("a.base.position[0]") - rest; };
+  auto stretch = [&] { return h.get("b.base.pos[0]") - h.get("a.base.pos[0]") - rest; };
   std::vector<double> crossings;
   double prev = stretch();
   double momentum_drift = 0.0;
@@ -46,7 +46,7 @@ TEST(Coupling, TwoBodiesOscillateAtSqrtKOverReducedMass) {
     const double now = stretch();
     if (prev < 0 && now >= 0) crossings.push_back(t0 + (h.t - t0) * (-prev) / (now - prev));
     prev = now;
-    momentum_drift = std::max(momentum_drift, std::abs(m1 * h.get("a.base.linear_velocity[0]") + m2 * h.get("b.base.linear_velocity[0]")));
+    momentum_drift = std::max(momentum_drift, std::abs(m1 * h.get("a.base.linvel[0]") + m2 * h.get("b.base.linvel[0]")));
   }
   ASSERT_GE(crossings.size(), 3u);
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);

@@ -20,13 +20,14 @@ TEST(GroundContact, RestingBoxSinksWeightOverContactStiffness) {
   while (hs.t < 3.0) ASSERT_TRUE(hs.step().ok) << "t = " << hs.t;
   const int n = 4;  // the bottom corners touch
   const double expected = m * g / (n * kp);
-  const double sink = -(hs.get("box.base.position[2]") - 0.5 * h);
+  const double sink = -(hs.get("box.base.pos[2]") - 0.5 * h);
   EXPECT_NEAR(sink / expected, 1.0, 0.01) << "sink " << sink << " m, expected " << expected << " m";
   EXPECT_NEAR(hs.get("box.contact_force[2]"), m * g, 1e-3 * m * g);
   EXPECT_EQ(hs.get("box.support.count"), 4.0);
+  EXPECT_NEAR(hs.get("box.support.area"), 0.4 * 0.3, 1e-9);
   // The CoP of a level box is under its centre, 0.15 m from the nearest (long) edge.
   EXPECT_NEAR(hs.get("box.cop[0]"), 0.0, 1e-6);
-  EXPECT_NEAR(hs.get("box.cop_margin"), 0.15, 1e-6);
+  EXPECT_NEAR(hs.get("box.support.margin"), 0.15, 1e-6);
 }
 
 TEST(GroundContact, SlidingBoxIsSlowedByViscousFriction) {
@@ -39,8 +40,8 @@ TEST(GroundContact, SlidingBoxIsSlowedByViscousFriction) {
   Harness hs(s);
   ASSERT_TRUE(hs.compile());
   while (hs.t < 1.0) ASSERT_TRUE(hs.step().ok);
-  EXPECT_LT(std::abs(hs.get("box.base.linear_velocity[0]")), 1e-3);
-  EXPECT_GT(hs.get("box.base.position[0]"), 0.0);
+  EXPECT_LT(std::abs(hs.get("box.base.linvel[0]")), 1e-3);
+  EXPECT_GT(hs.get("box.base.pos[0]"), 0.0);
 }
 
 }  // namespace
