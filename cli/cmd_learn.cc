@@ -154,6 +154,8 @@ void add_learn_command(CLI::App& app, int* exit_code) {
   sub->add_option("--samples", args->opt.samples, "phases per cycle C (default: the shortest period)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--restarts", args->opt.restarts, "GP hyperparameter restarts (default 4)")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--average-cycles", args->opt.average_cycles,
+                "average every whole period of a sequence instead of taking one (extension of Eq. 20)");
   sub->add_option("--table-points", args->opt.table_points, "phases of the fast table (default 1024)")
       ->check(CLI::Range(4, 1 << 20));
   sub->callback([args, exit_code] { run_learn(*args, exit_code); });

@@ -19,6 +19,14 @@ Eigen::MatrixXd resample_period(const Eigen::MatrixXd& y, double start, double p
   return out;
 }
 
+Eigen::MatrixXd average_cycle(const Eigen::MatrixXd& y, double start, double period, int C) {
+  const double last = static_cast<double>(y.rows() - 1);
+  Eigen::MatrixXd sum = resample_period(y, start, period, C);
+  int n = 1;
+  for (double s = start + period; s + period <= last; s += period, ++n) sum += resample_period(y, s, period, C);
+  return sum / n;
+}
+
 double best_offset(const Eigen::MatrixXd& y, double period, const Eigen::MatrixXd& ref) {
   const int C = static_cast<int>(ref.rows());
   const int L = static_cast<int>(y.rows());
@@ -47,7 +55,7 @@ double best_offset(const Eigen::MatrixXd& y, double period, const Eigen::MatrixX
 }
 
 bool align(const std::vector<Sequence>& data, int samples, bool use_events, AlignedData* out,
-           std::string* error) {
+           std::string* error, bool average_cycles) {
   AlignedData a;
   const int S = static_cast<int>(data.size());
   if (S == 0) {
@@ -98,7 +106,8 @@ bool align(const std::vector<Sequence>& data, int samples, bool use_events, Alig
       if (s != a.reference) a.offsets[s] = best_offset(data[s].y, a.periods[s], ref);
   }
   for (int s = 0; s < S; ++s)
-    a.cycles.push_back(resample_period(data[s].y, a.offsets[s], a.periods[s], a.samples));
+    a.cycles.push_back(average_cycles ? average_cycle(data[s].y, a.offsets[s], a.periods[s], a.samples)
+                                      : resample_period(data[s].y, a.offsets[s], a.periods[s], a.samples));
   *out = std::move(a);
   return true;
 }

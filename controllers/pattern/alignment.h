@@ -23,13 +23,19 @@ struct AlignedData {
 /// interpolation (C x D).
 Eigen::MatrixXd resample_period(const Eigen::MatrixXd& y, double start, double period, int C);
 
+/// The mean of the resampled cycles starting at start + k period, k = 0, 1, ..., over every
+/// whole period in y (at least one). Less noise and cycle-to-cycle variation than one cycle.
+Eigen::MatrixXd average_cycle(const Eigen::MatrixXd& y, double start, double period, int C);
+
 /// Offset h in [0, period) whose resampled cycle has the largest inner product with `ref`
 /// (C x D), refined below one sample.
 double best_offset(const Eigen::MatrixXd& y, double period, const Eigen::MatrixXd& ref);
 
 /// Aligns every sequence. `samples` = 0 takes C = round(T^b). Uses each sequence's first
-/// event (Sequence::events) as its offset when `use_events`. False + *error naming the file.
+/// event (Sequence::events) as its offset when `use_events`. With `average_cycles`, each row
+/// is the mean over all whole periods from the offset on (an extension; the paper takes one).
+/// False + *error naming the file.
 bool align(const std::vector<Sequence>& data, int samples, bool use_events, AlignedData* out,
-           std::string* error);
+           std::string* error, bool average_cycles = false);
 
 }  // namespace sp::pattern

@@ -52,7 +52,7 @@ std::optional<LearnedModel> learn(const std::vector<Sequence>& data, const Learn
         return std::nullopt;
       }
   AlignedData a;
-  if (!align(data, opt.samples, use_events, &a, error)) return std::nullopt;
+  if (!align(data, opt.samples, use_events, &a, error, opt.average_cycles)) return std::nullopt;
   StyleFactorization f = factorize(a.cycles, opt.energy, opt.styles);
   const int C = a.samples, J = f.styles;
   Eigen::VectorXd phases(C);
@@ -93,7 +93,7 @@ std::optional<LearnedModel> learn(const std::vector<Sequence>& data, const Learn
   prov["tool"] = "stylephase learn";
   prov["options"] = {{"energy", opt.energy}, {"styles", opt.styles}, {"event_column", opt.event_column},
                      {"units", opt.units}, {"restarts", opt.restarts}, {"samples", opt.samples},
-                     {"seed", opt.seed}};
+                     {"seed", opt.seed}, {"average_cycles", opt.average_cycles}};
   prov["reference_sequence"] = data[a.reference].source;
   nlohmann::ordered_json seqs = nlohmann::ordered_json::array();
   LearnedModel model(info, bases, f.w, opt.table_points);

@@ -23,6 +23,7 @@ struct LearnOptions {
   int restarts = 4;                   ///< GP hyperparameter restarts besides the first start
   int samples = 0;                    ///< C; 0 = the shortest period, rounded (NOTES.md item 7)
   int table_points = 1024;            ///< phases of the fast table
+  bool average_cycles = false;        ///< mean over all whole periods instead of one (extension)
   uint64_t seed = 1;                  ///< restart points
 };
 

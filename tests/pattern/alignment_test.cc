@@ -38,6 +38,16 @@ TEST(Alignment, ResampledCycleIsOnePeriodStartingAtTheOffset) {
       EXPECT_NEAR(cyc(c, d), synthetic_channel(d, 2 * std::numbers::pi * c / 50, 0.5, 0.2), 2e-3);
 }
 
+TEST(Alignment, AveragingAllCyclesReducesNoise) {
+  Sequence s = make_sequence(1000, 100.0, 0.0, 3, 0.5, 0.2, 0.05, 3, "s");
+  Eigen::MatrixXd truth(50, 3);
+  for (int c = 0; c < 50; ++c)
+    for (int d = 0; d < 3; ++d) truth(c, d) = synthetic_channel(d, 2 * std::numbers::pi * c / 50, 0.5, 0.2);
+  const double one = (resample_period(s.y, 0.0, 100.0, 50) - truth).norm();
+  const double all = (average_cycle(s.y, 0.0, 100.0, 50) - truth).norm();
+  EXPECT_LT(all, 0.5 * one);  // 9 whole cycles: noise down by about 3
+}
+
 TEST(Alignment, EventsFixPhaseZero) {
   std::vector<Sequence> data;
   data.push_back(make_sequence(600, 90.0, 12.0, 3, 0.5, 0.1, 0.0, 1, "a"));
