@@ -1,5 +1,6 @@
 // Bodies: template instances, links, joints, shapes, inertia, named and contact points.
 #include <cmath>
+#include <cstdio>
 
 #include "dsl/check/checker_impl.h"
 #include "dsl/parse/parser.h"
@@ -39,6 +40,12 @@ spec::Mat3 shape_inertia(const spec::Shape& s, double m) {
 }
 
 spec::Span decl_span(const ast::Stmt& s) { return join(s.keyword_span, s.name.span); }
+
+std::string num_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 }  // namespace
 
@@ -216,7 +223,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
       return;
     }
     has_mass = true;
-    if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + std::to_string(*m) + " kg");
+    if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + num_text(*m) + " kg");
     l.mass = *m;
   }, std::nullopt};
   f["inertia"] = {[&](const QVal& v) {
@@ -239,7 +246,12 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
       diags_.error(v.span, "inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...)");
   }, std::nullopt};
   f["joint"] = {[&](const QVal& v) { joint(l, v, env); }, std::nullopt};
-  f["shape"] = {[&](const QVal& v) { shape(l, v); }, std::nullopt};
+  bool has_shape = false;
+  f["shape"] = {[&](const QVal& v) {
+                  has_shape = true;
+                  shape(l, v);
+                },
+                std::nullopt};
   assign_block(s.block, env, where, f, "", [&](const ast::Stmt& x, const Env& e) {
     if (x.kind != ast::Stmt::Kind::Decl || (x.keyword != "point" && x.keyword != "contact")) return false;
     auto pn = resolve(x.name, e);
@@ -263,7 +275,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
   if (!has_com) l.com = l.shape_offset;
   if (!l.inertia_given) {
     if (l.shape.kind == spec::Shape::Kind::None) {
-      if (has_mass) diags_.error(l.span, where + " needs a shape or an inertia");
+      if (has_mass && !has_shape) diags_.error(l.span, where + " needs a shape or an inertia");
     } else {
       l.inertia = shape_inertia(l.shape, l.mass);
     }
@@ -332,8 +344,9 @@ void Checker::joint(spec::Link& l, const QVal& v, const Env& env) {
       expect_dim(probe, pos, "limits", &ok);
       if (!ok) return;
       if (q.nums[0] > q.nums[1]) {
-        diags_.error(q.span, "reversed joint limits: lower " + std::to_string(q.nums[0]) + " > upper " +
-                                 std::to_string(q.nums[1]) + (lin ? " m" : " rad"));
+        std::string u = lin ? " m" : " rad";
+        diags_.error(q.span, "reversed joint limits: lower " + num_text(q.nums[0]) + u + " > upper " +
+                                 num_text(q.nums[1]) + u);
         return;
       }
       j.limited = true;
@@ -377,17 +390,17 @@ void Checker::shape(spec::Link& l, const QVal& v) {
   }
   for (size_t i = 0; i < v.items.size(); ++i) vals[i] = constant(v.items[i], spec::dims::length, v.text + " " + names[i]);
   for (size_t i = 0; i < v.named.size(); ++i) {
-    auto pos = std::find(names.begin(), names.end(), v.named[i].first);
+    auto pos = std::find(names.begin(), names.end(), v.named_keys[i]);
     if (pos == names.end()) {
-      diags_.error(v.named_spans[i], "'" + v.text + "' has no argument '" + v.named[i].first + "'",
-                   did_you_mean(v.named[i].first, names));
+      diags_.error(v.named_spans[i], "'" + v.text + "' has no argument '" + v.named_keys[i] + "'",
+                   did_you_mean(v.named_keys[i], names));
       return;
     }
-    vals[pos - names.begin()] = constant(v.named[i].second, spec::dims::length, v.text + " " + names[pos - names.begin()]);
+    vals[pos - names.begin()] = constant(v.named[i], spec::dims::length, v.text + " " + names[pos - names.begin()]);
   }
   for (size_t i = 0; i < names.size(); ++i) {
     if (!vals[i]) {
-      if (i >= v.items.size() && std::none_of(v.named.begin(), v.named.end(), [&](auto& p) { return p.first == names[i]; }))
+      if (i >= v.items.size() && std::find(v.named_keys.begin(), v.named_keys.end(), names[i]) == v.named_keys.end())
         diags_.error(v.span, "'" + v.text + "' needs '" + names[i] + "'");
       return;
     }

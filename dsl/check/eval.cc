@@ -502,7 +502,8 @@ QVal Checker::eval(const ast::Expr& e, const Env& env) {
         if (e.args[i].name.empty()) {
           c.items.push_back(args[i]);
         } else {
-          c.named.emplace_back(e.args[i].name, args[i]);
+          c.named.push_back(args[i]);
+          c.named_keys.push_back(e.args[i].name);
           c.named_spans.push_back(e.args[i].name_span);
         }
       }

@@ -274,6 +274,7 @@ void Checker::custom_type(const ast::Stmt& s, const Env& env) {
     }
   }
   std::vector<std::optional<spec::Expr>> rhs(t.states.size());
+  std::vector<bool> has_eq(t.states.size(), false);  // an equation was written (maybe wrong)
   in_custom_type_ = true;
   for (const auto& x : s.block) {
     if (x.kind == ast::Stmt::Kind::Decl && x.keyword == "state") continue;
@@ -288,10 +289,11 @@ void Checker::custom_type(const ast::Stmt& s, const Env& env) {
         continue;
       }
       size_t i = it - t.states.begin();
-      if (rhs[i]) {
+      if (rhs[i] || has_eq[i]) {
         diags_.error(x.span, "second equation for state '" + sn + "'");
         continue;
       }
+      has_eq[i] = true;
       QVal v = eval(*x.value, locals);
       if (!v.ok()) continue;
       QVal probe = v;
@@ -318,7 +320,7 @@ void Checker::custom_type(const ast::Stmt& s, const Env& env) {
   if (t.states.empty()) diags_.error(t.span, "oscillator_type '" + *n + "' has no `state`");
   for (size_t i = 0; i < t.states.size(); ++i) {
     if (rhs[i]) t.rhs.push_back(*rhs[i]);
-    else diags_.error(t.states[i].span, "state '" + t.states[i].name + "' has no equation `d " + t.states[i].name + " / dt = ...`");
+    else if (!has_eq[i]) diags_.error(t.states[i].span, "state '" + t.states[i].name + "' has no equation `d " + t.states[i].name + " / dt = ...`");
   }
   scene_.network.types.push_back(std::move(t));
 }

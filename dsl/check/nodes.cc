@@ -58,7 +58,8 @@ void Checker::node(const ast::Stmt& s, const Env& env) {
     return;
   }
   if (schema->category != node.category) {
-    diags_.error(s.value->span, "'" + *kind + "' is a " + category_name(schema->category) + " kind, not a " + s.keyword,
+    diags_.error(s.value->span, "'" + *kind + "' is a " + category_name(schema->category) + " kind, not " +
+                                    (s.keyword == "estimator" ? "an " : "a ") + s.keyword,
                  {"write `" + std::string(category_name(schema->category)) + " " + *n + " = " + *kind + " { ... }`"});
     return;
   }

@@ -24,7 +24,8 @@ struct QVal {
   std::string text;              ///< Name ("robot.cop[1]"), Str, Ctor and Block kind name
   bool flag = false;             ///< Bool
   std::vector<QVal> items;       ///< List, Tuple, Ctor positional args, At: [name, offset]
-  std::vector<std::pair<std::string, QVal>> named;  ///< Ctor named args
+  std::vector<QVal> named;             ///< Ctor named args (values) ...
+  std::vector<std::string> named_keys; ///< ... and their names
   std::vector<spec::Span> named_spans;
   const std::vector<ast::Stmt>* block = nullptr;    ///< Block
   spec::Span span;

@@ -16,12 +16,13 @@ std::vector<std::string> split(const std::string& s) {
   }
   return out;
 }
+// Body-level signal names the physics publishes (engine/sensors/body_signals.cc, docs/physics.md).
 const std::vector<std::string> kLinkSignals = {"angle", "velocity", "torque", "pos", "quat",
                                                "linvel", "angvel", "force", "cop", "fz"};
-const std::vector<std::string> kBaseSignals = {"height", "pos", "rpy", "quat", "linvel"};
+const std::vector<std::string> kBaseSignals = {"height", "pos", "rpy", "quat", "linvel", "angvel"};
 const std::vector<std::string> kJointsSignals = {"angle", "velocity", "torque"};
-const std::vector<std::string> kBodySignals = {"cop", "torque_total", "com"};
-const std::vector<std::string> kSupportSignals = {"area", "margin"};
+const std::vector<std::string> kBodySignals = {"cop", "torque_total", "com", "mass", "contact_force"};
+const std::vector<std::string> kSupportSignals = {"count", "polygon", "area", "margin"};
 bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 }  // namespace
 
@@ -71,7 +72,8 @@ void Checker::check_signals() {
         continue;
       }
       const std::string& p1 = parts[1];
-      std::vector<std::string> members = {"base", "joints", "support", "cop", "torque_total", "com", "*"};
+      std::vector<std::string> members = {"base", "joints", "support", "*"};
+      members.insert(members.end(), kBodySignals.begin(), kBodySignals.end());
       std::vector<std::string> points;
       for (const auto& l : body->links) {
         members.push_back(l.name);

@@ -39,7 +39,9 @@ class Loader {
   void add_text(std::string text, const std::string& path, const std::string& key) {
     register_source(path, text);
     prog_.sources.push_back({path, sha256_hex(text)});
+    size_t errors_before = diags_.size();
     auto file = std::make_unique<ast::File>(parse_file(text, path, diags_, ParseOptions{limits_.max_depth}));
+    bool clean = diags_.size() == errors_before;  // imports of a broken file are not followed
     ast::File* f = file.get();
     prog_.files.push_back(std::move(file));
     seen_.push_back(key);
@@ -49,7 +51,7 @@ class Loader {
         prog_.top.push_back(&s);
         continue;
       }
-      import(s, path);
+      if (clean) import(s, path);
       if (diags_.full()) break;
     }
     stack_.pop_back();

@@ -72,6 +72,7 @@ class Lexer {
         out.tokens.push_back(string(b, l, col, space));
       } else if (!punct(out, space)) {
         // Group a run of invalid bytes into one error.
+        advance();  // at least this byte, so the lexer always moves on
         while (pos_ < s_.size() && !valid_start(s_[pos_])) advance();
         char buf[8];
         std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));

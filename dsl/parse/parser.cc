@@ -666,7 +666,8 @@ class Parser {
           e->unit_factor = u.factor;
           e->unit_dim = u.dim;
           e->span = join(e->span, us);
-        } else if (at(Tok::Ident) && !number_follower(cur().text) && peek().kind != Tok::LParen) {
+        } else if (at(Tok::Ident) && cur().span.line == t.span.line && !number_follower(cur().text) &&
+                   peek().kind != Tok::LParen) {
           diags_.error(cur().span, "unknown unit '" + cur().text + "'", did_you_mean(cur().text, unit_names()));
           take();
           return error_node(e->span);

@@ -20,6 +20,8 @@ std::string printable(const std::string& s) {
 }  // namespace
 
 void Diagnostics::error(const spec::Span& span, std::string message, std::vector<std::string> notes) {
+  std::string key = span.file + ":" + std::to_string(span.line) + ":" + std::to_string(span.col) + ":" + message;
+  if (!keys_.insert(key).second) return;  // the same error again (e.g. in every loop iteration)
   if (static_cast<int>(list_.size()) >= max_errors_) {
     overflow_ = true;
     return;

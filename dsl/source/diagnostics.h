@@ -2,6 +2,7 @@
 // with an error limit, and rendering as `file:line:col: error: message`, source line, caret.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> list_;
+  std::set<std::string> keys_;  ///< file:line:col:message of each, to drop repeats (loops)
   int max_errors_;
   bool overflow_ = false;
 };

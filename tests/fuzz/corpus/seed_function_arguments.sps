@@ -1,0 +1,2 @@
+param x = atan2(1)
+param y = sin(1, 2)

@@ -1,0 +1,1 @@
+import "inc/cycle_a.sps"

@@ -1,0 +1,3 @@
+body p {
+  fixed_base = true
+}

@@ -1,0 +1,4 @@
+ground {
+  model = bullet
+  restitution = 2
+}

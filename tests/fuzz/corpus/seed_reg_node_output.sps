@@ -1,0 +1,10 @@
+body p {
+  link base { shape = sphere(radius = 0.1 m); mass = 1 kg }
+}
+estimator cop = cop_phase {
+  signal = p.cop[0]
+}
+oscillator b = phase {
+  omega = 6 rad/s
+  input cop.phas gain 10 /s
+}

@@ -1,0 +1,6 @@
+body p {
+  link base { shape = sphere(radius = 0.1 m); mass = 1 kg }
+}
+controller c = pdd {
+  kp = 30 N*m/rad
+}

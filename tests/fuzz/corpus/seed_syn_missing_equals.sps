@@ -1,0 +1,3 @@
+ground {
+  kp_z 3000 N/m
+}

@@ -1,0 +1,4 @@
+body p {
+  link base { shape = sphere(radius = 0.1 m); mass = 1 kg }
+}
+}

@@ -1,0 +1,3 @@
+ground {
+  kp_z = 30 ms
+}

@@ -1,0 +1,3 @@
+body p {
+  link base { shape = sphere(0.1 m) }
+}

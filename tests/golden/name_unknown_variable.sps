@@ -1,0 +1,1 @@
+param k = 3 * kk

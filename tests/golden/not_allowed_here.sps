@@ -1,0 +1,3 @@
+ground {
+  link foot { mass = 1 kg }
+}

@@ -1,0 +1,3 @@
+experiment e {
+  duration = -1 s
+}

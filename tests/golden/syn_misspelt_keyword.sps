@@ -1,0 +1,2 @@
+bdy robot {
+}

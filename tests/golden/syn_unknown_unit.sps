@@ -1,0 +1,1 @@
+param m1 = 3 kgs

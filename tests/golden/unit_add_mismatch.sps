@@ -1,0 +1,1 @@
+param x = 1 m + 2 s

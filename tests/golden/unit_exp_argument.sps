@@ -1,0 +1,1 @@
+param x = exp(2 m)

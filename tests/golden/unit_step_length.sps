@@ -1,0 +1,3 @@
+experiment e {
+  step = 1 m
+}
