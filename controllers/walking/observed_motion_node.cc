@@ -58,7 +58,7 @@ std::shared_ptr<const pattern::LearnedModel> model_of_node(NodeParams& r, const 
     return nullptr;
   }
   std::string err;
-  auto model = pattern::load_model_cached(r.ctx().resolve_path(f->str, f->span), &err);
+  auto model = pattern::load_model_cached(f->str, &err);   // the checker resolved the path
   if (!model) r.error(key, err);
   return model;
 }

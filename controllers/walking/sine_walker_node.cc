@@ -10,18 +10,40 @@
 namespace sp::walking {
 namespace {
 
+// Where the controller phase comes from: a phase signal (an oscillator of the scene's
+// network), or the node's own phase oscillator dphi/dt = omega + k_r sin(phi_r - phi - offset)
+// coupled to a CoP phase signal phi_r (Morimoto et al. 2008), integrated with the step.
+struct PhaseSource {
+  engine::InputId phase = -1;       ///< external phase signal, or -1
+  engine::InputId cop_phase = -1;   ///< CoP phase for the internal oscillator, or -1 (free-running)
+  double omega = 2 * M_PI, k_r = 0.0, offset = 0.0, initial = 0.0;
+};
+
 class SineWalkerNode : public engine::Node {
  public:
-  SineWalkerNode(SinePatternParams p, WalkerJoints j, std::vector<double> initial, engine::InputId phase,
-                 engine::SignalSlot y)
-      : p_(p), joints_(j), initial_(std::move(initial)), phase_(phase), y_(y) {}
+  SineWalkerNode(SinePatternParams p, WalkerJoints j, std::vector<double> initial, PhaseSource src,
+                 engine::SignalSlot y, engine::SignalSlot phase_out)
+      : p_(p), joints_(j), initial_(std::move(initial)), src_(src), y_(y), phase_out_(phase_out) {}
   engine::Stage stage() const override { return engine::Stage::Controller; }
-  void init(std::span<double>, std::span<double> signals) const override {
-    sine_pattern(p_, joints_, 0.0, 0.0, initial_, signals.subspan(y_.offset, y_.size));
+  int state_size() const override { return 1; }
+  void init(std::span<double> state, std::span<double> signals) const override {
+    state[0] = src_.initial;
+    signals[phase_out_.offset] = src_.initial;
+    sine_pattern(p_, joints_, src_.initial, 0.0, initial_, signals.subspan(y_.offset, y_.size));
   }
   engine::StepStatus step(const engine::StepContext& ctx) const override {
-    const double phi = ctx.in1(phase_);
-    if (!std::isfinite(phi)) return engine::StepStatus::fail("the phase input is not finite");
+    double phi = 0.0;
+    if (src_.phase >= 0) {
+      phi = ctx.in1(src_.phase);
+    } else {
+      // The pattern at t uses the phase at t; the phase then advances over the step.
+      phi = ctx.state[0];
+      double rate = src_.omega;
+      if (src_.cop_phase >= 0) rate += src_.k_r * std::sin(ctx.in1(src_.cop_phase) - phi - src_.offset);
+      ctx.state[0] = phi + rate * ctx.dt;
+    }
+    if (!std::isfinite(phi)) return engine::StepStatus::fail("the controller phase is not finite");
+    ctx.signals[phase_out_.offset] = phi;
     sine_pattern(p_, joints_, phi, ctx.t, initial_, ctx.out(y_));
     return engine::StepStatus::fine();
   }
@@ -30,8 +52,8 @@ class SineWalkerNode : public engine::Node {
   SinePatternParams p_;
   WalkerJoints joints_;
   std::vector<double> initial_;
-  engine::InputId phase_;
-  engine::SignalSlot y_;
+  PhaseSource src_;
+  engine::SignalSlot y_, phase_out_;
 };
 
 Ramp read_ramp(NodeParams& r, const std::string& prefix, Ramp fallback) {
@@ -74,12 +96,24 @@ std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::Buil
     return nullptr;
   }
   SinePatternParams p;
-  const std::string phase = r.required_text("phase");
-  if (!read_sine_pattern(r, &p) || phase.empty()) return nullptr;
-  engine::InputId in = ctx.input(phase, 1, r.span("phase"));
+  if (!read_sine_pattern(r, &p)) return nullptr;
+  PhaseSource src;
+  const std::string phase = r.text("phase"), cop = r.text("cop_phase");
+  src.omega = r.number("omega", src.omega);
+  src.k_r = r.number("k_r", 0.0);
+  src.offset = r.number("cop_offset", 0.0);
+  src.initial = r.number("initial_phase", 0.0);
+  if (!phase.empty() && !cop.empty()) {
+    r.error("cop_phase", "give either 'phase' (an oscillator) or 'cop_phase' (the node's own oscillator), not both");
+    return nullptr;
+  }
+  if (!r.ok()) return nullptr;
+  if (!phase.empty()) src.phase = ctx.input(phase, 1, r.span("phase"));
+  if (!cop.empty()) src.cop_phase = ctx.input(cop, 1, r.span("cop_phase"));
   engine::SignalSlot y = ctx.output(n.name, "y", static_cast<int>(body.names.size()), false, n.span);
-  if (!y.valid()) return nullptr;
-  return std::make_unique<SineWalkerNode>(p, joints, body.initial, in, y);
+  engine::SignalSlot ph = ctx.output(n.name, "phase", 1, true, n.span);
+  if (!y.valid() || !ph.valid()) return nullptr;
+  return std::make_unique<SineWalkerNode>(p, joints, body.initial, src, y, ph);
 }
 
 }  // namespace sp::walking

@@ -44,7 +44,12 @@ NodeSchema sine_walker_schema() {
   s.doc = "Sinusoidal walking pattern (Morimoto et al. 2008) of a phase signal: joint targets y for a pd node";
   s.params = {
       name_param("body", Value::Kind::String, true, "the body whose joints are driven"),
-      name_param("phase", Value::Kind::Signal, true, "the controller phase (an oscillator coupled to the CoP phase)"),
+      name_param("phase", Value::Kind::Signal, false, "the controller phase (an oscillator coupled to the CoP phase)"),
+      name_param("cop_phase", Value::Kind::Signal, false, "instead of phase: the CoP phase the node's own oscillator couples to"),
+      number("omega", dims::frequency, 2 * 3.141592653589793, "own oscillator: natural frequency [rad/s]"),
+      number("k_r", dims::frequency, 0.0, "own oscillator: CoP coupling gain [1/s]"),
+      number("cop_offset", dims::none, 0.0, "own oscillator: locked phase difference cop_phase - phase [rad]"),
+      number("initial_phase", dims::none, 0.0, "own oscillator: phase at t = 0 [rad]"),
       number("roll_amplitude", dims::none, 0.0, "lateral sway: hip roll +A sin(phi), ankle roll -A sin(phi)"),
       number("lift_amplitude", dims::none, 0.0, "foot lift in the leg's half-wave (hip -A, knee +2A, ankle -A)"),
       number("step_amplitude", dims::none, 0.0, "hip pitch swing +-A cos(phi), the ankle compensating"),
@@ -65,7 +70,8 @@ NodeSchema sine_walker_schema() {
     s.params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
     s.params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
   }
-  s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"}};
+  s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
+               {"phase", 1, "the controller phase used [rad]"}};
   return s;
 }
 

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Regenerates the training data of Sec. 4.2 and the learned pattern model:
+#   26 walks of scenes/walk.sps, one per line of scenes/training/styles.txt (--set overrides of
+#   amplitudes and biases), each 60 s; the steady part (t >= 30 s) of every walk's joint
+#   angles goes to runs/training/sNN.csv; `stylephase learn` keeps 98 % of the energy and
+#   writes scenes/models/walk26.model (printing J and the energy table).
+# Usage: tools/make_training_data.sh [stylephase binary]   (default build/stylephase)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=${1:-$root/build/stylephase}
+out=${SP_TRAINING_DIR:-$root/runs/training}
+styles=$root/scenes/training/styles.txt
+model=$root/scenes/models/walk26.model
+steady_from=30
+mkdir -p "$out" "$(dirname "$model")"
+
+columns=$(seq -s, -f 'robot.joints.angle[%g]' 0 21)
+n=0
+while read -r line; do
+  line=${line%%#*}
+  [[ -z "${line// }" ]] && continue
+  n=$((n + 1))
+  name=$(printf 's%02d' "$n")
+  sets=()
+  for kv in $line; do sets+=(--set "$kv"); done
+  "$bin" run "$root/scenes/walk.sps" -q --no-sweep -o "$out/$name" "${sets[@]}"
+  if ! grep -q '"outcome": *"completed"' "$out/$name/manifest.json"; then
+    echo "make_training_data: walk $name ($line) did not complete:" >&2
+    grep '"outcome_text"' "$out/$name/manifest.json" >&2
+    exit 1
+  fi
+  awk -F, -v from="$steady_from" 'NR == 1 || $1 >= from' "$out/$name/signals.csv" > "$out/$name.csv"
+  echo "$name: $line"
+done < "$styles"
+if [[ $n -ne 26 ]]; then
+  echo "make_training_data: expected 26 styles in $styles, found $n" >&2
+  exit 1
+fi
+"$bin" learn "$out"/s[0-9][0-9].csv -o "$model" --energy 0.98 --units rad --columns "$columns"
