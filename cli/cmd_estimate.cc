@@ -1,15 +1,174 @@
-// stylephase estimate
+// stylephase estimate --model MODEL DATA.csv -o OUT.csv [--method em|afo|time] [--predict S]
+//                     [--Q q_phi,q_omega] [--R r] [--lambda l] [--truth COLUMN] ...
+// stylephase estimate --table DATA_DIR -o REPORT.md   (the leave-subjects-out real-data table)
+// Runs an estimator over recorded joint angles and writes t,phase,omega,phase_pred,style_*.
 #include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
+#include "controllers/estimation/leave_out_table.h"
+#include "controllers/estimation/phase_metrics.h"
+#include "controllers/estimation/recorded_estimation.h"
+#include "controllers/pattern/model_file.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/recorder.h"
 
 namespace sp::cli {
+namespace {
+
+struct EstimateArgs {
+  std::string model, data, output, method = "em", units, truth, table, afo_channel = "r_hip_flex";
+  std::vector<double> Q;
+  double R = -1, lambda = -1, forget_time = -1, pull = -1, predict = 0.0, from = -1.0;
+  double omega0 = -1, phi0 = 0.0;
+  bool no_acquire = false;
+};
+
+bool write_text(const std::string& path, const std::string& text, std::string* err) {
+  return io::write_file_atomic(path, text, err);
+}
+
+int fail(const std::string& msg, int code = 1) {
+  std::fprintf(stderr, "stylephase estimate: %s\n", msg.c_str());
+  return code;
+}
+
+bool apply_overrides(const EstimateArgs& a, estimation::RecordedOptions* ro, std::string* err) {
+  auto m = estimation::parse_method(a.method);
+  if (!m) {
+    *err = "--method must be em, afo or time, not '" + a.method + "'";
+    return false;
+  }
+  ro->method = *m;
+  ro->predict = a.predict;
+  ro->afo_channel = a.afo_channel;
+  if (!a.Q.empty()) {
+    if (a.Q.size() != 2) {
+      *err = "--Q takes two values q_phi,q_omega [rad^2/s, rad^2/s^3]";
+      return false;
+    }
+    ro->em.q_phi = a.Q[0];
+    ro->em.q_omega = a.Q[1];
+  }
+  if (a.R >= 0) ro->em.r = a.R;
+  if (a.lambda >= 0) ro->em.lambda = a.lambda;
+  if (a.forget_time > 0) ro->em.forget_time = a.forget_time;
+  if (a.pull >= 0) ro->em.style_pull = a.pull;
+  if (a.omega0 > 0) ro->em.omega0 = ro->afo.omega0 = a.omega0;
+  ro->em.phi0 = a.phi0;
+  ro->em.acquire = !a.no_acquire;
+  return true;
+}
+
+int run_table(const EstimateArgs& a, const std::string& command) {
+  estimation::TableOptions opt;
+  opt.data_dir = a.table;
+  opt.predict = a.predict > 0 ? a.predict : 0.1;
+  std::string err;
+  if (!apply_overrides(a, &opt.base, &err)) return fail(err, 2);
+  opt.base.predict = opt.predict;
+  std::vector<estimation::TableRow> rows;
+  auto log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  if (!estimation::run_leave_out_table(opt, &rows, &err, log)) return fail(err);
+  std::string md = estimation::format_table(opt, rows, command);
+  if (a.output.empty()) {
+    std::fputs(md.c_str(), stdout);
+  } else if (!write_text(a.output, md, &err)) {
+    return fail(err);
+  }
+  return 0;
+}
+
+int run_estimate(const EstimateArgs& a) {
+  if (a.model.empty() || a.data.empty() || a.output.empty())
+    return fail("needs --model MODEL, DATA.csv and -o OUT.csv (or --table DIR)", 2);
+  estimation::RecordedOptions ro;
+  std::string err;
+  if (!apply_overrides(a, &ro, &err)) return fail(err, 2);
+  auto model = pattern::load_model(a.model, &err);
+  if (!model) return fail(err);
+  pattern::SequenceOptions so{model->channel_names(), a.units, a.truth};
+  pattern::Sequence seq;
+  if (!pattern::load_sequence(a.data, so, &seq, &err))
+    return fail(err + " (the model " + a.model + " needs its channels in the data)");
+  estimation::RecordedEstimate est;
+  if (!estimation::estimate_recorded(*model, seq, ro, &est, &err)) return fail(err);
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "t,phase,omega,phase_pred";
+  const bool styles = ro.method == estimation::Method::Em;
+  if (styles)
+    for (int j = 0; j < model->styles(); ++j) csv << ",style_" << j + 1;
+  csv << "\n";
+  for (size_t i = 0; i < est.t.size(); ++i) {
+    csv << est.t[i] << ',' << io::wrap_phase(est.phase[i]) << ',' << est.omega[i] << ','
+        << io::wrap_phase(est.phase_pred[i]);
+    if (styles)
+      for (int j = 0; j < model->styles(); ++j) csv << ',' << est.style(static_cast<long>(i), j);
+    csv << '\n';
+  }
+  if (!write_text(a.output, csv.str(), &err)) return fail(err);
+  if (est.omega_at_guard > static_cast<int>(est.t.size()) / 10)
+    std::fprintf(stderr,
+                 "stylephase estimate: warning: %s: the estimated frequency sat on the guard band "
+                 "for %d of %zu samples: the data's frequency is outside the range the estimator "
+                 "accepts (omega in [%.2f, %.2f] rad/s)\n",
+                 a.data.c_str(), est.omega_at_guard, est.t.size(), ro.em.omega_min, ro.em.omega_max);
+  if (!a.truth.empty()) {
+    estimation::RecordedAccuracy acc;
+    if (!estimation::recorded_accuracy(seq, est, a.predict, a.from, &acc, &err)) return fail(err);
+    std::printf("%s: %s: phase RMSE %.3f %% of the gait cycle after %.2f s (%d samples), max %.2f %%\n",
+                a.data.c_str(), a.method.c_str(), acc.rmse_percent, acc.from, acc.samples, acc.max_percent);
+    if (a.predict > 0)
+      std::printf("%s: %s: predicted phase (%.0f ms) RMSE %.3f %%\n", a.data.c_str(), a.method.c_str(),
+                  a.predict * 1000, acc.pred_rmse_percent);
+    if (acc.converge_time)
+      std::printf("%s: %s: converged (error < 10 %% from then on) at %.3f s\n", a.data.c_str(),
+                  a.method.c_str(), *acc.converge_time);
+    else
+      std::printf("%s: %s: did not converge (error < 10 %%)\n", a.data.c_str(), a.method.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
 
 void add_estimate_command(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("estimate", "(not implemented yet)");
-  sub->callback([exit_code] {
-    std::fprintf(stderr, "stylephase estimate: not implemented yet\n");
-    *exit_code = 2;
+  auto* sub = app.add_subcommand("estimate", "estimate phase, frequency and style from recorded joint angles");
+  auto a = std::make_shared<EstimateArgs>();
+  sub->add_option("data", a->data, "CSV: a time column, then the model's channels");
+  sub->add_option("--model", a->model, "pattern model file (stylephase learn)");
+  sub->add_option("-o,--output", a->output, "output CSV (or the report with --table)");
+  sub->add_option("--method", a->method, "em | afo | time (time uses the --truth events)");
+  sub->add_option("--predict", a->predict, "prediction horizon [s] for phase_pred");
+  sub->add_option("--Q", a->Q, "q_phi,q_omega: process noise densities [rad^2/s, rad^2/s^3]")->delimiter(',');
+  sub->add_option("--R", a->R, "observation noise density [rad^2 s]");
+  sub->add_option("--lambda", a->lambda, "forgetting factor per sample (overrides --forget-time)");
+  sub->add_option("--forget-time", a->forget_time, "forgetting time constant [s] (default 0.15)");
+  sub->add_option("--style-pull", a->pull, "pull of the style toward the mean style (default 0.1)");
+  sub->add_option("--initial-omega", a->omega0, "initial phase velocity [rad/s]");
+  sub->add_option("--initial-phase", a->phi0, "initial phase [rad] (used with --no-acquire)");
+  sub->add_flag("--no-acquire", a->no_acquire, "no global phase search / re-lock");
+  sub->add_option("--units", a->units, "deg | rad, when the file does not state them");
+  sub->add_option("--truth", a->truth, "event (heel-strike) column: print the phase RMSE");
+  sub->add_option("--from", a->from, "start of the RMSE [s] (default: after the first two cycles)");
+  sub->add_option("--afo-channel", a->afo_channel, "channel the AFO follows (default r_hip_flex)");
+  sub->add_option("--table", a->table, "real-data folder: write the leave-subjects-out table");
+  sub->callback([a, exit_code, &app] {
+    try {
+      if (!a->table.empty()) {
+        std::string cmd = "stylephase estimate --table " + a->table;
+        if (!a->output.empty()) cmd += " -o " + a->output;
+        *exit_code = run_table(*a, cmd);
+      } else {
+        *exit_code = run_estimate(*a);
+      }
+    } catch (const std::exception& e) {
+      *exit_code = fail(e.what());
+    }
+    (void)app;
   });
 }
 
