@@ -1,0 +1,137 @@
+// Physics speed: steps per second of the standing 22-DOF humanoid and of two humanoids
+// joined by 11 couplings, the paper's contact model (8 foot corners each), 0.5 ms step,
+// one thread. Each figure is a median of repeated runs in this process, printed with its
+// real-time factor and its ratio to the baseline measured here: Bullet stepping the same
+// humanoid with no sensors, contact, couplings or PD (our overhead on top of Bullet).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dsl/load.h"
+#include "engine/world/bullet.h"
+#include "engine/world/multibody_factory.h"
+#include "engine/world/world_model.h"
+
+namespace {
+
+using namespace sp;
+
+struct LocalContext : engine::BuildContext {
+  explicit LocalContext(const spec::Scene& s) : sc(s) {}
+  engine::SignalSlot output(const std::string& n, const std::string& o, int size, bool phase, const spec::Span& sp) override {
+    return table.add(n + "." + o, size, phase, sp);
+  }
+  engine::InputId input(const std::string&, int, const spec::Span&) override { return 0; }
+  void error(const spec::Span&, const std::string& m) override { errors.push_back(m); }
+  const spec::Scene& scene() const override { return sc; }
+  std::string resolve_path(const std::string& p, const spec::Span&) const override { return p; }
+  const spec::Scene& sc;
+  engine::SignalTable table;
+  std::vector<std::string> errors;
+};
+
+const char* kPair = R"(
+import "scenes/bodies/humanoid22.sps"
+ground { model = spring_damper; kp_z = 30000 N/m; kd_z = 1000 N*s/m; kd_x = 2500 N*s/m; kd_y = 2500 N*s/m }
+body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.835] m }
+body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.835] m }
+controller robot_pd = pd { body = robot; joints = all; kp = 3000 N*m/rad; kd = 100 N*m*s/rad }
+controller user_pd = pd { body = user; joints = all; kp = 2000 N*m/rad; kd = 100 N*m*s/rad }
+coupling cuff_pelvis { a = robot.pelvis @ [0, 0, 0] m; b = user.pelvis @ [0, 0, 0] m; kp = 150 N/m; kd = 5 N*s/m }
+for s in [l, r] {
+  coupling cuff_{s}_thigh { a = robot.{s}_hip_pitch @ [0, 0, -0.19] m; b = user.{s}_hip_pitch @ [0, 0, -0.19] m; kp = 150 N/m; kd = 5 N*s/m }
+  coupling cuff_{s}_shank { a = robot.{s}_knee @ [0, 0, -0.19] m; b = user.{s}_knee @ [0, 0, -0.19] m; kp = 150 N/m; kd = 5 N*s/m }
+  coupling cuff_{s}_foot { a = robot.{s}_foot @ [0.07, 0, 0] m; b = user.{s}_foot @ [0.07, 0, 0] m; kp = 3000 N/m; kd = 100 N*s/m }
+  coupling cuff_{s}_upper_arm { a = robot.{s}_shoulder_yaw @ [0, 0, -0.14] m; b = user.{s}_shoulder_yaw @ [0, 0, -0.14] m; kp = 150 N/m; kd = 5 N*s/m }
+  coupling cuff_{s}_forearm { a = robot.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = 150 N/m; kd = 5 N*s/m }
+}
+experiment e { duration = 10 s; step = 0.5 ms }
+)";
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Steps per second of `steps` run-loop steps (sensors, then step), median of `reps`.
+double world_rate(const spec::Scene& scene, long steps, int reps) {
+  LocalContext ctx(scene);
+  auto model = world::compile_world(scene, ctx);
+  if (!model || !ctx.errors.empty()) {
+    std::fprintf(stderr, "bench_physics: %s\n", ctx.errors.empty() ? "compile failed" : ctx.errors[0].c_str());
+    std::exit(1);
+  }
+  std::vector<double> rates;
+  const std::vector<engine::SignalSlot> inputs;
+  for (int r = 0; r < reps; ++r) {
+    world::WorldSim sim(*model);
+    std::vector<double> state(sim.state_size()), sig(ctx.table.total_size());
+    sim.initial_state(state);
+    sim.load_state(state);
+    const double dt = scene.experiment.step;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) {
+      sim.publish_sensors(k * dt, sig);
+      const engine::StepStatus s = sim.step(k * dt, dt, sig, inputs);
+      if (!s.ok) {
+        std::fprintf(stderr, "bench_physics: %s\n", s.message.c_str());
+        std::exit(1);
+      }
+    }
+    rates.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return median(rates);
+}
+
+// Baseline: Bullet alone stepping the same humanoid (no forces of ours, no sensors).
+double bullet_rate(const spec::Scene& scene, long steps, int reps) {
+  LocalContext ctx(scene);
+  auto model = world::compile_world(scene, ctx);
+  std::vector<double> rates;
+  for (int r = 0; r < reps; ++r) {
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher(&config);
+    btDbvtBroadphase broadphase;
+    btMultiBodyConstraintSolver solver;
+    btMultiBodyDynamicsWorld w(&dispatcher, &broadphase, &solver, &config);
+    w.setGravity(btVector3(0, 0, 0));
+    auto mb = world::make_multibody(model->bodies[0], false);
+    w.addMultiBody(mb.get());
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) w.stepSimulation(scene.experiment.step, 0, scene.experiment.step);
+    rates.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    w.removeMultiBody(mb.get());
+  }
+  return median(rates);
+}
+
+spec::Scene load(const dsl::LoadResult& r, const char* what) {
+  if (!r.ok()) {
+    std::fprintf(stderr, "bench_physics: cannot load %s:\n%s", what, r.rendered().c_str());
+    std::exit(1);
+  }
+  return *r.scene;
+}
+
+}  // namespace
+
+int main() {
+  const std::string root = SP_SOURCE_DIR;
+  const spec::Scene one = load(dsl::load_scene(root + "/examples/humanoid_standing.sps"), "humanoid_standing.sps");
+  const spec::Scene pair = load(dsl::load_scene_text(kPair, root + "/bench_pair.sps"), "the coupled pair");
+  const long steps = 20000;   // 10 s simulated
+  const int reps = 5;
+  const double real_time = 1.0 / one.experiment.step;
+  const double base = bullet_rate(one, steps, reps);
+  const double r1 = world_rate(one, steps, reps);
+  const double r2 = world_rate(pair, steps, reps);
+  std::printf("bench_physics: dt = %.2f ms, %ld steps x %d runs, median\n", one.experiment.step * 1e3, steps, reps);
+  std::printf("  baseline: Bullet alone, 1 humanoid, no forces     %9.0f steps/s  %6.1fx real time\n", base, base / real_time);
+  std::printf("  1 humanoid, paper contact, PD, sensors            %9.0f steps/s  %6.1fx real time  (%.2f of baseline; goal 40x)\n",
+              r1, r1 / real_time, r1 / base);
+  std::printf("  2 humanoids + 11 couplings                        %9.0f steps/s  %6.1fx real time  (%.2f of baseline; goal 20x)\n",
+              r2, r2 / real_time, r2 / base);
+  return 0;
+}
