@@ -80,6 +80,15 @@ CompiledScene load_and_compile(const std::string& file, const std::vector<std::s
     auto m = pattern::load_model_cached(f->str, error);
     return m ? m->styles() : -1;
   };
+  co.style_mean = [&scene](const std::string& node) -> std::vector<double> {
+    const spec::Node* n = scene.find_node(node);
+    const spec::Value* f = n ? n->param("file") : nullptr;
+    std::string error;
+    auto m = f ? pattern::load_model_cached(f->str, &error) : nullptr;
+    if (!m) return {};
+    Eigen::VectorXd w = m->mean_style();
+    return std::vector<double>(w.data(), w.data() + w.size());
+  };
   run::CompileResult c = run::compile_model(scene, co);
   for (const auto& e : c.errors) std::fputs(dsl::render_error(e.span, e.message, e.notes).c_str(), stderr);
   if (!c.model) {
@@ -92,9 +101,9 @@ CompiledScene load_and_compile(const std::string& file, const std::vector<std::s
 
 bool load_plugins(const std::vector<std::string>& paths) {
   for (const auto& p : paths) {
-    std::string err;
-    if (!engine::load_plugin(p, &err)) {
-      std::fprintf(stderr, "stylephase: error: cannot load plugin '%s': %s\n", p.c_str(), err.c_str());
+    const std::string err = plugin::load_plugin(p);
+    if (!err.empty()) {
+      std::fprintf(stderr, "stylephase: error: %s\n", err.c_str());
       return false;
     }
   }

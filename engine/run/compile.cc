@@ -112,6 +112,7 @@ CompileResult compile_model(const spec::Scene& scene, const CompileOptions& opti
       return d;
     };
   }
+  if (options.style_mean) nopt.style_mean = options.style_mean;
   model->network = network::compile_network(sc, ctx, nopt);
 
   // Stages 2 and 4: estimators and controllers from the node registry.

@@ -13,6 +13,8 @@ struct CompileOptions {
   /// Supplied by the caller (the CLI binds it to controllers/pattern), so the engine does
   /// not depend on the controllers.
   std::function<int(const std::string& model_node, std::string* error)> style_dim;
+  /// Mean training style of a pattern-model node (the default initial style of adapters).
+  std::function<std::vector<double>(const std::string& model_node)> style_mean;
   /// Node kinds the run compiler may build (default: engine::node_registry()).
   const engine::NodeRegistry* registry = nullptr;
 };

@@ -13,7 +13,7 @@
 #include "engine/network/network.h"
 #include "engine/plugin/node.h"
 #include "engine/plugin/signals.h"
-#include "engine/world/world.h"
+#include "engine/world/world_model.h"
 
 namespace sp::run {
 

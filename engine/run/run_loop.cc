@@ -70,6 +70,21 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
 
   std::span<double> sig(state.signals);
   std::vector<MetricAccumulator> acc(model.metrics.size());
+  // Event states of stop rules and metrics that use after(...): run-local, reset per run.
+  std::vector<std::vector<double>> metric_latches, stop_latches;
+  for (const auto& m : model.metrics) metric_latches.emplace_back(m.value.latch_count(), 0.0);
+  for (const auto& s : model.stops) stop_latches.emplace_back(s.condition.latch_count(), 0.0);
+  auto evaluate = [&](const expr::CompiledExpr& e, std::vector<double>& latches, double t) {
+    if (!latches.empty()) {
+      expr::Env env;
+      env.t = t;
+      env.signals = sig.data();
+      env.inputs = model.inputs.data();
+      env.latches = latches.data();
+      e.update_latches(env, latches);
+    }
+    return eval_scalar(e, t, sig, model.inputs, latches.data());
+  };
   const double dt = model.step;
 
   engine::StepContext ctx;
@@ -102,15 +117,17 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     if (state.step % model.record_stride == 0) recorder.sample(t, sig);
     for (size_t i = 0; i < model.metrics.size(); ++i) {
       const auto& m = model.metrics[i];
-      if (t >= m.from && t <= m.to && state.step < model.steps) acc[i].add(eval_scalar(m.value, t, sig, model.inputs), dt);
+      if (t >= m.from && t <= m.to && state.step < model.steps) acc[i].add(evaluate(m.value, metric_latches[i], t), dt);
     }
     bool stopped = false;
-    for (const auto& s : model.stops)
-      if (eval_scalar(s.condition, t, sig, model.inputs) != 0.0) {
+    for (size_t i = 0; i < model.stops.size(); ++i) {
+      const auto& s = model.stops[i];
+      if (evaluate(s.condition, stop_latches[i], t) != 0.0) {
         result.outcome = {Outcome::Kind::Fell, t, s.label, s.span};
         stopped = true;
         break;
       }
+    }
     if (stopped || state.step >= model.steps) break;
     // 5. the network advances with its inputs held over the step; forces are applied and
     //    Bullet steps; divergence is checked where it happens.
