@@ -91,8 +91,10 @@ int run_estimate(const EstimateArgs& a) {
   if (!model) return fail(err);
   pattern::SequenceOptions so{model->channel_names(), a.units, a.truth};
   pattern::Sequence seq;
-  if (!pattern::load_sequence(a.data, so, &seq, &err))
-    return fail(err + " (the model " + a.model + " needs its channels in the data)");
+  if (!pattern::load_sequence(a.data, so, &seq, &err)) {
+    if (err.find("no column") != std::string::npos) err += " (a channel of the model " + a.model + ")";
+    return fail(err);
+  }
   estimation::RecordedEstimate est;
   if (!estimation::estimate_recorded(*model, seq, ro, &est, &err)) return fail(err);
   std::ostringstream csv;

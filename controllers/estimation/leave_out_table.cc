@@ -48,8 +48,13 @@ pattern::Sequence splice(const std::vector<const pattern::Sequence*>& parts, con
   int at = 0;
   for (auto* p : parts) {
     out.y.middleRows(at, p->y.rows()) = p->y;
-    for (int e : p->events)
-      if (out.events.empty() || at + e > out.events.back() + 1) out.events.push_back(at + e);
+    // A trial ends on (or just before) a heel strike and the next starts on one: keep one
+    // event where the two meet (closer than half a cycle).
+    for (int e : p->events) {
+      const auto& ev = out.events;
+      int half = ev.size() >= 2 ? (ev[ev.size() - 1] - ev[ev.size() - 2]) / 2 : 1;
+      if (ev.empty() || at + e - ev.back() > half) out.events.push_back(at + e);
+    }
     at += static_cast<int>(p->y.rows());
   }
   return out;
