@@ -7,18 +7,20 @@ import "bodies/humanoid22.sps"
 
 param period = 1.0 s                    # gait cycle of the pattern
 param k_r = 40 /s                       # CoP phase coupling (paper Sec. 4.3)
-param roll = 4 deg                      # lateral sway amplitude
+param roll = 3 deg                      # lateral sway amplitude
 param lift = 4 deg                      # foot lift
-param stride = 6 deg                    # hip pitch swing
+param stride = 3 deg                    # hip pitch swing
 param arms = 0 deg                      # shoulder pitch swing
 param hip_bias = -10 deg
 param knee_bias = 20 deg
 param ankle_bias = -10 deg
-param lean = 2.5 deg
+param lean = 1.5 deg
 param elbow = 0 deg
 param shoulder_roll = 0 deg
+param spread = 3 deg                    # hip roll bias: legs spread apart (wider support)
 param cop_offset = 0 rad                # locked phase difference cop.phase - walker.phase
-param lift_offset = 0 rad               # phase of the stepping relative to the sway
+param lift_offset = 3.14159 rad         # lift the leg that the CoP phase says is unloaded
+param stride_offset = 0 rad             # phase of the hip swing relative to the lift
 
 world { gravity = [0, 0, -9.81] m/s^2 }
 ground {
@@ -38,7 +40,8 @@ controller walker = sine_walker {
   cop_phase = cop.phase;  omega = 2 * 3.14159 / period;  k_r = k_r;  cop_offset = cop_offset
   roll_amplitude = roll;  lift_amplitude = lift;  step_amplitude = stride;  arm_swing = arms
   hip_pitch_bias = hip_bias;  knee_bias = knee_bias;  ankle_pitch_bias = ankle_bias;  lean = lean
-  elbow_bias = elbow;  shoulder_roll_bias = shoulder_roll;  lift_offset = lift_offset
+  elbow_bias = elbow;  shoulder_roll_bias = shoulder_roll;  hip_roll_bias = spread;  lift_offset = lift_offset
+  stride_offset = stride_offset
   posture_start = 0 s;  posture_ramp = 1 s
   sway_start = 5 s;  sway_ramp = 3 s
   step_start = 10 s; step_ramp = 3 s

@@ -84,7 +84,7 @@ void sine_pattern(const SinePatternParams& p, const WalkerJoints& j, double phi,
 
   // Walking: a leg swings forward (hip flexes) during its lift; the ankle keeps the foot flat.
   const double g_walk = p.walk.at(t);
-  const double swing = p.step_amplitude * g_walk * std::cos(step_phase);
+  const double swing = p.step_amplitude * g_walk * std::cos(step_phase + p.stride_offset);
   add(W::HipPitchL, swing);
   add(W::AnklePitchL, -swing);
   add(W::HipPitchR, -swing);

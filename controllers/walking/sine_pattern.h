@@ -33,6 +33,7 @@ struct SinePatternParams {
   double step_amplitude = 0.0;       ///< A_step: hip pitch swing (stride)
   double arm_swing = 0.0;            ///< shoulder pitch swing amplitude
   double lift_offset = 0.0;          ///< phase of the stepping relative to the sway
+  double stride_offset = 0.0;        ///< phase of the hip swing relative to the lift
   double hip_pitch_bias = 0.0;       ///< stance posture (hip flexion is negative)
   double knee_bias = 0.0;
   double ankle_pitch_bias = 0.0;

@@ -69,6 +69,7 @@ bool read_sine_pattern(NodeParams& r, SinePatternParams* p) {
   p->step_amplitude = r.number("step_amplitude", d.step_amplitude);
   p->arm_swing = r.number("arm_swing", d.arm_swing);
   p->lift_offset = r.number("lift_offset", d.lift_offset);
+  p->stride_offset = r.number("stride_offset", d.stride_offset);
   p->hip_pitch_bias = r.number("hip_pitch_bias", d.hip_pitch_bias);
   p->knee_bias = r.number("knee_bias", d.knee_bias);
   p->ankle_pitch_bias = r.number("ankle_pitch_bias", d.ankle_pitch_bias);

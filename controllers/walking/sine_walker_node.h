@@ -22,4 +22,7 @@ std::unique_ptr<engine::Node> make_observed_motion(const spec::Node& n, engine::
 /// `tracking_error`: E(t) = |a - b| / D of two joint vectors (Fig. 11).
 std::unique_ptr<engine::Node> make_tracking_error(const spec::Node& n, engine::BuildContext& ctx);
 
+/// `signal_blend`: y = (1 - g(t)) a + g(t) b, g a smooth ramp (hand-over between references).
+std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::BuildContext& ctx);
+
 }  // namespace sp::walking

@@ -3,6 +3,7 @@
 // without the CoP coupling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,15 +45,19 @@ TEST(WalkScene, DISABLED_Probe) {
   const char* dur = std::getenv("SP_WALK_DURATION");
   MiniRecord rec;
   WalkSummary s = run_walk(std::getenv("SP_WALK_SCENE") ? std::getenv("SP_WALK_SCENE") : "scenes/walk.sps", sets,
-                           dur ? std::atof(dur) : 0.0, {"walker.phase", "cop.phase", "robot.cop", "robot.base.rpy"}, &rec);
+                           dur ? std::atof(dur) : 0.0, {"walker.phase", "cop.phase", "robot.cop", "robot.base.rpy", "robot.l_foot.fz", "robot.r_foot.fz"}, &rec);
   ASSERT_TRUE(s.loaded) << s.errors;
   const int x = rec.column("robot.base.pos[0]"), y = rec.column("robot.base.pos[1]"), h = rec.column("robot.base.height"),
             pw = rec.column("walker.phase"), pc = rec.column("cop.phase"), cy = rec.column("robot.cop[1]"),
-            roll = rec.column("robot.base.rpy[0]"), pitch = rec.column("robot.base.rpy[1]");
-  for (size_t i = 0; i < rec.t.size(); i += 50) {
+            roll = rec.column("robot.base.rpy[0]"), pitch = rec.column("robot.base.rpy[1]"),
+            fl = rec.column("robot.l_foot.fz"), fr = rec.column("robot.r_foot.fz");
+  const char* every = std::getenv("SP_WALK_EVERY");
+  const size_t stride = every ? std::max(1, std::atoi(every)) : 50;
+  for (size_t i = 0; i < rec.t.size(); i += stride) {
     const auto& r = rec.rows[i];
-    std::printf("t %6.2f x %6.3f y %6.3f h %5.3f roll %6.3f pitch %6.3f copy %6.3f lock %6.2f\n", rec.t[i], r[x], r[y],
-                r[h], r[roll], r[pitch], r[cy], std::remainder(r[pc] - r[pw], 2 * M_PI));
+    std::printf("t %6.2f x %6.3f y %6.3f h %5.3f roll %6.3f pitch %6.3f copy %6.3f lock %6.2f sin %5.2f fzl %5.0f fzr %5.0f\n",
+                rec.t[i], r[x], r[y], r[h], r[roll], r[pitch], r[cy], std::remainder(r[pc] - r[pw], 2 * M_PI),
+                std::sin(r[pw]), r[fl], r[fr]);
   }
   std::printf("%s, forward %.2f m, lateral %.2f m, speed %.3f m/s\n", s.describe().c_str(), s.forward, s.lateral, s.speed);
 }

@@ -55,6 +55,7 @@ NodeSchema sine_walker_schema() {
       number("step_amplitude", dims::none, 0.0, "hip pitch swing +-A cos(phi), the ankle compensating"),
       number("arm_swing", dims::none, 0.0, "shoulder pitch swing against the leg on the same side"),
       number("lift_offset", dims::none, 0.0, "phase of stepping relative to the sway"),
+      number("stride_offset", dims::none, 0.0, "phase of the hip swing relative to the lift"),
       number("hip_pitch_bias", dims::none, 0.0, "stance hip pitch (flexion negative)"),
       number("knee_bias", dims::none, 0.0, "stance knee (flexion positive)"),
       number("ankle_pitch_bias", dims::none, 0.0, "stance ankle pitch"),
@@ -105,12 +106,27 @@ NodeSchema tracking_error_schema() {
   return s;
 }
 
+NodeSchema signal_blend_schema() {
+  NodeSchema s;
+  s.kind = "signal_blend";
+  s.category = Node::Category::Controller;
+  s.doc = "y = (1 - g(t)) a + g(t) b with a smooth ramp g: hands a robot over between two references";
+  s.params = {name_param("a", Value::Kind::Signal, true, "reference before the ramp"),
+              name_param("b", Value::Kind::Signal, true, "reference after the ramp"),
+              number("size", dims::none, 0.0, "elements of a, b and y"),
+              number("start", dims::time, 0.0, "when the ramp starts"),
+              number("ramp", dims::time, 1.0, "how long it takes")};
+  s.outputs = {{"y", -1, "the blended reference"}};
+  return s;
+}
+
 }  // namespace
 
 void register_controller_schemas(SchemaRegistry& reg) {
   reg.add(sine_walker_schema());
   reg.add(observed_motion_schema());
   reg.add(tracking_error_schema());
+  reg.add(signal_blend_schema());
 }
 
 }  // namespace sp::spec

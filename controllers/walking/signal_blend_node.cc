@@ -1,0 +1,51 @@
+// The `signal_blend` controller node: y = (1 - g(t)) a + g(t) b with g a smooth ramp from
+// `start` over `ramp` seconds. Hands a robot over from one reference to another, e.g. from
+// the sinusoidal walker that starts it walking to the learned pattern generator.
+#include <string>
+
+#include "controllers/walking/node_params.h"
+#include "controllers/walking/sine_pattern.h"
+#include "controllers/walking/sine_walker_node.h"
+
+namespace sp::walking {
+namespace {
+
+class SignalBlendNode : public engine::Node {
+ public:
+  SignalBlendNode(engine::InputId a, engine::InputId b, Ramp g, engine::SignalSlot y) : a_(a), b_(b), g_(g), y_(y) {}
+  engine::Stage stage() const override { return engine::Stage::Controller; }
+  engine::StepStatus step(const engine::StepContext& ctx) const override {
+    std::span<const double> a = ctx.in(a_), b = ctx.in(b_);
+    if (a.size() != b.size() || static_cast<int>(a.size()) != y_.size)
+      return engine::StepStatus::fail("inputs 'a' and 'b' must both have " + std::to_string(y_.size) + " elements");
+    const double g = g_.at(ctx.t);
+    std::span<double> y = ctx.out(y_);
+    for (size_t i = 0; i < y.size(); ++i) y[i] = (1.0 - g) * a[i] + g * b[i];
+    return engine::StepStatus::fine();
+  }
+
+ private:
+  engine::InputId a_, b_;
+  Ramp g_;
+  engine::SignalSlot y_;
+};
+
+}  // namespace
+
+std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::BuildContext& ctx) {
+  NodeParams r(n, ctx);
+  const std::string a = r.required_text("a"), b = r.required_text("b");
+  const int size = static_cast<int>(r.number("size", 0));
+  Ramp g{r.number("start", 0.0), r.number("ramp", 1.0)};
+  if (!r.ok()) return nullptr;
+  if (size <= 0) {
+    r.error("size", "'size' (elements of a, b and y) must be positive");
+    return nullptr;
+  }
+  engine::InputId ia = ctx.input(a, size, r.span("a")), ib = ctx.input(b, size, r.span("b"));
+  engine::SignalSlot y = ctx.output(n.name, "y", size, false, n.span);
+  if (!y.valid()) return nullptr;
+  return std::make_unique<SignalBlendNode>(ia, ib, g, y);
+}
+
+}  // namespace sp::walking

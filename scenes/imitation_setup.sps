@@ -1,0 +1,52 @@
+# The shared set-up of the imitation experiments of Sec. 4.3 (imitation.sps,
+# ablation_no_cop.sps, coupling_sweep.sps): robot, ground, observed walker, estimators,
+# adaptive pattern generator, PD servo, error E(t). The importing scene declares the gains
+# k_h, k_r, k_w (as `param`) before importing this file and adds the experiment.
+# The robot starts with the sinusoidal walker (as scenes/walk.sps) and is handed over to the
+# pattern generator by `handover` before the observation starts to matter.
+import "bodies/humanoid22.sps"
+
+param cop_offset = 0 rad
+param omega_robot = 6.2832 rad/s        # the pattern generator's own speed (1 s cycle)
+
+world { gravity = [0, 0, -9.81] m/s^2 }
+ground {
+  model = spring_damper
+  kp_z = 30000 N/m;  kd_z = 1000 N*s/m
+  kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
+}
+body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374] m }
+
+model walk = pattern_model { file = "models/walk26.model" }
+
+# The observed walker (Fig. 7a): three training styles, the second one faster.
+estimator observed = observed_motion {
+  model = walk
+  training_rows = [0, 12, 25]
+  omega = [6.2832, 7.5, 6.0] rad/s
+  switch_at = [25, 37.5] s
+  blend = 0.5 s
+}
+estimator user_motion = style_phase_em { model = walk; observe = observed.y
+                                         Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7 }
+estimator cop = cop_phase { signal = robot.cop[1]; omega = omega_robot; cutoff = 8 Hz }
+
+oscillator pg = phase {
+  omega = omega_robot
+  initial = 0 rad
+  input user_motion.phase gain k_h = k_h
+  input cop.phase gain k_r = k_r offset cop_offset
+}
+style pg_style { model = walk; input user_motion.style gain k_w = k_w }   # Eq. 7
+
+controller pg_out = pattern { model = walk; phase = pg.phase; style = pg_style.w }
+controller starter = sine_walker {
+  body = robot; phase = pg.phase
+  roll_amplitude = 4 deg; lift_amplitude = 4 deg; step_amplitude = 6 deg
+  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 2.5 deg
+}
+controller handover = signal_blend { a = starter.y; b = pg_out.y; size = 22; start = 3 s; ramp = 2 s }
+controller robot_pd = pd { body = robot; joints = all; target = handover.y
+                           kp = 2000 N*m/rad; kd = 100 N*m*s/rad }
+controller err = tracking_error { a = pg_out.y; b = observed.y }
+
