@@ -9,7 +9,7 @@ param period = 1.0 s                    # gait cycle of the pattern
 param k_r = 40 /s                       # CoP phase coupling (paper Sec. 4.3)
 param roll = 3 deg                      # lateral sway amplitude
 param lift = 4 deg                      # foot lift
-param stride = 3 deg                    # hip pitch swing
+param stride = 2 deg                    # hip pitch swing
 param arms = 0 deg                      # shoulder pitch swing
 param hip_bias = -10 deg
 param knee_bias = 20 deg
@@ -17,10 +17,11 @@ param ankle_bias = -10 deg
 param lean = 1.5 deg
 param elbow = 0 deg
 param shoulder_roll = 0 deg
-param spread = 3 deg                    # hip roll bias: legs spread apart (wider support)
+param spread = 4 deg                    # hip roll bias: legs spread apart (wider support)
 param cop_offset = 0 rad                # locked phase difference cop.phase - walker.phase
 param lift_offset = 3.14159 rad         # lift the leg that the CoP phase says is unloaded
 param stride_offset = 0 rad             # phase of the hip swing relative to the lift
+param phase0 = 0 rad                    # controller phase at t = 0 (initial condition)
 
 world { gravity = [0, 0, -9.81] m/s^2 }
 ground {
@@ -38,6 +39,7 @@ controller walker = sine_walker {
   # The controller phase: the walker's own phase oscillator coupled to the CoP phase,
   # dphi/dt = omega + k_r sin(phi_cop - phi - cop_offset).
   cop_phase = cop.phase;  omega = 2 * 3.14159 / period;  k_r = k_r;  cop_offset = cop_offset
+  initial_phase = phase0
   roll_amplitude = roll;  lift_amplitude = lift;  step_amplitude = stride;  arm_swing = arms
   hip_pitch_bias = hip_bias;  knee_bias = knee_bias;  ankle_pitch_bias = ankle_bias;  lean = lean
   elbow_bias = elbow;  shoulder_roll_bias = shoulder_roll;  hip_roll_bias = spread;  lift_offset = lift_offset
