@@ -1,6 +1,7 @@
 #include "controllers/pattern/pattern_node.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "controllers/pattern/model_file.h"
 
@@ -68,8 +69,12 @@ std::shared_ptr<const LearnedModel> model_of_scene_node(const std::string& model
     ctx.error(m->span, "model '" + model_node + "' names no file");
     return nullptr;
   }
+  // The checker already resolves `file` against the scene file (dsl/check/nodes.cc); a spec
+  // built otherwise may hold a path relative to its scene, which resolve_path completes.
+  std::error_code ec;
+  const std::string path = std::filesystem::exists(f->str, ec) ? f->str : ctx.resolve_path(f->str, f->span);
   std::string err;
-  auto model = load_model_cached(ctx.resolve_path(f->str, f->span), &err);
+  auto model = load_model_cached(path, &err);
   if (!model) ctx.error(f->span, "model '" + model_node + "': " + err);
   return model;
 }
