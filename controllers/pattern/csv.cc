@@ -17,13 +17,19 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-// Splits "name[deg]" or "name (deg)" into name and unit.
+bool all_digits(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// Splits "name[deg]" or "name (deg)" into name and unit. An index such as the "[3]" of the
+// recorder's "robot.joints.angle[3]" is part of the name, not a unit.
 void split_unit(const std::string& cell, std::string* name, std::string* unit) {
   std::string c = trim(cell);
   unit->clear();
   for (auto [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
     size_t o = c.rfind(open);
-    if (o != std::string::npos && !c.empty() && c.back() == close) {
+    if (o != std::string::npos && !c.empty() && c.back() == close &&
+        !all_digits(trim(c.substr(o + 1, c.size() - o - 2)))) {
       *unit = trim(c.substr(o + 1, c.size() - o - 2));
       *name = trim(c.substr(0, o));
       return;

@@ -27,6 +27,15 @@ TEST(Csv, ReadsNamesUnitsAndNumbers) {
   EXPECT_EQ(t.find("elbow"), -1);
 }
 
+TEST(Csv, AnIndexInBracketsIsPartOfTheName) {
+  CsvTable t;
+  std::string err;
+  ASSERT_TRUE(parse_csv("t,robot.joints.angle[0],robot.joints.angle[1],x[rad]\n0,1,2,3\n", "r.csv", &t, &err)) << err;
+  EXPECT_EQ(t.names, (std::vector<std::string>{"t", "robot.joints.angle[0]", "robot.joints.angle[1]", "x"}));
+  EXPECT_EQ(t.unit_of(1), "");
+  EXPECT_EQ(t.unit_of(3), "rad");
+}
+
 TEST(Csv, ErrorsNameFileLineAndColumn) {
   CsvTable t;
   std::string err;
