@@ -21,6 +21,8 @@ namespace {
 struct EstimateArgs {
   std::string model, data, output, method = "em", units, truth, table, afo_channel = "r_hip_flex";
   std::vector<double> Q;
+  std::vector<std::string> columns;
+  int styles = 0;
   double R = -1, lambda = -1, forget_time = -1, pull = -1, predict = 0.0, from = -1.0;
   double omega0 = -1, phi0 = 0.0;
   bool no_acquire = false;
@@ -66,6 +68,8 @@ int run_table(const EstimateArgs& a, const std::string& command) {
   estimation::TableOptions opt;
   opt.data_dir = a.table;
   opt.predict = a.predict > 0 ? a.predict : 0.1;
+  opt.styles = a.styles;
+  if (!a.columns.empty()) opt.columns = a.columns;
   std::string err;
   if (!apply_overrides(a, &opt.base, &err)) return fail(err, 2);
   opt.base.predict = opt.predict;
@@ -158,10 +162,15 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--from", a->from, "start of the RMSE [s] (default: after the first two cycles)");
   sub->add_option("--afo-channel", a->afo_channel, "channel the AFO follows (default r_hip_flex)");
   sub->add_option("--table", a->table, "real-data folder: write the leave-subjects-out table");
+  sub->add_option("--styles", a->styles, "with --table: J of the learned models (default: 98 % energy)");
+  sub->add_option("--columns", a->columns, "with --table: model channels (default: the 13 joint angles)")
+      ->delimiter(',');
   sub->callback([a, exit_code, &app] {
     try {
       if (!a->table.empty()) {
         std::string cmd = "stylephase estimate --table " + a->table;
+        if (a->styles > 0) cmd += " --styles " + std::to_string(a->styles);
+        for (size_t i = 0; i < a->columns.size(); ++i) cmd += (i ? "," : " --columns ") + a->columns[i];
         if (!a->output.empty()) cmd += " -o " + a->output;
         *exit_code = run_table(*a, cmd);
       } else {

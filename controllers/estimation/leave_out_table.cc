@@ -102,6 +102,7 @@ bool run_leave_out_table(const TableOptions& opt_in, std::vector<TableRow>* rows
     lo.columns = opt.columns;
     lo.units = "deg";
     lo.event_column = opt.event;
+    lo.styles = opt.styles;
     pattern::LearnReport rep;
     if (log) log("fold " + std::to_string(f + 1) + ": learning on " + std::to_string(train.size()) + " trials");
     auto model = pattern::learn(train, lo, &rep, error);

@@ -17,6 +17,7 @@ struct TableOptions {
   std::string event = "r_hs";           ///< phase-0 event and truth
   double predict = 0.1;                 ///< prediction horizon [s]
   int start_offsets = 6;                ///< starting phases tried per trial (crop the start)
+  int styles = 0;                       ///< J of the learned models; 0: by the 98 % energy rule
   int max_subjects = 0;                 ///< > 0: use only the first N subjects (tests)
   RecordedOptions base;                 ///< estimator parameters (method is set per column)
 };
