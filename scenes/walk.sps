@@ -22,6 +22,7 @@ param cop_offset = 0 rad                # locked phase difference cop.phase - wa
 param lift_offset = 3.14159 rad         # lift the leg that the CoP phase says is unloaded
 param stride_offset = 0 rad             # phase of the hip swing relative to the lift
 param phase0 = 0 rad                    # controller phase at t = 0 (initial condition)
+param drop = 0 m                        # initial height of the soles above the ground (initial condition)
 
 world { gravity = [0, 0, -9.81] m/s^2 }
 ground {
@@ -30,7 +31,7 @@ ground {
   kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
 }
 
-body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374] m }   # soles on the ground
+body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }   # soles on the ground
 
 estimator cop = cop_phase { signal = robot.cop[1]; omega = 2 * 3.14159 / period; cutoff = 8 Hz }
 
