@@ -113,10 +113,9 @@ struct WorldSim::Impl {
     forces_dt = dt;
   }
 
-  // Adds force f at world point p on a link (Bullet applies link forces at the COM).
-  void add_force(int body, int link, const btVector3& f, const btVector3& p) {
+  // Adds a force and a torque about the COM to a link (spec index; 0 = the base).
+  void add_wrench(int body, int link, const btVector3& f, const btVector3& torque) {
     btMultiBody& mb = *bodies[body];
-    const btVector3 torque = (p - kin[body].links()[link].com).cross(f);
     if (link == 0) {
       mb.addBaseForce(f);
       mb.addBaseTorque(torque);
@@ -126,23 +125,17 @@ struct WorldSim::Impl {
     }
   }
 
+  // Adds force f at world point p (Bullet applies link forces at the COM: r x f is added).
+  void add_force(int body, int link, const btVector3& f, const btVector3& p) {
+    add_wrench(body, link, f, (p - kin[body].links()[link].com).cross(f));
+  }
+
   void apply_contact_and_couplings(std::span<double> signals) {
     if (model.ground.model == spec::Ground::Model::SpringDamper)
       for (size_t i = 0; i < bodies.size(); ++i) {
         const BodyModel& b = model.bodies[i];
-        for (size_t c = 0; c < b.contact_links.size(); ++c) {
-          const int link = b.contact_links[c].link;
-          const btVector3& f = contact[i].link_force[c];
-          const btVector3& t = contact[i].link_torque[c];
-          btMultiBody& mb = *bodies[i];
-          if (link == 0) {
-            mb.addBaseForce(f);
-            mb.addBaseTorque(t);
-          } else {
-            mb.addLinkForce(link - 1, f);
-            mb.addLinkTorque(link - 1, t);
-          }
-        }
+        for (size_t c = 0; c < b.contact_links.size(); ++c)
+          add_wrench(static_cast<int>(i), b.contact_links[c].link, contact[i].link_force[c], contact[i].link_torque[c]);
       }
     for (size_t c = 0; c < model.couplings.size(); ++c) {
       const CouplingModel& cm = model.couplings[c];
