@@ -1,18 +1,5 @@
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${PROJECT_BINARY_DIR}/generated/stylephase_version.h @ONLY)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-# TEMPORARY while the parts land in parallel: `run` builds once every API it calls exists.
-set(run_deps dsl/load.h engine/world/world.h engine/network/network.h engine/expr/expr.h
-    controllers/pattern/model_file.h engine/plugin/plugin_loader.h)
-set(run_ready ON)
-foreach(h ${run_deps})
-  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${h})
-    set(run_ready OFF)
-  endif()
-endforeach()
-if(NOT run_ready)
-  list(FILTER cli_srcs EXCLUDE REGEX "/(cmd_run|scene_loading)\\.cc$")
-  list(APPEND cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/pending/cmd_run_pending.cc)
-endif()
 add_executable(stylephase ${cli_srcs})
 target_include_directories(stylephase PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(stylephase PRIVATE stylephase_dsl stylephase_engine stylephase_controllers CLI11::CLI11 fmt::fmt)

@@ -5,13 +5,7 @@ sp_add_library(stylephase_world DIRS world sensors
   DEPS stylephase_engine_core stylephase_bullet CGAL::CGAL Eigen3::Eigen)
 sp_add_library(stylephase_network DIRS network
   DEPS stylephase_engine_core stylephase_sundials ${CMAKE_DL_LIBS})
-# TEMPORARY while the parts land in parallel: the run loop builds once world and network exist.
-if(EXISTS ${PROJECT_SOURCE_DIR}/engine/world/world.h AND EXISTS ${PROJECT_SOURCE_DIR}/engine/network/network.h
-   AND EXISTS ${PROJECT_SOURCE_DIR}/engine/expr/expr.h)
-  sp_add_library(stylephase_run DIRS run
-    DEPS stylephase_world stylephase_network stylephase_engine_core)
-else()
-  add_library(stylephase_run INTERFACE)
-endif()
+sp_add_library(stylephase_run DIRS run
+  DEPS stylephase_world stylephase_network stylephase_engine_core)
 add_library(stylephase_engine INTERFACE)
 target_link_libraries(stylephase_engine INTERFACE stylephase_run stylephase_world stylephase_network stylephase_engine_core)
