@@ -74,7 +74,8 @@ bool align(const std::vector<Sequence>& data, int samples, bool use_events, Alig
   a.reference = 0;
   for (int s = 1; s < S; ++s)
     if (a.periods[s] < a.periods[a.reference]) a.reference = s;
-  a.samples = samples > 0 ? samples : static_cast<int>(std::lround(a.periods[a.reference]));
+  a.samples = samples > 0 ? samples
+                          : std::min(kMaxDefaultSamples, static_cast<int>(std::lround(a.periods[a.reference])));
   if (a.samples < 8) {
     *error = data[a.reference].source + ": period of " + std::to_string(a.periods[a.reference]) +
              " samples is too short to resample (need at least 8)";

@@ -31,7 +31,11 @@ Eigen::MatrixXd average_cycle(const Eigen::MatrixXd& y, double start, double per
 /// (C x D), refined below one sample.
 double best_offset(const Eigen::MatrixXd& y, double period, const Eigen::MatrixXd& ref);
 
-/// Aligns every sequence. `samples` = 0 takes C = round(T^b). Uses each sequence's first
+/// At most this many phases per cycle unless asked for more (GP cost grows as C^3).
+inline constexpr int kMaxDefaultSamples = 200;
+
+/// Aligns every sequence. `samples` = 0 takes C = round(T^b) (NOTES.md item 7), capped at
+/// kMaxDefaultSamples for finely sampled data. Uses each sequence's first
 /// event (Sequence::events) as its offset when `use_events`. With `average_cycles`, each row
 /// is the mean over all whole periods from the offset on (an extension; the paper takes one).
 /// False + *error naming the file.

@@ -47,7 +47,21 @@ Eigen::VectorXd autocorrelation(const Eigen::MatrixXd& y, int max_lag) {
   return r;
 }
 
-bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* error) {
+bool estimate_period(const Eigen::MatrixXd& y_in, double* period, std::string* error) {
+  // Long recordings (e.g. every 0.5 ms step of a run) are block-averaged to at most
+  // kMaxSamples rows first: the autocorrelation costs O(L^2 D), and block means keep the
+  // period (in blocks) while low-passing. The result is scaled back to input samples.
+  constexpr int kMaxSamples = 4096;
+  const int q = static_cast<int>((y_in.rows() + kMaxSamples - 1) / kMaxSamples);
+  if (q > 1) {
+    const Eigen::Index n = y_in.rows() / q;
+    Eigen::MatrixXd blocks(n, y_in.cols());
+    for (Eigen::Index i = 0; i < n; ++i) blocks.row(i) = y_in.middleRows(i * q, q).colwise().mean();
+    if (!estimate_period(blocks, period, error)) return false;
+    *period *= q;
+    return true;
+  }
+  const Eigen::MatrixXd& y = y_in;
   const int L = static_cast<int>(y.rows());
   if (L < 8) {
     *error = "too short for two periods (" + std::to_string(L) + " samples)";

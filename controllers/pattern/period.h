@@ -13,6 +13,7 @@ namespace sp::pattern {
 /// local maximum reaching 85 % of the highest one, so neither a harmonic (T/2, lower peak) nor
 /// a multiple (2T, similar peak) is taken. The lag is refined by a parabola through the peak
 /// and by a least-squares fit through the peaks at k T (k = 1, 2, ...).
+/// Sequences longer than 4096 samples are block-averaged to at most 4096 first (cost).
 /// False + *error when no period fits twice into the sequence.
 bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* error);
 

@@ -38,6 +38,17 @@ TEST(Alignment, ResampledCycleIsOnePeriodStartingAtTheOffset) {
       EXPECT_NEAR(cyc(c, d), synthetic_channel(d, 2 * std::numbers::pi * c / 50, 0.5, 0.2), 2e-3);
 }
 
+TEST(Alignment, FinelySampledPeriodsAreResampledToAtMost200Phases) {
+  std::vector<Sequence> data;
+  data.push_back(make_sequence(2000, 600.0, 0.0, 2, 0.5, 0.1, 0.0, 1, "fine"));
+  AlignedData a;
+  std::string err;
+  ASSERT_TRUE(align(data, 0, false, &a, &err)) << err;
+  EXPECT_EQ(a.samples, kMaxDefaultSamples);
+  ASSERT_TRUE(align(data, 300, false, &a, &err)) << err;
+  EXPECT_EQ(a.samples, 300);
+}
+
 TEST(Alignment, AveragingAllCyclesReducesNoise) {
   Sequence s = make_sequence(1000, 100.0, 0.0, 3, 0.5, 0.2, 0.05, 3, "s");
   Eigen::MatrixXd truth(50, 3);

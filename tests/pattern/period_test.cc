@@ -58,6 +58,16 @@ TEST(Period, ShortPeriodIsNotTakenForItsMultiple) {
   EXPECT_NEAR(est, T, 0.005 * T);
 }
 
+TEST(Period, LongRecordingsAreBlockAveragedAndStillAccurate) {
+  // 0.5 ms sampling of a 1.13 s gait: 2260 samples a period, 30000 samples.
+  const double T = 2260.0;
+  Eigen::MatrixXd y = signal(30000, T, 1.0, 0.5, 0.2, 0.05, 11);
+  double est = 0;
+  std::string err;
+  ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
+  EXPECT_NEAR(est, T, 0.005 * T);
+}
+
 TEST(Period, LessThanTwoPeriodsIsAnError) {
   Eigen::MatrixXd y = signal(150, 100.0, 1.0, 0.0, 0.0, 0.0, 1);
   double est = 0;
