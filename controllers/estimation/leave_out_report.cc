@@ -85,6 +85,10 @@ std::string format_table(const TableOptions& opt, const std::vector<TableRow>& r
   md += "| better than the AFO | EM better on " + std::to_string(better) + " of " + std::to_string(n) +
         " trials; median " + fmt("%.2f", median(em.rmse)) + " vs " + fmt("%.2f %%", median(afo.rmse)) + " | " +
         verdict(better == n) + " |\n";
+  md += "\nLimits: this data set has runners only, so the goal on walkers is untested here; the EM "
+        "defaults (r, q, forget time, style pull) and J were chosen by looking at leave-out runs on this "
+        "same data set, so the held-out runners are not untouched by that tuning. `inf` = some starting "
+        "phase never got below 10 % error.\n";
   md += "\nPublished figures for comparison: EKF with a data-driven model 4.8 %, adaptive oscillators about "
         "2.5-4.4 %, CNN estimators about 5 %.\n";
   md += "\n## Every trial\n\n| trial | method | RMSE [%] | max [%] | prediction RMSE [%] | converged (< 10 %) at [s] "
