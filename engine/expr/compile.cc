@@ -223,6 +223,18 @@ bool CompiledExpr::uses_local(int i) const {
   return std::binary_search(locals_used_.begin(), locals_used_.end(), i);
 }
 
+bool CompiledExpr::is_discontinuous() const {
+  for (const Instr& in : tape_)
+    switch (in.code) {
+      case Code::Steps: case Code::Latch: case Code::Lt: case Code::Le: case Code::Gt: case Code::Ge:
+      case Code::Eq: case Code::Ne: case Code::And: case Code::Or: case Code::Not: case Code::If:
+      case Code::Floor: case Code::Sign: case Code::Wrap:
+        return true;
+      default: break;
+    }
+  return false;
+}
+
 CompiledExpr compile(const spec::Expr& e, const Names& names, const ErrorFn& on_error) {
   Compiler c(names, on_error);
   return c.finish(e);

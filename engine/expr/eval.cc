@@ -63,7 +63,7 @@ void CompiledExpr::run(const Env& env, double* v) const {
     switch (in.code) {
       case Code::Const: r = in.k; break;
       case Code::Time: r = env.t; break;
-      case Code::Signal: r = env.signals[env.inputs[in.index].offset]; break;
+      case Code::Signal: r = env.inputs ? env.signals[env.inputs[in.index].offset] : 0.0; break;
       case Code::Local: r = env.locals[in.index]; break;
       case Code::Latch: r = env.latches ? env.latches[in.index] : 0.0; break;
       case Code::Neg: r = -a; break;

@@ -20,7 +20,7 @@ namespace sp::expr {
 struct Env {
   double t = 0.0;                                  ///< simulation time [s]
   const double* signals = nullptr;                 ///< the whole signal vector
-  const engine::SignalSlot* inputs = nullptr;      ///< resolved InputIds -> slots
+  const engine::SignalSlot* inputs = nullptr;      ///< resolved InputIds -> slots (null: signals read 0)
   const double* locals = nullptr;                  ///< custom-oscillator states, params, inputs
   const double* latches = nullptr;                 ///< event states (0 or 1), latch_count() of them
 };
@@ -70,6 +70,9 @@ class CompiledExpr {
   /// The value of a constant expression.
   double constant_value() const { return tape_.back().k; }
   bool uses_time() const { return uses_time_; }
+  /// Whether the value may jump (steps, events, comparisons, if, floor, sign, wrap): such
+  /// expressions of time are sampled once per co-simulation step by the network.
+  bool is_discontinuous() const;
   bool uses_signals() const { return uses_signals_; }
   /// Whether the value may depend on local `i` (used to skip zero Jacobian entries).
   bool uses_local(int i) const;

@@ -99,6 +99,12 @@ class ArkodeIntegrator : public Integrator {
         h_set_ = h;
       }
       if (h == dt) {
+        // Measured with SUNDIALS 6.4: without a reset ERKStep evaluates only 3 right-hand
+        // sides per step after the first with this (non-FSAL) tableau and differs from
+        // classical RK4 (170x its error on dw/dt = -20 w); a reset costs about 0.5 us and
+        // makes every step exactly classical RK4 from (t, y).
+        std::copy(y, y + N_VGetLength_Serial(w_.y), w_.data());
+        ERKStepReset(mem_, t, w_.y);
         flag = ERKStepEvolve(mem_, tout, w_.y, &tret, ARK_ONE_STEP);
       } else {
         ERKStepSetStopTime(mem_, tout);
@@ -119,9 +125,10 @@ class ArkodeIntegrator : public Integrator {
     return 0;
   }
 
-  // Every ARKODE stepper reuses f(t_n, y_n) from the end of the previous step as its first
-  // stage; after a jump of the held inputs that value is stale, so every method restarts.
-  bool restarts_on_input_jump() const override { return true; }
+  // ARKODE reuses a right-hand side from the previous step as the next first stage. After a
+  // jump of the held inputs that value is stale, so adaptive methods restart there; the
+  // fixed-step RK4 path resets before every step (see advance()).
+  bool restarts_on_input_jump() const override { return !(erk_ && !adaptive_); }
   std::string name() const override {
     return method_ == Method::ArkodeErk ? "arkode_erk" : method_ == Method::ArkodeDirk ? "arkode_dirk" : "arkode_imex";
   }

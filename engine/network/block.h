@@ -16,6 +16,7 @@ namespace sp::network {
 /// expressions) and event latches. Built by NetworkSim for each callback.
 struct RhsEnv {
   double t = 0.0;
+  double t_step = 0.0;   ///< start of the current co-simulation step (discontinuous gains)
   const double* y = nullptr;
   const double* held = nullptr;
   const double* signals = nullptr;
@@ -29,10 +30,11 @@ struct Param {
   double constant = 0.0;
   bool is_const = true;
   int latch_offset = 0;   ///< first latch of this expression in the sim's latch vector
+  bool held = false;      ///< discontinuous: sampled at the step start and held, like inputs
 
   double value(const RhsEnv& e) const {
     if (is_const) return constant;
-    return expr.eval(expr::Env{e.t, e.signals, e.inputs, nullptr, e.latches + latch_offset});
+    return expr.eval(expr::Env{held ? e.t_step : e.t, e.signals, e.inputs, nullptr, e.latches + latch_offset});
   }
   /// The value of an expression over locals (custom-oscillator right-hand sides).
   double value(const RhsEnv& e, const double* locals) const {

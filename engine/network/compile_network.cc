@@ -72,6 +72,7 @@ class NetworkLinker : public Linker {
     p.is_const = p.expr.is_constant();
     m_.reads_signals_ = m_.reads_signals_ || p.expr.uses_signals();
     p.constant = p.is_const ? p.expr.constant_value() : 0.0;
+    p.held = !locals && p.expr.is_discontinuous();
     if (p.expr.latch_count() > 0) {
       p.latch_offset = m_.latch_size_;
       m_.latch_size_ += p.expr.latch_count();

@@ -33,6 +33,7 @@ class HopfBlock : public Block {
     amp_out_ = declare(link, *this, "amplitude", 1, false);
     x_out_ = declare(link, *this, "x", 1, false);
     y_out_ = declare(link, *this, "y", 1, false);
+    omega_out_ = declare(link, *this, "omega", 1, false);
   }
   void initial(double* y) const override {
     y[offset] = r0_;
@@ -56,6 +57,7 @@ class HopfBlock : public Block {
     put(signals, amp_out_, r);
     put(signals, x_out_, r * std::cos(phi));
     put(signals, y_out_, r * std::sin(phi));
+    put(signals, omega_out_, omega_.value(e) + coupling_.sum(e, phi));
   }
 
  private:
@@ -64,7 +66,7 @@ class HopfBlock : public Block {
   double mu_ = 1, gamma_ = 1, initial_ = 0, r0_ = 1;
   Param omega_;
   PhaseCoupling coupling_;
-  engine::SignalSlot phase_out_, amp_out_, x_out_, y_out_;
+  engine::SignalSlot phase_out_, amp_out_, x_out_, y_out_, omega_out_;
 };
 
 }  // namespace

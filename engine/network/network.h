@@ -93,7 +93,8 @@ class NetworkSim {
   mutable std::vector<double> unwrap_;
   std::span<double> signals_;
   const std::vector<engine::SignalSlot>* inputs_ = nullptr;
-  double t_ = 0.0;
+  double t_ = 0.0;        ///< time of the current state
+  double t_step_ = 0.0;   ///< start of the step being integrated
   bool restart_ = true;
   long rhs_count_ = 0;
   std::string error_;

@@ -51,11 +51,12 @@ void NetworkSim::load_state(std::span<const double> in) {
 }
 
 RhsEnv NetworkSim::env(double t, const double* y) const {
-  return RhsEnv{t, y, held_.data(), signals_.data(), inputs_ ? inputs_->data() : nullptr, latches_.data()};
+  return RhsEnv{t, t_step_, y, held_.data(), signals_.data(), inputs_ ? inputs_->data() : nullptr, latches_.data()};
 }
 
 void NetworkSim::publish(std::span<double> signals) const {
   RhsEnv e = env(t_, y_.data());
+  e.t_step = t_;
   e.signals = signals.data();
   for (const auto& b : model_.blocks_) b->publish(e, signals.data(), unwrap_.data());
 }
@@ -119,6 +120,7 @@ engine::StepStatus NetworkSim::advance(double t, double dt, std::span<double> si
                                        const std::vector<engine::SignalSlot>& inputs) {
   signals_ = signals;
   inputs_ = &inputs;
+  t_step_ = t;
   for (const auto& x : model_.externals_) {
     const engine::SignalSlot& s = inputs[x.input];
     for (int k = 0; k < x.size; ++k) held_[x.held + k] = signals[s.offset + k];

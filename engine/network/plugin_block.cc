@@ -37,6 +37,14 @@ class PluginBlock : public Block {
       ctx.error(osc.span, "oscillator '" + osc.name + "': plugin kind '" + osc.kind + "' refused these parameters");
       size = 0;
     }
+    for (const auto& [out, element] : kind.state_outputs()) {
+      if (element < 0 || element >= size) {
+        ctx.error(osc.span, "plugin kind '" + osc.kind + "' maps output '" + out + "' to state " +
+                                std::to_string(element) + " of " + std::to_string(size));
+        continue;
+      }
+      state_signals.push_back({osc.name + "." + out, element, 1});
+    }
   }
 
   void connect(Linker& link) override {

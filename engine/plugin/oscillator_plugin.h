@@ -49,6 +49,9 @@ class OscillatorKind {
   virtual void outputs(const OscillatorCall& c, std::span<double> out) const = 0;
   /// Whether schema output i is a phase (wrapped by the recorder).
   virtual bool output_is_phase(int i) const { return false; }
+  /// Outputs that are state elements (output name, state index): other oscillators of the
+  /// network then couple to the state itself, exactly, instead of to the value held over a step.
+  virtual std::vector<std::pair<std::string, int>> state_outputs() const { return {}; }
 };
 
 /// What the stylephase side offers a plugin (virtual, so the plugin links nothing).

@@ -1,5 +1,5 @@
-// A tiny BuildContext backed by an engine::SignalTable, and a harness that compiles a
-// scene's network and steps it like the run loop does (inputs held over each step).
+// A harness that compiles a scene's network and steps it like the run loop does (inputs
+// held over each step), with helpers to build spec objects by hand.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,53 +11,11 @@
 
 #include "dsl/spec/scene.h"
 #include "engine/network/network.h"
+#include "engine/network/standalone_context.h"
 
 namespace sp::network::testing {
 
-class TestContext : public engine::BuildContext {
- public:
-  explicit TestContext(const spec::Scene& s) : scene_(s) {}
-  engine::SignalSlot output(const std::string& node, const std::string& out, int size, bool phase,
-                            const spec::Span& span) override {
-    auto slot = table.add(node + "." + out, size, phase, span);
-    if (!slot.valid()) error(span, "duplicate output '" + node + "." + out + "'");
-    return slot;
-  }
-  engine::InputId input(const std::string& signal, int size, const spec::Span& span) override {
-    requests_.push_back({signal, size, span});
-    return int(requests_.size()) - 1;
-  }
-  void error(const spec::Span& span, const std::string& message) override {
-    errors.push_back(span.file + ":" + std::to_string(span.line) + ":" + std::to_string(span.col) + ": " + message);
-  }
-  const spec::Scene& scene() const override { return scene_; }
-  std::string resolve_path(const std::string& p, const spec::Span&) const override { return p; }
-  /// Resolves every requested input (after all outputs are declared).
-  std::vector<engine::SignalSlot> resolve() {
-    std::vector<engine::SignalSlot> out;
-    for (const auto& r : requests_) {
-      auto s = table.find(r.signal);
-      if (!s) {
-        error(r.span, "unknown signal '" + r.signal + "'");
-        out.push_back({});
-      } else if (r.size >= 0 && s->size != r.size) {
-        error(r.span, "signal '" + r.signal + "' has size " + std::to_string(s->size) + ", expected " +
-                          std::to_string(r.size));
-        out.push_back(*s);
-      } else {
-        out.push_back(*s);
-      }
-    }
-    return out;
-  }
-  engine::SignalTable table;
-  std::vector<std::string> errors;
-
- private:
-  struct Request { std::string signal; int size; spec::Span span; };
-  const spec::Scene& scene_;
-  std::vector<Request> requests_;
-};
+using TestContext = StandaloneContext;
 
 /// Compiles `scene` with external signals `externals` (name, size) declared first.
 struct Harness {
@@ -68,6 +26,7 @@ struct Harness {
   std::vector<engine::SignalSlot> inputs;
   std::vector<double> signals;
   double t = 0.0;
+  long steps = 0;   ///< steps taken (all runs of one harness use the same dt)
 
   bool build(std::vector<std::pair<std::string, int>> externals = {}, NetworkOptions opt = {}) {
     ctx = std::make_unique<TestContext>(scene);
@@ -91,7 +50,8 @@ struct Harness {
       if (drive) drive(t);
       auto st = sim->advance(t, dt, signals, inputs);
       if (!st.ok) return st;
-      t = (i + 1 == n) ? t + dt : t + dt;
+      ++steps;
+      t = steps * dt;   // like a run loop: t = k dt, no accumulated rounding
     }
     return engine::StepStatus::fine();
   }

@@ -1,0 +1,105 @@
+// Custom oscillator types written as equations: evaluation, the Jacobian from forward-mode
+// derivatives, and the stiff Van der Pol oscillator (mu = 1000) with CVODE BDF.
+#include <cmath>
+
+#include "tests/network/harness.h"
+
+namespace sp::network::testing {
+namespace {
+
+using Op = spec::Expr::Op;
+
+spec::Expr op(Op o, std::vector<spec::Expr> args, std::string name = {}) {
+  spec::Expr e;
+  e.op = o;
+  e.args = std::move(args);
+  e.name = std::move(name);
+  return e;
+}
+spec::Expr loc(const std::string& n) { return op(Op::Local, {}, n); }
+
+// oscillator_type vdp(mu = 1) { state x = 2; state v = 0; input u
+//   d x / dt = v;  d v / dt = mu * (1 - x^2) * v - x + u;  output phase = atan2(-v, x) }
+spec::CustomType vdp_type() {
+  spec::CustomType t;
+  t.name = "vdp";
+  t.states = {{"x", 2.0, {}}, {"v", 0.0, {}}};
+  t.params = {{"mu", 1.0, {}}};
+  t.inputs = {"u"};
+  t.rhs.push_back(loc("v"));
+  t.rhs.push_back(op(Op::Add, {op(Op::Sub, {op(Op::Mul, {op(Op::Mul, {loc("mu"), op(Op::Sub, {num(1), op(Op::Pow, {loc("x"), num(2)})})}), loc("v")}), loc("x")}), loc("u")}));
+  t.outputs["phase"] = op(Op::Call, {op(Op::Neg, {loc("v")}), loc("x")}, "atan2");
+  return t;
+}
+
+spec::Oscillator vdp(const std::string& name, double mu) {
+  spec::Oscillator o;
+  o.name = name;
+  o.kind = "vdp";
+  o.params["mu"] = value(mu);
+  return o;
+}
+
+TEST(CustomType, JacobianFromDerivativesMatchesFiniteDifferences) {
+  Harness h;
+  h.scene.network.types.push_back(vdp_type());
+  h.scene.network.oscillators.push_back(vdp("v1", 3.0));
+  ASSERT_TRUE(h.build()) << h.errors();
+  ASSERT_TRUE(h.run(100, 1e-3).ok);
+  std::vector<double> state(h.sim->state_size());
+  h.sim->save_state(state);
+  const int n = h.model->ode_size();
+  ASSERT_EQ(n, 2);
+  std::vector<double> J(n * n, 0.0), f0(n), f1(n), y(state.begin(), state.begin() + n);
+  ASSERT_EQ(h.sim->jacobian(0.0, y.data(), J.data(), false), 0);
+  for (int j = 0; j < n; ++j) {
+    const double eps = 1e-6;
+    auto yp = y, ym = y;
+    yp[j] += eps;
+    ym[j] -= eps;
+    h.sim->rhs(0.0, yp.data(), f1.data());
+    h.sim->rhs(0.0, ym.data(), f0.data());
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(J[i + j * n], (f1[i] - f0[i]) / (2 * eps), 1e-6) << i << "," << j;
+  }
+}
+
+TEST(CustomType, StiffVanDerPolWithBdfHasTheRelaxationPeriod) {
+  const double mu = 1000.0;
+  Harness h;
+  h.scene.network.types.push_back(vdp_type());
+  h.scene.network.oscillators.push_back(vdp("v1", mu));
+  h.scene.network.integrator.method = spec::Integrator::Method::CvodeBdf;
+  h.scene.network.integrator.rtol = 1e-8;
+  h.scene.network.integrator.atol = 1e-8;
+  ASSERT_TRUE(h.build()) << h.errors();
+  std::vector<double> down;   // times of downward zero crossings of x
+  double prev = h.sig("v1.x");
+  const double dt = 0.05;
+  for (int i = 0; i < 80000; ++i) {   // 4000 s, about 2.5 periods
+    auto st = h.run(1, dt);
+    ASSERT_TRUE(st.ok) << st.message;
+    double x = h.sig("v1.x");
+    if (prev > 0 && x <= 0) down.push_back(h.t - dt * x / (x - prev));
+    prev = x;
+  }
+  ASSERT_GE(down.size(), 2u);
+  // Relaxation period (3 - 2 ln 2) mu + 3 a mu^(-1/3), a = 2.338 (first zero of Ai(-x)).
+  const double want = (3.0 - 2.0 * std::log(2.0)) * mu + 3.0 * 2.338 * std::cbrt(1.0 / mu);
+  EXPECT_NEAR(down[1] - down[0], want, 2e-3 * want);
+  // BDF with the expression Jacobian stays cheap: far fewer evaluations than explicit
+  // stability (h < ~2 / (3 mu)) would need.
+  EXPECT_LT(h.sim->rhs_evaluations(), 2'000'000);
+  EXPECT_TRUE(std::isfinite(h.sig("v1.phase")));
+}
+
+TEST(CustomType, PhaseOutputIsUnwrapped) {
+  Harness h;
+  h.scene.network.types.push_back(vdp_type());
+  h.scene.network.oscillators.push_back(vdp("v1", 0.5));
+  ASSERT_TRUE(h.build()) << h.errors();
+  ASSERT_TRUE(h.run(60000, 0.5e-3).ok);   // 30 s, several cycles
+  EXPECT_GT(h.sig("v1.phase"), 4 * 2 * M_PI);
+}
+
+}  // namespace
+}  // namespace sp::network::testing
