@@ -3,6 +3,7 @@
 // dsl/spec/schemas/estimation.cc; docs/estimation.md explains them.
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <numbers>
 
 #include "controllers/estimation/adaptive_oscillator.h"
@@ -24,6 +25,17 @@ using estimation::NodeParams;
 
 std::string at_time(const std::string& node, double t) {
   return "estimator '" + node + "' at t = " + std::to_string(t) + " s";
+}
+
+// Constructs a node; a configuration the estimator rejects becomes a scene error at the node.
+template <class T, class... Args>
+std::unique_ptr<engine::Node> construct(const spec::Node& n, BuildContext& ctx, Args&&... args) {
+  try {
+    return std::make_unique<T>(std::forward<Args>(args)...);
+  } catch (const std::invalid_argument& e) {
+    ctx.error(n.span, e.what());
+    return nullptr;
+  }
 }
 
 // ---- style_phase_em ----------------------------------------------------------------------
@@ -177,12 +189,7 @@ std::unique_ptr<engine::Node> make_cop_phase(const spec::Node& n, BuildContext& 
   cfg.omega_gain = p.number("omega_gain", cfg.omega_gain);
   cfg.rate_band = p.number("rate_band", cfg.rate_band);
   if (!p.ok()) return nullptr;
-  try {
-    return std::make_unique<CopPhaseNode>(n.name, cfg, ctx, signal, n.span);
-  } catch (const std::invalid_argument& e) {
-    ctx.error(n.span, e.what());
-    return nullptr;
-  }
+  return construct<CopPhaseNode>(n, ctx, n.name, cfg, ctx, signal, n.span);
 }
 
 // ---- afo_phase ----------------------------------------------------------------------------
@@ -242,12 +249,7 @@ std::unique_ptr<engine::Node> make_afo(const spec::Node& n, BuildContext& ctx) {
     }
   }
   if (!p.ok()) return nullptr;
-  try {
-    return std::make_unique<AfoNode>(n.name, cfg, delta_m, ctx, signal, n.span);
-  } catch (const std::invalid_argument& e) {
-    ctx.error(n.span, e.what());
-    return nullptr;
-  }
+  return construct<AfoNode>(n, ctx, n.name, cfg, delta_m, ctx, signal, n.span);
 }
 
 // ---- heel_strike_phase ----------------------------------------------------------------------
@@ -291,12 +293,7 @@ std::unique_ptr<engine::Node> make_heel_strike(const spec::Node& n, BuildContext
   std::string signal = p.signal("event");
   double omega0 = p.number("omega", 6.0);
   if (!p.ok()) return nullptr;
-  try {
-    return std::make_unique<HeelStrikeNode>(n.name, omega0, ctx, signal, n.span);
-  } catch (const std::invalid_argument& e) {
-    ctx.error(n.span, e.what());
-    return nullptr;
-  }
+  return construct<HeelStrikeNode>(n, ctx, n.name, omega0, ctx, signal, n.span);
 }
 
 }  // namespace
