@@ -41,14 +41,20 @@ class FukuchiRunning : public ::testing::Test {
     ASSERT_TRUE(load_sequences(paths, running_options(), &data_, &err)) << err;
     ASSERT_EQ(data_.size(), 60u);
   }
+  // Learns from all 60 trials (fails the test on error).
+  std::optional<LearnedModel> learn_all(LearnReport* rep) {
+    std::string err;
+    auto m = learn(data_, running_options(), rep, &err);
+    EXPECT_TRUE(m) << err;
+    return m;
+  }
   std::vector<Sequence> data_;
 };
 
 TEST_F(FukuchiRunning, AutocorrelationPeriodsAgreeWithTheHeelStrikes) {
   LearnReport rep;
-  std::string err;
-  auto m = learn(data_, running_options(), &rep, &err);
-  ASSERT_TRUE(m) << err;
+  auto m = learn_all(&rep);
+  ASSERT_TRUE(m);
   double worst = 0;
   for (size_t s = 0; s < data_.size(); ++s) {
     const auto& ev = data_[s].events;
@@ -62,9 +68,8 @@ TEST_F(FukuchiRunning, AutocorrelationPeriodsAgreeWithTheHeelStrikes) {
 
 TEST_F(FukuchiRunning, AllSixtyTrialsGiveJStylesKeeping98Percent) {
   LearnReport rep;
-  std::string err;
-  auto m = learn(data_, running_options(), &rep, &err);
-  ASSERT_TRUE(m) << err;
+  auto m = learn_all(&rep);
+  ASSERT_TRUE(m);
   double rms = 0;
   for (const auto& s : rep.sequences) rms += s.rmse * s.rmse;
   rms = std::sqrt(rms / rep.sequences.size());

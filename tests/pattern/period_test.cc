@@ -25,16 +25,24 @@ Eigen::MatrixXd signal(int L, double T, double a1, double a2, double a3, double 
   return y;
 }
 
+// The estimated period of y; NaN (failing the comparisons) when none is found.
+double period_of(const Eigen::MatrixXd& y) {
+  double est = 0;
+  std::string err;
+  if (!estimate_period(y, &est, &err)) {
+    ADD_FAILURE() << err;
+    return std::nan("");
+  }
+  return est;
+}
+
 TEST(Period, NonIntegerPeriodsWithNoiseAndHarmonicsWithinHalfAPercent) {
   int cases = 0;
   for (double T : {23.7, 57.31, 88.0, 115.2, 149.9})
     for (double noise : {0.0, 0.1, 0.3})
       for (auto [a2, a3] : {std::pair{0.0, 0.0}, std::pair{0.5, 0.3}, std::pair{1.0, 0.6}}) {
         Eigen::MatrixXd y = signal(static_cast<int>(std::ceil(10.3 * T)), T, 1.0, a2, a3, noise, cases++);
-        double est = 0;
-        std::string err;
-        ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
-        EXPECT_NEAR(est, T, 0.005 * T) << "T " << T << " noise " << noise << " a2 " << a2;
+        EXPECT_NEAR(period_of(y), T, 0.005 * T) << "T " << T << " noise " << noise << " a2 " << a2;
       }
 }
 
@@ -42,30 +50,21 @@ TEST(Period, ADominantSecondHarmonicIsNotTakenForThePeriod) {
   // The 2nd harmonic carries 2.5x the fundamental's amplitude: r(T/2) = (6.25 - 1) / 7.25 = 0.72.
   const double T = 80.4;
   Eigen::MatrixXd y = signal(900, T, 1.0, 2.5, 0.0, 0.05, 7);
-  double est = 0;
-  std::string err;
-  ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
-  EXPECT_NEAR(est, T, 0.005 * T);
+  EXPECT_NEAR(period_of(y), T, 0.005 * T);
 }
 
 TEST(Period, ShortPeriodIsNotTakenForItsMultiple) {
   // Only two and a half periods: the peak at 2T is near r(T); T must win.
   const double T = 100.0;
   Eigen::MatrixXd y = signal(250, T, 1.0, 0.4, 0.2, 0.02, 3);
-  double est = 0;
-  std::string err;
-  ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
-  EXPECT_NEAR(est, T, 0.005 * T);
+  EXPECT_NEAR(period_of(y), T, 0.005 * T);
 }
 
 TEST(Period, LongRecordingsAreBlockAveragedAndStillAccurate) {
   // 0.5 ms sampling of a 1.13 s gait: 2260 samples a period, 30000 samples.
   const double T = 2260.0;
   Eigen::MatrixXd y = signal(30000, T, 1.0, 0.5, 0.2, 0.05, 11);
-  double est = 0;
-  std::string err;
-  ASSERT_TRUE(estimate_period(y, &est, &err)) << err;
-  EXPECT_NEAR(est, T, 0.005 * T);
+  EXPECT_NEAR(period_of(y), T, 0.005 * T);
 }
 
 TEST(Period, LessThanTwoPeriodsIsAnError) {
