@@ -41,12 +41,6 @@ spec::Mat3 shape_inertia(const spec::Shape& s, double m) {
 
 spec::Span decl_span(const ast::Stmt& s) { return join(s.keyword_span, s.name.span); }
 
-std::string num_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
 }  // namespace
 
 void Checker::body(const ast::Stmt& s, const Env& env) {
@@ -223,7 +217,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
       return;
     }
     has_mass = true;
-    if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + num_text(*m) + " kg");
+    if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + number_text(*m) + " kg");
     l.mass = *m;
   }, std::nullopt};
   f["inertia"] = {[&](const QVal& v) {
@@ -345,8 +339,8 @@ void Checker::joint(spec::Link& l, const QVal& v, const Env& env) {
       if (!ok) return;
       if (q.nums[0] > q.nums[1]) {
         std::string u = lin ? " m" : " rad";
-        diags_.error(q.span, "reversed joint limits: lower " + num_text(q.nums[0]) + u + " > upper " +
-                                 num_text(q.nums[1]) + u);
+        diags_.error(q.span, "reversed joint limits: lower " + number_text(q.nums[0]) + u + " > upper " +
+                                 number_text(q.nums[1]) + u);
         return;
       }
       j.limited = true;

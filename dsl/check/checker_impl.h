@@ -25,6 +25,8 @@ class Checker {
 
   // ---- expressions (eval.cc) ------------------------------------------------------
   QVal eval(const ast::Expr& e, const Env& env);
+  /// Evaluates the items of a list or tuple; false after an error.
+  bool eval_items(const ast::Expr& e, const Env& env, std::vector<QVal>& out);
   /// A scalar of dimension `dim`; reports and returns nullopt otherwise.
   std::optional<spec::Expr> scalar(const QVal& v, const spec::Dim& dim, const std::string& what,
                                    bool time_varying = false);
@@ -49,6 +51,14 @@ class Checker {
   void assign_block(const std::vector<ast::Stmt>& block, const Env& env, const std::string& where,
                     const Fields& fields, const std::string& prefix,
                     const std::function<bool(const ast::Stmt&, const Env&)>& other);
+  /// Runs `fn(key, stmt, env)` for each `key = value` of a block (loops expanded); other
+  /// statements go to `other`, which returns false for "not allowed in `where`".
+  void each_assignment(const std::vector<ast::Stmt>& block, const Env& env, const std::string& where,
+                       const std::function<bool(const ast::Stmt&, const Env&)>& other,
+                       const std::function<void(const std::string&, const ast::Stmt&, const Env&)>& fn);
+  /// Records `key` as set at `at`; reports and returns false when it was set before.
+  bool first_setting(std::map<std::string, spec::Span>& seen, const std::string& key, const spec::Span& at,
+                     const std::string& where);
   /// Runs `fn` for each statement of a block, with `for` loops expanded.
   void each_stmt(const std::vector<ast::Stmt>& block, const Env& env,
                  const std::function<void(const ast::Stmt&, const Env&)>& fn);

@@ -147,6 +147,14 @@ std::optional<std::string> Checker::resolve(const ast::NamePat& n, const Env& en
   return out;
 }
 
+bool Checker::eval_items(const ast::Expr& e, const Env& env, std::vector<QVal>& out) {
+  for (const auto& it : e.items) {
+    out.push_back(eval(*it, env));
+    if (!out.back().ok()) return false;
+  }
+  return true;
+}
+
 std::optional<spec::Expr> Checker::to_expr(const QVal& v) {
   switch (v.k) {
     case QVal::K::None: return std::nullopt;
@@ -513,10 +521,7 @@ QVal Checker::eval(const ast::Expr& e, const Env& env) {
       QVal l;
       l.k = QVal::K::List;
       l.span = e.span;
-      for (const auto& it : e.items) {
-        l.items.push_back(eval(*it, env));
-        if (!l.items.back().ok()) return none_at(e.span);
-      }
+      if (!eval_items(e, env, l.items)) return none_at(e.span);
       if (l.items.empty()) return l;
       bool all_num = true, all_vec = true;
       for (const auto& it : l.items) {
@@ -573,10 +578,7 @@ QVal Checker::eval(const ast::Expr& e, const Env& env) {
       QVal t;
       t.k = QVal::K::Tuple;
       t.span = e.span;
-      for (const auto& it : e.items) {
-        t.items.push_back(eval(*it, env));
-        if (!t.items.back().ok()) return none_at(e.span);
-      }
+      if (!eval_items(e, env, t.items)) return none_at(e.span);
       return t;
     }
     case K::WithUnit: {

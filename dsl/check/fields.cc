@@ -91,30 +91,39 @@ QVal Checker::settable(const std::string& path, const ast::Expr* file_value, con
   return eval(*file_value, env);
 }
 
-void Checker::assign_block(const std::vector<ast::Stmt>& block, const Env& env, const std::string& where,
-                           const Fields& fields, const std::string& prefix,
-                           const std::function<bool(const ast::Stmt&, const Env&)>& other) {
-  std::map<std::string, spec::Span> seen;
+void Checker::each_assignment(const std::vector<ast::Stmt>& block, const Env& env, const std::string& where,
+                              const std::function<bool(const ast::Stmt&, const Env&)>& other,
+                              const std::function<void(const std::string&, const ast::Stmt&, const Env&)>& fn) {
   each_stmt(block, env, [&](const ast::Stmt& s, const Env& e) {
     if (s.kind != ast::Stmt::Kind::Assign) {
       if (!other || !other(s, e)) not_allowed(s, where);
       return;
     }
-    auto key = resolve(s.name, e);
-    if (!key) return;
-    auto f = fields.find(*key);
+    if (auto key = resolve(s.name, e)) fn(*key, s, e);
+  });
+}
+
+bool Checker::first_setting(std::map<std::string, spec::Span>& seen, const std::string& key, const spec::Span& at,
+                            const std::string& where) {
+  auto [it, fresh] = seen.emplace(key, at);
+  if (!fresh) diags_.error(at, "'" + key + "' is set twice in " + where, {"first set at " + at_text(it->second)});
+  return fresh;
+}
+
+void Checker::assign_block(const std::vector<ast::Stmt>& block, const Env& env, const std::string& where,
+                           const Fields& fields, const std::string& prefix,
+                           const std::function<bool(const ast::Stmt&, const Env&)>& other) {
+  std::map<std::string, spec::Span> seen;
+  each_assignment(block, env, where, other, [&](const std::string& key, const ast::Stmt& s, const Env& e) {
+    auto f = fields.find(key);
     if (f == fields.end()) {
       std::vector<std::string> keys;
       for (const auto& [k, _] : fields) keys.push_back(k);
-      diags_.error(s.name.span, "unknown setting '" + *key + "' in " + where, did_you_mean(*key, keys));
+      diags_.error(s.name.span, "unknown setting '" + key + "' in " + where, did_you_mean(key, keys));
       return;
     }
-    auto [it, fresh] = seen.emplace(*key, s.name.span);
-    if (!fresh) {
-      diags_.error(s.name.span, "'" + *key + "' is set twice in " + where, {"first set at " + at_text(it->second)});
-      return;
-    }
-    QVal v = (!prefix.empty() && f->second.dim) ? settable(prefix + "." + *key, s.value.get(), e, f->second.dim)
+    if (!first_setting(seen, key, s.name.span, where)) return;
+    QVal v = (!prefix.empty() && f->second.dim) ? settable(prefix + "." + key, s.value.get(), e, f->second.dim)
                                                 : eval(*s.value, e);
     if (v.ok()) f->second.set(v);
   });

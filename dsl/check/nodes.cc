@@ -22,11 +22,6 @@ const char* category_name(spec::Node::Category c) {
 bool numeric(spec::Value::Kind k) {
   return k == spec::Value::Kind::Expr || k == spec::Value::Kind::Vector || k == spec::Value::Kind::Matrix;
 }
-std::string bound_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 }  // namespace
 
 void Checker::node(const ast::Stmt& s, const Env& env) {
@@ -77,27 +72,17 @@ void Checker::schema_params(const spec::NodeSchema& schema, const std::string& o
   std::vector<std::string> names;
   for (const auto& p : schema.params) names.push_back(p.name);
   const std::string where = "'" + owner + "' (" + schema.kind + ")";
-  each_stmt(block, env, [&](const ast::Stmt& s, const Env& e) {
-    if (s.kind != ast::Stmt::Kind::Assign) {
-      if (!other || !other(s, e)) not_allowed(s, where);
-      return;
-    }
-    auto key = resolve(s.name, e);
-    if (!key) return;
-    const spec::ParamSchema* p = schema.param(*key);
+  each_assignment(block, env, where, other, [&](const std::string& key, const ast::Stmt& s, const Env& e) {
+    const spec::ParamSchema* p = schema.param(key);
     if (!p) {
-      diags_.error(s.name.span, "unknown parameter '" + *key + "' for " + where, did_you_mean(*key, names));
+      diags_.error(s.name.span, "unknown parameter '" + key + "' for " + where, did_you_mean(key, names));
       return;
     }
-    auto [it, fresh] = seen.emplace(*key, s.name.span);
-    if (!fresh) {
-      diags_.error(s.name.span, "'" + *key + "' is set twice in " + where, {"first set at " + at_text(it->second)});
-      return;
-    }
+    if (!first_setting(seen, key, s.name.span, where)) return;
     std::optional<spec::Dim> dim;
     if (numeric(p->kind)) dim = p->dim;
-    QVal v = settable(owner + "." + *key, s.value.get(), e, dim);
-    if (auto val = schema_value(*p, v, *key)) out[*key] = std::move(*val);
+    QVal v = settable(owner + "." + key, s.value.get(), e, dim);
+    if (auto val = schema_value(*p, v, key)) out[key] = std::move(*val);
   });
   for (const auto& p : schema.params) {
     if (seen.count(p.name)) continue;
@@ -127,8 +112,8 @@ std::optional<spec::Value> Checker::schema_value(const spec::ParamSchema& p, con
   out.span = v.span;
   auto range = [&](double x, const spec::Span& sp) {
     if ((p.min && x < *p.min) || (p.max && x > *p.max)) {
-      std::string lo = p.min ? bound_text(*p.min) : "-inf", hi = p.max ? bound_text(*p.max) : "inf";
-      diags_.error(sp, "'" + what + "' = " + bound_text(x) + " is out of range [" + lo + ", " + hi + "]" +
+      std::string lo = p.min ? number_text(*p.min) : "-inf", hi = p.max ? number_text(*p.max) : "inf";
+      diags_.error(sp, "'" + what + "' = " + number_text(x) + " is out of range [" + lo + ", " + hi + "]" +
                            (p.dim == spec::Dim{} ? "" : " " + dim_text(p.dim)));
       return false;
     }

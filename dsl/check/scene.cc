@@ -12,20 +12,15 @@
 namespace sp::dsl {
 
 namespace {
-std::string number_text(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.15g", x);
-  return buf;
-}
 std::string value_text(const QVal& v) {
   switch (v.k) {
     case QVal::K::Num: {
       std::string u = v.dim == spec::Dim{} ? "" : " " + dim_text(v.dim);
-      return v.expr.is_const() ? number_text(v.num()) + u : "(time-varying)" + u;
+      return v.expr.is_const() ? number_text(v.num(), 15) + u : "(time-varying)" + u;
     }
     case QVal::K::Vec: case QVal::K::Mat: {
       std::string s = "[";
-      for (size_t i = 0; i < v.nums.size(); ++i) s += (i ? ", " : "") + number_text(v.nums[i]);
+      for (size_t i = 0; i < v.nums.size(); ++i) s += (i ? ", " : "") + number_text(v.nums[i], 15);
       return s + "]" + (v.dim == spec::Dim{} ? "" : " " + dim_text(v.dim));
     }
     case QVal::K::Name: case QVal::K::Str: return v.text;

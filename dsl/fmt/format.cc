@@ -63,6 +63,9 @@ class Formatter {
           }
           for (const auto& c : c_)
             if (before(t_[open].span, c.span) && before(c.span, t_[i].span)) expand = true;
+          // A block holding an expanded block is expanded too.
+          for (size_t k = open + 1; k < i && !expand; ++k)
+            expand = t_[k].kind == Tok::LBrace && kind_[k] == Brace::Block;
           kind_[open] = expand ? Brace::Block : Brace::Inline;
         }
         kind_[i] = kind_[open];

@@ -1,6 +1,7 @@
 #include "dsl/units/units.h"
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace sp::dsl {
@@ -32,6 +33,12 @@ std::vector<std::string> unit_names() {
   std::vector<std::string> out;
   for (const auto& e : kUnits) out.push_back(e.name);
   return out;
+}
+
+std::string number_text(double x, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
 }
 
 std::string dim_text(const spec::Dim& d) {

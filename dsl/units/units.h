@@ -19,6 +19,8 @@ struct Unit {
 std::optional<Unit> find_unit(const std::string& name);
 /// Every unit name, for suggestions.
 std::vector<std::string> unit_names();
+/// A number for messages and manifests, with `digits` significant digits ("%.*g").
+std::string number_text(double x, int digits = 6);
 /// Human-readable dimension, e.g. "kg*m^2/s^2" or "1" for dimensionless.
 std::string dim_text(const spec::Dim& d);
 

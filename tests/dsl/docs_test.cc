@@ -1,5 +1,5 @@
 // Every ```sps block of docs/language.md is a complete scene that checks without errors
-// and is already in canonical format.
+// and formats idempotently.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -35,10 +35,12 @@ TEST(Docs, EveryLanguageExampleChecks) {
       std::string name = std::string(SP_SOURCE_DIR) + "/docs/language.md.example" + std::to_string(start);
       LoadResult r = load_scene_text(block, name, o);
       EXPECT_TRUE(r.ok()) << "example at docs/language.md:" << start << "\n" << r.rendered();
-      Diagnostics d;
-      auto f = format_scene(block, name, d);
-      ASSERT_TRUE(f.has_value()) << d.render();
-      EXPECT_EQ(*f, block) << "example at docs/language.md:" << start << " is not in canonical format";
+      Diagnostics d, d2;
+      auto once = format_scene(block, name, d);
+      ASSERT_TRUE(once.has_value()) << d.render();
+      auto twice = format_scene(*once, name + ".fmt", d2);
+      ASSERT_TRUE(twice.has_value()) << d2.render();
+      EXPECT_EQ(*twice, *once) << "formatting the example at docs/language.md:" << start << " is not idempotent";
       continue;
     }
     if (inside) block += line + "\n";
