@@ -2,6 +2,7 @@
 //                     [--Q q_phi,q_omega] [--R r] [--lambda l] [--truth COLUMN] ...
 // stylephase estimate --table DATA_DIR -o REPORT.md   (the leave-subjects-out real-data table)
 // Runs an estimator over recorded joint angles and writes t,phase,omega,phase_pred,style_*.
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -122,6 +123,15 @@ int run_estimate(const EstimateArgs& a) {
                  "for %d of %zu samples: the data's frequency is outside the range the estimator "
                  "accepts (omega in [%.2f, %.2f] rad/s)\n",
                  a.data.c_str(), est.omega_at_guard, est.t.size(), ro.em.omega_min, ro.em.omega_max);
+  if (auto range = estimation::training_frequency_range(*model)) {
+    double w = estimation::median_omega(est, 2.0);
+    if (std::isfinite(w) && (w < 0.7 * range->first || w > 1.4 * range->second))
+      std::fprintf(stderr,
+                   "stylephase estimate: warning: %s: the estimated frequency (median %.2f rad/s) is "
+                   "outside the range the model %s was learned on (%.2f to %.2f rad/s); expect "
+                   "larger phase errors\n",
+                   a.data.c_str(), w, a.model.c_str(), range->first, range->second);
+  }
   if (!a.truth.empty()) {
     estimation::RecordedAccuracy acc;
     if (!estimation::recorded_accuracy(seq, est, a.predict, a.from, &acc, &err)) return fail(err);

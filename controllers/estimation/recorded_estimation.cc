@@ -6,6 +6,10 @@
 
 #include "controllers/estimation/heel_strike_timer.h"
 #include "controllers/estimation/phase_metrics.h"
+#include "controllers/pattern/learned_model.h"
+
+#include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace sp::estimation {
 
@@ -162,6 +166,32 @@ bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est
   r.pred_rmse_percent = phase_accuracy(t2, pred2, truth2, from).rmse_percent;
   *out = r;
   return true;
+}
+
+std::optional<std::pair<double, double>> training_frequency_range(const pattern::ObservationModel& model) {
+  const auto* learned = dynamic_cast<const pattern::LearnedModel*>(&model);
+  if (!learned || !learned->valid()) return std::nullopt;
+  auto j = nlohmann::json::parse(learned->info().provenance_json, nullptr, false);
+  if (j.is_discarded() || !j.contains("sequences") || !j["sequences"].is_array()) return std::nullopt;
+  double lo = INFINITY, hi = 0.0;
+  for (const auto& s : j["sequences"]) {
+    if (!s.contains("period_s") || !s["period_s"].is_number()) continue;
+    double w = 2.0 * std::numbers::pi / s["period_s"].get<double>();
+    if (!std::isfinite(w) || w <= 0) continue;
+    lo = std::min(lo, w);
+    hi = std::max(hi, w);
+  }
+  if (!(hi > 0)) return std::nullopt;
+  return std::make_pair(lo, hi);
+}
+
+double median_omega(const RecordedEstimate& est, double from) {
+  std::vector<double> w;
+  for (size_t i = 0; i < est.t.size(); ++i)
+    if (est.t[i] >= from) w.push_back(est.omega[i]);
+  if (w.empty()) return NAN;
+  std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+  return w[w.size() / 2];
 }
 
 }  // namespace sp::estimation

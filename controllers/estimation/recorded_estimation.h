@@ -52,4 +52,11 @@ struct RecordedAccuracy {
 bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est, double predict,
                        double from, RecordedAccuracy* out, std::string* error);
 
+/// The frequency range [rad/s] of the model's training sequences (from a learned model's
+/// provenance: 2 pi / period of each); none for models that do not record it.
+std::optional<std::pair<double, double>> training_frequency_range(const pattern::ObservationModel& model);
+
+/// Median of the estimated omega after `from` seconds [rad/s] (NaN if no samples).
+double median_omega(const RecordedEstimate& est, double from);
+
 }  // namespace sp::estimation

@@ -38,4 +38,9 @@ awk -F, 'NR == 50 { $5 = "nan" } { print }' OFS=, "$data/RBDS001_run35.csv" >"$t
 [ $? -eq 2 ] || bad "bad method: exit code"
 "$exe" estimate --model "$tmp/m.model" "$data/RBDS001_run35.csv" -o "$tmp/x.csv" 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "units unknown" "$tmp/err" || bad "no units: $(cat "$tmp/err")"
+# Half the training frequency (time stretched 2x): a clear warning, still no failure.
+awk -F, 'NR == 1 { print; next } { $1 = $1 * 2; print }' OFS=, "$data/RBDS001_run35.csv" >"$tmp/slow.csv"
+"$exe" estimate --model "$tmp/m.model" "$tmp/slow.csv" --units deg -o "$tmp/x.csv" 2>"$tmp/err" \
+  || bad "slow data failed: $(cat "$tmp/err")"
+grep -q "outside the range the model" "$tmp/err" || bad "no frequency-range warning: $(cat "$tmp/err")"
 exit $fail
