@@ -1,5 +1,8 @@
 #include "controllers/pattern/model_file.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -188,7 +191,9 @@ std::shared_ptr<const LearnedModel> parse_model(const std::string& text, const s
 }
 
 bool save_model(const LearnedModel& m, const std::string& path, std::string* error) {
-  const std::string tmp = path + ".tmp";
+  // A temporary name of our own, so that concurrent writers never share one.
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) {
@@ -204,6 +209,8 @@ bool save_model(const LearnedModel& m, const std::string& path, std::string* err
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
     *error = path + ": cannot rename the temporary file: " + ec.message();
     return false;
   }

@@ -35,7 +35,7 @@ TEST(Learn, SyntheticSetIsReconstructedAndRoundTripsThroughAFile) {
   EXPECT_EQ(rep.samples, 90);
   for (const auto& s : rep.sequences) EXPECT_LT(s.rmse, 0.02) << s.source;
 
-  const std::string path = (std::filesystem::temp_directory_path() / "sp_learn_test.model").string();
+  const std::string path = testing::temp_path("sp_learn_test.model");
   ASSERT_TRUE(save_model(*m, path, &err)) << err;
   auto back = load_model(path, &err);
   ASSERT_TRUE(back) << err;

@@ -92,7 +92,7 @@ TEST(ModelFile, ColumnsThatDoNotMatchTheSceneAreNamed) {
 }
 
 TEST(ModelFile, SaveLoadAndCacheShareOneModel) {
-  const std::string path = (std::filesystem::temp_directory_path() / "sp_model_file_test.model").string();
+  const std::string path = testing::temp_path("sp_model_file_test.model");
   std::string err;
   ASSERT_TRUE(save_model(small_model(), path, &err)) << err;
   auto a = load_model_cached(path, &err);

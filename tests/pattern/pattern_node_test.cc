@@ -66,7 +66,7 @@ std::string model_path() {
     o.styles = 2;
     std::string err;
     auto m = learn(data, o, nullptr, &err);
-    std::string path = (std::filesystem::temp_directory_path() / "sp_pattern_node_test.model").string();
+    std::string path = testing::temp_path("sp_pattern_node_test.model");
     save_model(*m, path, &err);
     return path;
   }();

@@ -8,15 +8,17 @@
 #include <fstream>
 #include <numbers>
 
+#include "tests/pattern/synthetic.h"
+
 namespace sp::pattern {
 namespace {
 
 using ::testing::HasSubstr;
 
 std::string write(const std::string& name, const std::string& text) {
-  auto p = std::filesystem::temp_directory_path() / name;
+  auto p = testing::temp_path(name);
   std::ofstream(p) << text;
-  return p.string();
+  return p;
 }
 
 std::string wave(int rows, bool with_nan = false, bool constant = false) {

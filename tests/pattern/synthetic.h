@@ -1,8 +1,11 @@
 // Synthetic periodic demonstrations for the pattern tests: known periods, offsets and styles.
 #pragma once
 
+#include <unistd.h>
+
 #include <Eigen/Dense>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <random>
 #include <string>
@@ -10,6 +13,12 @@
 #include "controllers/pattern/sequence.h"
 
 namespace sp::pattern::testing {
+
+/// A file name in the temporary directory unique to this process (ctest runs tests in
+/// parallel processes).
+inline std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string();
+}
 
 /// Channel d of a style-s pattern at phase phi: a fundamental plus harmonics whose mix
 /// depends on the style, so the cycles span a few styles.
