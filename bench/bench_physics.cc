@@ -3,6 +3,8 @@
 // one thread. Each figure is a median of repeated runs in this process, printed with its
 // real-time factor and its ratio to the baseline measured here: Bullet stepping the same
 // humanoid with no sensors, contact, couplings or PD (our overhead on top of Bullet).
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,20 +52,33 @@ for s in [l, r] {
 experiment e { duration = 10 s; step = 0.5 ms }
 )";
 
+// CPU time of this thread [s]: on a shared, oversubscribed machine the wall clock also
+// counts time spent waiting for a core.
+double thread_cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// Steps per second by wall clock and by this thread's CPU time.
+struct Rate {
+  double wall = 0, cpu = 0;
+};
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
 // Steps per second of `steps` run-loop steps (sensors, then step), median of `reps`.
-double world_rate(const spec::Scene& scene, long steps, int reps) {
+Rate world_rate(const spec::Scene& scene, long steps, int reps) {
   LocalContext ctx(scene);
   auto model = world::compile_world(scene, ctx);
   if (!model || !ctx.errors.empty()) {
     std::fprintf(stderr, "bench_physics: %s\n", ctx.errors.empty() ? "compile failed" : ctx.errors[0].c_str());
     std::exit(1);
   }
-  std::vector<double> rates;
+  std::vector<double> wall, cpu;
   const std::vector<engine::SignalSlot> inputs;
   for (int r = 0; r < reps; ++r) {
     world::WorldSim sim(*model);
@@ -72,6 +87,7 @@ double world_rate(const spec::Scene& scene, long steps, int reps) {
     sim.load_state(state);
     const double dt = scene.experiment.step;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
     for (long k = 0; k < steps; ++k) {
       sim.publish_sensors(k * dt, sig);
       const engine::StepStatus s = sim.step(k * dt, dt, sig, inputs);
@@ -80,16 +96,17 @@ double world_rate(const spec::Scene& scene, long steps, int reps) {
         std::exit(1);
       }
     }
-    rates.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(steps / (thread_cpu_seconds() - c0));
+    wall.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  return median(rates);
+  return {median(wall), median(cpu)};
 }
 
 // Baseline: Bullet alone stepping the same humanoid (no forces of ours, no sensors).
-double bullet_rate(const spec::Scene& scene, long steps, int reps) {
+Rate bullet_rate(const spec::Scene& scene, long steps, int reps) {
   LocalContext ctx(scene);
   auto model = world::compile_world(scene, ctx);
-  std::vector<double> rates;
+  std::vector<double> wall, cpu;
   for (int r = 0; r < reps; ++r) {
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher(&config);
@@ -100,11 +117,13 @@ double bullet_rate(const spec::Scene& scene, long steps, int reps) {
     auto mb = world::make_multibody(model->bodies[0], false);
     w.addMultiBody(mb.get());
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
     for (long k = 0; k < steps; ++k) w.stepSimulation(scene.experiment.step, 0, scene.experiment.step);
-    rates.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(steps / (thread_cpu_seconds() - c0));
+    wall.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     w.removeMultiBody(mb.get());
   }
-  return median(rates);
+  return {median(wall), median(cpu)};
 }
 
 spec::Scene load(const dsl::LoadResult& r, const char* what) {
@@ -124,14 +143,17 @@ int main() {
   const long steps = 20000;   // 10 s simulated
   const int reps = 5;
   const double real_time = 1.0 / one.experiment.step;
-  const double base = bullet_rate(one, steps, reps);
-  const double r1 = world_rate(one, steps, reps);
-  const double r2 = world_rate(pair, steps, reps);
-  std::printf("bench_physics: dt = %.2f ms, %ld steps x %d runs, median\n", one.experiment.step * 1e3, steps, reps);
-  std::printf("  baseline: Bullet alone, 1 humanoid, no forces     %9.0f steps/s  %6.1fx real time\n", base, base / real_time);
-  std::printf("  1 humanoid, paper contact, PD, sensors            %9.0f steps/s  %6.1fx real time  (%.2f of baseline; goal 40x)\n",
-              r1, r1 / real_time, r1 / base);
-  std::printf("  2 humanoids + 11 couplings                        %9.0f steps/s  %6.1fx real time  (%.2f of baseline; goal 20x)\n",
-              r2, r2 / real_time, r2 / base);
+  const Rate base = bullet_rate(one, steps, reps);
+  const Rate r1 = world_rate(one, steps, reps);
+  const Rate r2 = world_rate(pair, steps, reps);
+  std::printf("bench_physics: dt = %.2f ms, %ld steps x %d runs, median; steps/s by wall clock | by thread CPU time\n",
+              one.experiment.step * 1e3, steps, reps);
+  auto row = [&](const char* what, const Rate& r, const char* goal) {
+    std::printf("  %-44s %8.0f | %8.0f steps/s  %5.1fx | %5.1fx real time  %.2f of baseline (CPU)%s\n", what, r.wall, r.cpu,
+                r.wall / real_time, r.cpu / real_time, r.cpu / base.cpu, goal);
+  };
+  row("baseline: Bullet alone, 1 humanoid, no forces", base, "");
+  row("1 humanoid, paper contact, PD, sensors", r1, "; goal 40x");
+  row("2 humanoids + 11 couplings", r2, "; goal 20x");
   return 0;
 }
