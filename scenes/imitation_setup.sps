@@ -3,7 +3,7 @@
 # adaptive pattern generator, PD servo, error E(t). The importing scene declares the gains
 # k_h, k_r, k_w (as `param`) before importing this file and adds the experiment.
 # The robot starts with the sinusoidal walker (as scenes/walk.sps) and is handed over to the
-# pattern generator by `handover` before the observation starts to matter.
+# pattern generator by `handover` (12-15 s), before the first switch of the observation.
 import "bodies/humanoid22.sps"
 
 param cop_offset = 0 rad
@@ -42,10 +42,13 @@ style pg_style { model = walk; input user_motion.style gain k_w = k_w }   # Eq. 
 controller pg_out = pattern { model = walk; phase = pg.phase; style = pg_style.w }
 controller starter = sine_walker {
   body = robot; phase = pg.phase
-  roll_amplitude = 4 deg; lift_amplitude = 4 deg; step_amplitude = 6 deg
-  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 2.5 deg
+  # the working gait of walk.sps, ramped in faster: sway from 1 s, steps from 4 s, stride from 8 s
+  roll_amplitude = 3 deg; lift_amplitude = 4 deg; step_amplitude = 2 deg; lift_offset = 3.14159 rad
+  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 1.5 deg
+  hip_roll_bias = 4 deg
+  sway_start = 1 s; step_start = 4 s; walk_start = 8 s
 }
-controller handover = signal_blend { a = starter.y; b = pg_out.y; size = 22; start = 3 s; ramp = 2 s }
+controller handover = signal_blend { a = starter.y; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
 controller robot_pd = pd { body = robot; joints = all; target = handover.y
                            kp = 2000 N*m/rad; kd = 100 N*m*s/rad }
 controller err = tracking_error { a = pg_out.y; b = observed.y }

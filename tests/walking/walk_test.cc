@@ -44,11 +44,15 @@ TEST(WalkScene, DISABLED_Probe) {
   }
   const char* dur = std::getenv("SP_WALK_DURATION");
   MiniRecord rec;
-  WalkSummary s = run_walk(std::getenv("SP_WALK_SCENE") ? std::getenv("SP_WALK_SCENE") : "scenes/walk.sps", sets,
-                           dur ? std::atof(dur) : 0.0, {"walker.phase", "cop.phase", "robot.cop", "robot.base.rpy", "robot.l_foot.fz", "robot.r_foot.fz"}, &rec);
+  const char* scene = std::getenv("SP_WALK_SCENE");
+  const char* phase = std::getenv("SP_WALK_PHASE");   // the controller phase signal (default walker.phase)
+  WalkSummary s = run_walk(scene ? scene : "scenes/walk.sps", sets, dur ? std::atof(dur) : 0.0,
+                           {phase ? phase : "walker.phase", "cop.phase", "robot.cop", "robot.base.rpy", "robot.l_foot.fz",
+                            "robot.r_foot.fz"},
+                           &rec);
   ASSERT_TRUE(s.loaded) << s.errors;
   const int x = rec.column("robot.base.pos[0]"), y = rec.column("robot.base.pos[1]"), h = rec.column("robot.base.height"),
-            pw = rec.column("walker.phase"), pc = rec.column("cop.phase"), cy = rec.column("robot.cop[1]"),
+            pw = rec.column(phase ? phase : "walker.phase"), pc = rec.column("cop.phase"), cy = rec.column("robot.cop[1]"),
             roll = rec.column("robot.base.rpy[0]"), pitch = rec.column("robot.base.rpy[1]"),
             fl = rec.column("robot.l_foot.fz"), fr = rec.column("robot.r_foot.fz");
   const char* every = std::getenv("SP_WALK_EVERY");
