@@ -34,7 +34,7 @@ estimator cop = cop_phase { signal = robot.cop[1]; omega = omega_robot; cutoff =
 oscillator pg = phase {
   omega = omega_robot
   initial = 0 rad
-  input user_motion.phase gain k_h = k_h
+  input user_motion.phase gain k_h = when(t > 15 s, k_h, 0 /s)   # on after the hand-over
   input cop.phase gain k_r = k_r offset cop_offset
 }
 style pg_style { model = walk; input user_motion.style gain k_w = k_w }   # Eq. 7
