@@ -9,14 +9,6 @@ namespace {
 
 using Op = spec::Expr::Op;
 
-spec::Expr op(Op o, std::vector<spec::Expr> args, std::string name = {}) {
-  spec::Expr e;
-  e.op = o;
-  e.args = std::move(args);
-  e.name = std::move(name);
-  return e;
-}
-spec::Expr loc(const std::string& n) { return op(Op::Local, {}, n); }
 
 // oscillator_type vdp(mu = 1) { state x = 2; state v = 0; input u
 //   d x / dt = v;  d v / dt = mu * (1 - x^2) * v - x + u;  output phase = atan2(-v, x) }

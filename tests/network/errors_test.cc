@@ -73,9 +73,7 @@ TEST(NetworkErrors, UnknownLocalInACustomTypeIsAnErrorAtTheExpression) {
   spec::CustomType t;
   t.name = "lin";
   t.states = {{"x", 1.0, {}}};
-  spec::Expr e;
-  e.op = Op::Local;
-  e.name = "y";
+  spec::Expr e = loc("y");
   e.span = at(8, 14);
   t.rhs.push_back(e);
   h.scene.network.types.push_back(t);
@@ -94,15 +92,7 @@ TEST(NetworkErrors, NonFiniteDerivativeStopsTheRunWithNameLocationAndTime) {
   spec::CustomType t;
   t.name = "blowup";
   t.states = {{"x", 0.0, {}}};
-  spec::Expr tm;
-  tm.op = Op::Time;
-  spec::Expr arg;
-  arg.op = Op::Sub;
-  arg.args = {num(0.90013), tm};
-  spec::Expr rhs;
-  rhs.op = Op::Call;
-  rhs.name = "sqrt";
-  rhs.args = {arg};
+  spec::Expr rhs = op(Op::Call, {op(Op::Sub, {num(0.90013), op(Op::Time)})}, "sqrt");
   t.rhs.push_back(rhs);
   h.scene.network.types.push_back(t);
   spec::Oscillator o;

@@ -62,6 +62,16 @@ struct Harness {
   }
 };
 
+/// An expression node with arguments (and a name for calls, locals and signals).
+inline spec::Expr op(spec::Expr::Op o, std::vector<spec::Expr> args = {}, std::string name = {}) {
+  spec::Expr e;
+  e.op = o;
+  e.args = std::move(args);
+  e.name = std::move(name);
+  return e;
+}
+/// A name local to a custom oscillator type.
+inline spec::Expr loc(const std::string& n) { return op(spec::Expr::Op::Local, {}, n); }
 /// An Expr constant / a signal reference, for building specs by hand.
 inline spec::Expr num(double v) { return spec::Expr::constant(v); }
 inline spec::Expr sig(const std::string& n) {

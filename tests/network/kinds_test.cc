@@ -83,15 +83,8 @@ TEST(ImEx, StiffCustomBlockImplicitPhaseOscillatorExplicit) {
   spec::CustomType t;
   t.name = "relax";
   t.states = {{"x", 0.0, {}}};
-  spec::Expr x;
-  x.op = spec::Expr::Op::Local;
-  x.name = "x";
-  spec::Expr d;
-  d.op = spec::Expr::Op::Sub;
-  d.args = {x, num(1.0)};
-  spec::Expr rhs;
-  rhs.op = spec::Expr::Op::Mul;
-  rhs.args = {num(-1000.0), d};
+  using Op = spec::Expr::Op;
+  spec::Expr rhs = op(Op::Mul, {num(-1000.0), op(Op::Sub, {loc("x"), num(1.0)})});
   t.rhs.push_back(rhs);
   h.scene.network.types.push_back(t);
   spec::Oscillator c;

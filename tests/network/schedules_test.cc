@@ -8,12 +8,6 @@ namespace {
 
 using Op = spec::Expr::Op;
 
-spec::Expr op(Op o, std::vector<spec::Expr> args) {
-  spec::Expr e;
-  e.op = o;
-  e.args = std::move(args);
-  return e;
-}
 spec::Expr time_expr() { return op(Op::Time, {}); }
 
 // One oscillator "pg" (omega 4) driven by a held external phase 5 t with gain `gain`.
