@@ -1,6 +1,6 @@
 # Paper Fig. 4 (Sec. 2.2): three coupled phase oscillators. phi1 is coupled to phi2 (K1)
 # and phi3 (K3); each of them is coupled back to phi1 (K2, K4). The network locks at the
-# common frequency W = (K2 K4 w1 + K1 K4 w2 + K2 K3 w3)/(K2 K4 + K1 K4 + K2 K3) = 4.3929 rad/s,
+# common frequency W = (K2 K4 w1 + K1 K4 w2 + K2 K3 w3)/(K2 K4 + K1 K4 + K2 K3) = 4.3857 rad/s,
 # with sin(phi1 - phi2) = (W - w2)/K2 and sin(phi1 - phi3) = (W - w3)/K4 (docs/network.md;
 # the paper's step-by-step w** = 4.4333 rad/s is the weak-coupling approximation).
 #   stylephase run examples/fig4_three_oscillators.sps
