@@ -16,8 +16,8 @@ experiment coupling_sweep {
             observed.style, err.error, robot.base.pos, robot.base.height]
   fall when robot.base.height < 0.5 m
   metric E_mean = mean(err.error) from 5 s
-  metric phase_diff_after_first = mean(abs(wrap(pg.phase - user_motion.phase))) from 30 s to 37.5 s
-  metric phase_diff_after_second = mean(abs(wrap(pg.phase - user_motion.phase))) from 42.5 s
+  metric phase_diff_after_first = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 30 s to 37.5 s
+  metric phase_diff_after_second = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 42.5 s
   metric forward = final(robot.base.pos[0])
   sweep k_h in [10, 12.5, 30, 100, 150, 200, 250, 300] /s
 }

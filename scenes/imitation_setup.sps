@@ -8,6 +8,10 @@ import "bodies/humanoid22.sps"
 
 param cop_offset = 0 rad
 param omega_robot = 6.2832 rad/s        # the pattern generator's own speed (1 s cycle)
+# The learned model's phase origin relative to the walker's oscillator phase (alignment puts
+# phase 0 where the first training sequence starts): model phase = pg.phase + this.
+# Measured by scenes/measure_phase_offset.sps (atan2 of its off_sin, off_cos metrics).
+param model_phase_offset = -2.827 rad
 
 world { gravity = [0, 0, -9.81] m/s^2 }
 ground {
@@ -34,12 +38,13 @@ estimator cop = cop_phase { signal = robot.cop[1]; omega = omega_robot; cutoff =
 oscillator pg = phase {
   omega = omega_robot
   initial = 0 rad
-  input user_motion.phase gain k_h = when(t > 15 s, k_h, 0 /s)   # on after the hand-over
+  input user_motion.phase gain k_h = when(t > 15 s, k_h, 0 /s) offset model_phase_offset   # on after the hand-over
   input cop.phase gain k_r = k_r offset cop_offset
 }
 style pg_style { model = walk; input user_motion.style gain k_w = k_w }   # Eq. 7
 
-controller pg_out = pattern { model = walk; phase = pg.phase; style = pg_style.w }
+controller pg_out = pattern { model = walk; phase = pg.phase; style = pg_style.w
+                              phase_offset = model_phase_offset }
 controller starter = sine_walker {
   body = robot; phase = pg.phase
   # the working gait of walk.sps, ramped in faster: sway from 1 s, steps from 4 s, stride from 8 s

@@ -12,6 +12,7 @@ class PatternNode : public engine::Node {
  public:
   struct Slots {
     engine::InputId phase = -1, style = -1, rate = -1;
+    double phase_offset = 0.0;   ///< [rad] model phase = input phase + offset
     engine::SignalSlot y, ydot;
   };
   PatternNode(std::shared_ptr<const LearnedModel> m, Slots s, std::string name)
@@ -22,7 +23,7 @@ class PatternNode : public engine::Node {
     const int D = model_->channels(), J = model_->styles();
     thread_local Eigen::MatrixXd F, dF;  // sized once per thread, then reused
     if (F.rows() != D || F.cols() != J) F.resize(D, J);
-    const double phi = ctx.in1(s_.phase);
+    const double phi = ctx.in1(s_.phase) + s_.phase_offset;
     auto w_in = ctx.in(s_.style);
     Eigen::Map<const Eigen::VectorXd> w(w_in.data(), J);
     Eigen::Map<Eigen::VectorXd> y(ctx.signals.data() + s_.y.offset, D);
@@ -91,6 +92,13 @@ std::unique_ptr<engine::Node> make_pattern_node(const spec::Node& n, engine::Bui
   if (exact && exact->flag)
     model = std::make_shared<const LearnedModel>(model->with_evaluation(Evaluation::Exact));
   PatternNode::Slots s;
+  if (const spec::Value* off = n.param("phase_offset")) {
+    if (!off->expr.is_const()) {
+      ctx.error(off->span, "pattern '" + n.name + "': phase_offset must be a constant");
+      return nullptr;
+    }
+    s.phase_offset = off->expr.value;
+  }
   s.phase = ctx.input(phase->str, 1, phase->span);
   s.style = ctx.input(style->str, model->styles(), style->span);
   if (rate) s.rate = ctx.input(rate->str, 1, rate->span);

@@ -9,11 +9,14 @@ namespace sp::expr {
 
 using Code = Instr::Code;
 
+// [-pi, pi), as the language reference and the checker's constant folding define `wrap`,
+// so that abs(wrap(a - b)) is the distance between two phases.
 double wrap_angle(double x) {
-  constexpr double two_pi = 2.0 * std::numbers::pi;
-  double r = std::fmod(x, two_pi);
+  constexpr double pi = std::numbers::pi, two_pi = 2.0 * std::numbers::pi;
+  double r = std::fmod(x + pi, two_pi);
   if (r < 0) r += two_pi;
-  return r >= two_pi ? 0.0 : r;
+  if (r >= two_pi) r = 0.0;
+  return r - pi;
 }
 
 namespace {

@@ -98,7 +98,7 @@ class CompiledExpr {
 /// Compiles `e`; errors go to `on_error` and the result is then a NaN constant.
 CompiledExpr compile(const spec::Expr& e, const Names& names, const ErrorFn& on_error);
 
-/// Wraps an angle to [0, 2 pi).
+/// Wraps an angle to [-pi, pi) (the language's `wrap`).
 double wrap_angle(double x);
 
 }  // namespace sp::expr

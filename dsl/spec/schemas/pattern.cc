@@ -32,6 +32,11 @@ void register_pattern_schemas(SchemaRegistry& reg) {
   ParamSchema exact = param("exact", Value::Kind::Bool, false,
                             "evaluate the GP bases exactly instead of the fast table");
   exact.fallback = Value{.kind = Value::Kind::Bool, .flag = false};
+  // The learned model's phase origin is where alignment put it, not the origin of the
+  // oscillator that drives the pattern: the offset maps one onto the other.
+  ParamSchema offset = param("phase_offset", Value::Kind::Expr, false,
+                             "added to the phase input before evaluating the model [rad]");
+  offset.fallback = Value{};
   pg.params = {
       param("model", Value::Kind::String, true, "name of a pattern_model node"),
       param("phase", Value::Kind::Signal, true, "phase signal phi [rad], e.g. pg.phase"),
@@ -39,6 +44,7 @@ void register_pattern_schemas(SchemaRegistry& reg) {
       param("rate", Value::Kind::Signal, false,
             "phase velocity dphi/dt [1/s]; when given, ydot = dF/dphi w dphi/dt, else ydot = 0"),
       exact,
+      offset,
   };
   pg.outputs = {{"y", -1, "joint-angle references [rad], size D of the model"},
                 {"ydot", -1, "their time derivatives [rad/s], size D"}};

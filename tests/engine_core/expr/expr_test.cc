@@ -82,7 +82,7 @@ TEST(Expr, OperatorsAndFunctionsMatchTheLibrary) {
       {node(Op::Not, {x}), 0},
       {node(Op::If, {node(Op::Gt, {x, num(0.5)}), num(10), num(20)}), 10},
       {call("atan2", {y, x}), std::atan2(-1.3, 0.7)},
-      {call("wrap", {y}), 2 * M_PI - 1.3},
+      {call("wrap", {y}), -1.3},   // wrap maps to [-pi, pi), as in the language reference
       {call("clamp", {y, num(-1), num(1)}), -1},
       {call("min", {x, y}), -1.3},
       {call("max", {x, y}), 0.7},
