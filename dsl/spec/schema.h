@@ -22,6 +22,18 @@ struct ParamSchema {
   std::string doc;
 };
 
+/// A parameter schema with its name, kind, dimension, required flag and doc set; the shared
+/// starting point of every area's schema builders (dsl/spec/schemas/*.cc).
+inline ParamSchema make_param(std::string name, Value::Kind kind, Dim dim, bool required, std::string doc) {
+  ParamSchema p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.dim = dim;
+  p.required = required;
+  p.doc = std::move(doc);
+  return p;
+}
+
 struct OutputSchema {
   std::string name;   ///< "phase", "style", ...
   int size = 1;       ///< -1: known only at compile time (e.g. the style dimension of a model)

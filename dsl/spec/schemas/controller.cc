@@ -20,21 +20,11 @@ ParamSchema number(const std::string& name, Dim dim, double fallback, const std:
 }
 
 ParamSchema name_param(const std::string& name, Value::Kind kind, bool required, const std::string& doc) {
-  ParamSchema p;
-  p.name = name;
-  p.kind = kind;
-  p.required = required;
-  p.doc = doc;
-  return p;
+  return make_param(name, kind, Dim{}, required, doc);
 }
 
 ParamSchema vector_param(const std::string& name, Dim dim, const std::string& doc) {
-  ParamSchema p;
-  p.name = name;
-  p.kind = Value::Kind::Vector;
-  p.dim = dim;
-  p.doc = doc;
-  return p;
+  return make_param(name, Value::Kind::Vector, dim, false, doc);
 }
 
 NodeSchema sine_walker_schema() {

@@ -21,13 +21,7 @@ ParamSchema num(std::string name, Dim dim, std::optional<double> fallback, std::
 }
 
 ParamSchema of_kind(std::string name, K kind, bool required, std::string doc, Dim dim = {}) {
-  ParamSchema p;
-  p.name = std::move(name);
-  p.kind = kind;
-  p.dim = dim;
-  p.required = required;
-  p.doc = std::move(doc);
-  return p;
+  return make_param(std::move(name), kind, dim, required, std::move(doc));
 }
 
 ParamSchema flag(std::string name, bool fallback, std::string doc) {

@@ -30,13 +30,7 @@ ParamSchema num(std::string name, Dim dim, std::optional<double> fallback, std::
 }
 
 ParamSchema of_kind(std::string name, K kind, bool required, Dim dim, std::string doc) {
-  ParamSchema p;
-  p.name = std::move(name);
-  p.kind = kind;
-  p.dim = dim;
-  p.required = required;
-  p.doc = std::move(doc);
-  return p;
+  return make_param(std::move(name), kind, dim, required, std::move(doc));
 }
 
 NodeSchema oscillator(std::string kind, std::string doc, std::vector<ParamSchema> params,

@@ -6,12 +6,7 @@ namespace sp::spec {
 namespace {
 
 ParamSchema param(std::string name, Value::Kind kind, bool required, std::string doc) {
-  ParamSchema p;
-  p.name = std::move(name);
-  p.kind = kind;
-  p.required = required;
-  p.doc = std::move(doc);
-  return p;
+  return make_param(std::move(name), kind, Dim{}, required, std::move(doc));
 }
 
 }  // namespace

@@ -6,13 +6,7 @@ namespace sp::spec {
 namespace {
 
 ParamSchema param(std::string name, Value::Kind kind, Dim dim, bool required, std::string doc) {
-  ParamSchema p;
-  p.name = std::move(name);
-  p.kind = kind;
-  p.dim = dim;
-  p.required = required;
-  p.doc = std::move(doc);
-  return p;
+  return make_param(std::move(name), kind, dim, required, std::move(doc));
 }
 
 ParamSchema number(std::string name, Dim dim, std::optional<double> fallback, std::string doc) {
