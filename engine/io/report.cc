@@ -84,16 +84,17 @@ const DATA = __DATA__;
 const COLORS=['#1f77b4','#d62728','#2ca02c','#ff7f0e','#9467bd','#8c564b','#e377c2','#7f7f7f','#bcbd22','#17becf'];
 const m=DATA.manifest, sig=DATA.signals, t=sig['t']||[];
 document.getElementById('summary').innerHTML=
- `<p>Outcome: <b class="${m.complete?'ok':'bad'}">${m.outcome_text||m.outcome}</b>`+
+ `<p>Outcome: <b class="${m.outcome==='completed'?'ok':'bad'}">${m.outcome_text||m.outcome}</b>`+
  (m.complete?'':' &mdash; the data covers only part of the experiment')+`</p>`+
  `<p>Experiment <b>${(m.experiment||{}).name||''}</b>: duration ${(m.experiment||{}).duration} s, step ${(m.experiment||{}).step} s, seed ${(m.experiment||{}).seed}; scene ${(m.scene_files||[]).map(f=>f.path).join(', ')}</p>`;
 const mt=Object.entries(DATA.metrics||{});
 document.getElementById('metrics').innerHTML=mt.length?'<table><tr><th>metric</th><th>value</th></tr>'+
  mt.map(([k,v])=>`<tr><td>${k}</td><td>${v===null?'undefined':v}</td></tr>`).join('')+'</table>':'<p>none</p>';
 document.getElementById('manifest').textContent=JSON.stringify(m,null,2);
-// Plots: one chart per entity (the name before the first dot), at most 10 series each.
+// Plots: one chart per signal (its elements [i] together), at most 10 series each, so that
+// quantities of different scales (a phase and a style) do not share an axis.
 const groups={};
-for(const k of Object.keys(sig)){ if(k==='t')continue; const g=k.split('.')[0]; (groups[g]=groups[g]||[]).push(k); }
+for(const k of Object.keys(sig)){ if(k==='t')continue; const g=k.replace(/\[\d+\]$/,''); (groups[g]=groups[g]||[]).push(k); }
 function plot(parent,title,names){
  const W=1000,H=220,L=60,R=10,T=20,B=30;
  const c=document.createElement('canvas'); c.width=W;c.height=H; const x=c.getContext('2d');
