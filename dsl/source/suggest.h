@@ -1,15 +1,9 @@
-// "Did you mean" suggestions: the closest candidate by edit distance.
+// The front end's "did you mean" suggestions are the shared ones of dsl/spec/suggest.h.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "dsl/spec/suggest.h"
 
 namespace sp::dsl {
-
-/// The candidate closest to `name` (Damerau-Levenshtein), or empty when none is close enough.
-std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
-
-/// A note "did you mean `x`?" for the closest candidate, or nothing.
-std::vector<std::string> did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
-
+using spec::closest_name;
+using spec::did_you_mean;
 }  // namespace sp::dsl

@@ -1,6 +1,7 @@
 #include "engine/plugin/signals.h"
 
-#include <algorithm>
+#include "dsl/spec/suggest.h"
+
 #include <charconv>
 
 namespace sp::engine {
@@ -36,29 +37,15 @@ std::optional<SignalSlot> SignalTable::find(const std::string& name) const {
   return std::nullopt;
 }
 
-static size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
+std::string SignalTable::closest(const std::string& name) const {
+  return spec::closest_name(name, names());
 }
 
-std::string SignalTable::closest(const std::string& name) const {
-  std::string best;
-  size_t best_d = std::max<size_t>(2, name.size() / 3) + 1;
-  for (const auto& [n, _] : entries_) {
-    size_t d = edit_distance(name, n);
-    if (d < best_d) {
-      best_d = d;
-      best = n;
-    }
-  }
-  return best;
+std::vector<std::string> SignalTable::names() const {
+  std::vector<std::string> out;
+  out.reserve(entries_.size());
+  for (const auto& [n, _] : entries_) out.push_back(n);
+  return out;
 }
 
 }  // namespace sp::engine

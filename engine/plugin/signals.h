@@ -30,6 +30,8 @@ class SignalTable {
   int total_size() const { return total_; }
   /// Closest existing name, for "did you mean" notes; empty if none is close.
   std::string closest(const std::string& name) const;
+  /// Every signal name, in the order added.
+  std::vector<std::string> names() const;
 
  private:
   std::vector<std::pair<std::string, SignalSlot>> entries_;

@@ -1,5 +1,7 @@
 #include "engine/run/build_context.h"
 
+#include "dsl/spec/suggest.h"
+
 #include <filesystem>
 
 namespace sp::run {
@@ -35,8 +37,7 @@ std::vector<engine::SignalSlot> RunBuildContext::resolve_inputs() {
     auto s = table_.find(p.signal);
     if (!s) {
       SceneError e{p.span, "unknown signal '" + p.signal + "'", {}};
-      std::string near = table_.closest(p.signal);
-      if (!near.empty()) e.notes.push_back("did you mean '" + near + "'?");
+      e.notes = spec::did_you_mean(p.signal, table_.names());
       errors_.push_back(std::move(e));
       out.push_back({});
       continue;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "dsl/spec/suggest.h"
 #include "engine/run/build_context.h"
 #include "engine/run/scalar_expr.h"
 
@@ -68,8 +69,7 @@ void add_record_columns(const std::string& name, const spec::Span& span, const e
   auto s = table.find(name);
   if (!s) {
     SceneError e{span, "cannot record unknown signal '" + name + "'", {}};
-    std::string near = table.closest(name);
-    if (!near.empty()) e.notes.push_back("did you mean '" + near + "'?");
+    e.notes = spec::did_you_mean(name, table.names());
     errors.push_back(std::move(e));
     return;
   }

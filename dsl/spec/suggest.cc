@@ -1,8 +1,8 @@
-#include "dsl/source/suggest.h"
+#include "dsl/spec/suggest.h"
 
 #include <algorithm>
 
-namespace sp::dsl {
+namespace sp::spec {
 
 namespace {
 size_t distance(const std::string& a, const std::string& b) {
@@ -43,4 +43,4 @@ std::vector<std::string> did_you_mean(const std::string& name, const std::vector
   return {"did you mean `" + c + "`?"};
 }
 
-}  // namespace sp::dsl
+}  // namespace sp::spec
