@@ -1,8 +1,11 @@
 // Physics speed: steps per second of the standing 22-DOF humanoid and of two humanoids
 // joined by 11 couplings, the paper's contact model (8 foot corners each), 0.5 ms step,
 // one thread. Each figure is a median of repeated runs in this process, printed with its
-// real-time factor and its ratio to the baseline measured here: Bullet stepping the same
-// humanoid with no sensors, contact, couplings or PD (our overhead on top of Bullet).
+// real-time factor and its ratio to the baseline measured here: Bullet's world
+// (btMultiBodyDynamicsWorld::stepSimulation) stepping the same humanoid with no sensors,
+// contact, couplings or PD. The scenes run as a run does (Stepping::Auto: each multibody
+// stepped directly, docs/physics.md) and, for comparison, through stepSimulation; the
+// second baseline line is Bullet alone stepped directly.
 #include <time.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 
 #include "dsl/load.h"
 #include "engine/world/bullet.h"
+#include "engine/world/direct_step.h"
 #include "engine/world/multibody_factory.h"
 #include "engine/world/world_model.h"
 
@@ -71,7 +75,7 @@ double median(std::vector<double> v) {
 }
 
 // Steps per second of `steps` run-loop steps (sensors, then step), median of `reps`.
-Rate world_rate(const spec::Scene& scene, long steps, int reps) {
+Rate world_rate(const spec::Scene& scene, long steps, int reps, world::Stepping stepping) {
   LocalContext ctx(scene);
   auto model = world::compile_world(scene, ctx);
   if (!model || !ctx.errors.empty()) {
@@ -81,7 +85,11 @@ Rate world_rate(const spec::Scene& scene, long steps, int reps) {
   std::vector<double> wall, cpu;
   const std::vector<engine::SignalSlot> inputs;
   for (int r = 0; r < reps; ++r) {
-    world::WorldSim sim(*model);
+    world::WorldSim sim(*model, stepping);
+    if (stepping == world::Stepping::Auto && !sim.steps_directly()) {
+      std::fprintf(stderr, "bench_physics: expected direct stepping\n");
+      std::exit(1);
+    }
     std::vector<double> state(sim.state_size()), sig(ctx.table.total_size());
     sim.initial_state(state);
     sim.load_state(state);
@@ -102,8 +110,9 @@ Rate world_rate(const spec::Scene& scene, long steps, int reps) {
   return {median(wall), median(cpu)};
 }
 
-// Baseline: Bullet alone stepping the same humanoid (no forces of ours, no sensors).
-Rate bullet_rate(const spec::Scene& scene, long steps, int reps) {
+// Baseline: Bullet alone stepping the same humanoid (no forces of ours, no sensors), through
+// the world's stepSimulation or (direct) with the world's per-multibody calls only.
+Rate bullet_rate(const spec::Scene& scene, long steps, int reps, bool direct) {
   LocalContext ctx(scene);
   auto model = world::compile_world(scene, ctx);
   std::vector<double> wall, cpu;
@@ -116,9 +125,16 @@ Rate bullet_rate(const spec::Scene& scene, long steps, int reps) {
     w.setGravity(btVector3(0, 0, 0));
     auto mb = world::make_multibody(model->bodies[0], false);
     w.addMultiBody(mb.get());
+    world::DirectStepper stepper;
+    const double dt = scene.experiment.step;
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = thread_cpu_seconds();
-    for (long k = 0; k < steps; ++k) w.stepSimulation(scene.experiment.step, 0, scene.experiment.step);
+    for (long k = 0; k < steps; ++k) {
+      if (direct)
+        stepper.step(w, *mb, dt);
+      else
+        w.stepSimulation(dt, 0, dt);
+    }
     cpu.push_back(steps / (thread_cpu_seconds() - c0));
     wall.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     w.removeMultiBody(mb.get());
@@ -143,17 +159,23 @@ int main() {
   const long steps = 20000;   // 10 s simulated
   const int reps = 5;
   const double real_time = 1.0 / one.experiment.step;
-  const Rate base = bullet_rate(one, steps, reps);
-  const Rate r1 = world_rate(one, steps, reps);
-  const Rate r2 = world_rate(pair, steps, reps);
+  const Rate base = bullet_rate(one, steps, reps, false);
+  const Rate base_direct = bullet_rate(one, steps, reps, true);
+  const Rate r1_world = world_rate(one, steps, reps, world::Stepping::World);
+  const Rate r1 = world_rate(one, steps, reps, world::Stepping::Auto);
+  const Rate r2_world = world_rate(pair, steps, reps, world::Stepping::World);
+  const Rate r2 = world_rate(pair, steps, reps, world::Stepping::Auto);
   std::printf("bench_physics: dt = %.2f ms, %ld steps x %d runs, median; steps/s by wall clock | by thread CPU time\n",
               one.experiment.step * 1e3, steps, reps);
   auto row = [&](const char* what, const Rate& r, const char* goal) {
-    std::printf("  %-44s %8.0f | %8.0f steps/s  %5.1fx | %5.1fx real time  %.2f of baseline (CPU)%s\n", what, r.wall, r.cpu,
+    std::printf("  %-58s %8.0f | %8.0f steps/s  %5.1fx | %5.1fx real time  %.2f of baseline (CPU)%s\n", what, r.wall, r.cpu,
                 r.wall / real_time, r.cpu / real_time, r.cpu / base.cpu, goal);
   };
   row("baseline: Bullet alone, 1 humanoid, no forces", base, "");
+  row("Bullet alone, 1 humanoid, no forces, direct stepping", base_direct, "");
+  row("1 humanoid, paper contact, PD, sensors, via stepSimulation", r1_world, "");
   row("1 humanoid, paper contact, PD, sensors", r1, "; goal 40x");
+  row("2 humanoids + 11 couplings, via stepSimulation", r2_world, "");
   row("2 humanoids + 11 couplings", r2, "; goal 20x");
   return 0;
 }

@@ -26,11 +26,24 @@ std::unique_ptr<const WorldModel> compile_world(const spec::Scene& scene, engine
 /// True for node kinds the world implements ("pd", "joint_torque"): the run compiler skips them.
 bool handles_node_kind(const std::string& kind);
 
+/// How WorldSim advances Bullet by one step.
+enum class Stepping {
+  /// Direct when the scene allows it, else World. Direct steps each btMultiBody itself with
+  /// the calls btMultiBodyDynamicsWorld::stepSimulation makes for it (gravity, articulated-
+  /// body velocity step, position step, force clearing) and skips what such a scene does not
+  /// use (collision detection, islands, constraint solver, interpolation transforms): the
+  /// same result bit for bit, faster. Used with the spring-damper ground and Bullet's
+  /// semi-implicit Euler; a `bullet` ground or the RK4 integrator steps through the world.
+  Auto,
+  /// Always btMultiBodyDynamicsWorld::stepSimulation (the reference for tests and benchmarks).
+  World,
+};
+
 /// Mutable workspace owning the btMultiBodyDynamicsWorld of one run. Everything that
 /// determines the future lives in the flat state vector (save_state/load_state).
 class WorldSim {
  public:
-  explicit WorldSim(const WorldModel& model);
+  explicit WorldSim(const WorldModel& model, Stepping stepping = Stepping::Auto);
   ~WorldSim();
   WorldSim(const WorldSim&) = delete;
   WorldSim& operator=(const WorldSim&) = delete;
@@ -54,6 +67,8 @@ class WorldSim {
 
   /// The model this simulation runs.
   const WorldModel& model() const;
+  /// True if steps bypass btMultiBodyDynamicsWorld::stepSimulation (Stepping::Auto chose Direct).
+  bool steps_directly() const;
 
  private:
   struct Impl;

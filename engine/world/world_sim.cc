@@ -7,6 +7,7 @@
 #include "engine/world/bullet.h"
 #include "engine/world/bullet_ground.h"
 #include "engine/world/coupling_force.h"
+#include "engine/world/direct_step.h"
 #include "engine/world/divergence.h"
 #include "engine/world/ground_contact.h"
 #include "engine/world/inverse_inertia.h"
@@ -35,14 +36,17 @@ struct WorldSim::Impl {
   std::vector<std::vector<double>> tau;             // actuator torques of the last step
   std::vector<std::vector<double>> q, qd;           // joint state scratch per body
   std::vector<JointState> joint_state;
+  bool direct = false;                              // steps bypass stepSimulation (world.h)
+  DirectStepper stepper;
 
-  explicit Impl(const WorldModel& m) : model(m) {
+  Impl(const WorldModel& m, Stepping stepping) : model(m) {
     world.setGravity(to_bt(m.gravity));
     for (const BodyModel& b : m.bodies) {
       bodies.push_back(make_multibody(b, m.rk4));
       world.addMultiBody(bodies.back().get());
     }
     if (m.ground.model == spec::Ground::Model::Bullet) bullet_ground = std::make_unique<BulletGround>(m, bodies, world);
+    direct = stepping == Stepping::Auto && !m.rk4 && DirectStepper::applies(world);
     kin.resize(m.bodies.size());
     contact.resize(m.bodies.size());
     coupling.resize(m.couplings.size());
@@ -176,7 +180,7 @@ struct WorldSim::Impl {
   }
 };
 
-WorldSim::WorldSim(const WorldModel& model) : impl_(std::make_unique<Impl>(model)) {}
+WorldSim::WorldSim(const WorldModel& model, Stepping stepping) : impl_(std::make_unique<Impl>(model, stepping)) {}
 WorldSim::~WorldSim() = default;
 
 int WorldSim::state_size() const { return impl_->model.state_size; }
@@ -184,6 +188,7 @@ void WorldSim::save_state(std::span<double> out) const { impl_->save(out); }
 void WorldSim::load_state(std::span<const double> in) { impl_->load(in); }
 void WorldSim::initial_state(std::span<double> out) const { std::copy(impl_->initial.begin(), impl_->initial.end(), out.begin()); }
 const WorldModel& WorldSim::model() const { return impl_->model; }
+bool WorldSim::steps_directly() const { return impl_->direct; }
 
 void WorldSim::publish_sensors(double t, std::span<double> signals) {
   Impl& m = *impl_;
@@ -203,7 +208,10 @@ engine::StepStatus WorldSim::step(double t, double dt, std::span<double> signals
   m.ensure_forces(dt);
   m.apply_joint_torques(dt, signals, inputs);
   m.apply_contact_and_couplings(signals);
-  m.world.stepSimulation(dt, 0, dt);
+  if (m.direct)
+    for (auto& mb : m.bodies) m.stepper.step(m.world, *mb, dt);
+  else
+    m.world.stepSimulation(dt, 0, dt);
   m.refresh_kinematics();
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     std::string what = check_divergence(m.model.bodies[i], *m.bodies[i], m.kin[i], m.model.ground);

@@ -35,7 +35,7 @@ bool Harness::compile(const std::vector<std::pair<std::string, int>>& extra) {
   for (const auto& [name, size] : extra) ctx.table.add(name, size);
   inputs = ctx.resolve_inputs();
   if (!model || !ctx.errors.empty()) return false;
-  sim = std::make_unique<WorldSim>(*model);
+  sim = std::make_unique<WorldSim>(*model, stepping);
   signals.assign(ctx.table.total_size(), 0.0);
   std::vector<double> state(sim->state_size());
   sim->initial_state(state);

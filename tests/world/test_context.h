@@ -45,6 +45,7 @@ struct Harness {
   void set(const std::string& name, double v);
 
   spec::Scene scene;
+  Stepping stepping = Stepping::Auto;   ///< set before compile()
   TestContext ctx{scene};
   std::unique_ptr<const WorldModel> model;
   std::unique_ptr<WorldSim> sim;
