@@ -35,6 +35,17 @@ void print_report(const pattern::LearnReport& r, const std::vector<pattern::Sequ
               data[0].columns.size(), r.samples,
               opt.event_column.empty() ? "by cross-correlation with the shortest-period sequence"
                                        : ("at the first event of '" + opt.event_column + "'").c_str());
+  std::vector<std::string> held;  // channels that do not move in any demonstration
+  for (size_t k = 0; k < data[0].columns.size(); ++k) {
+    bool all = true;
+    for (const auto& s : data) all = all && s.constant[k];
+    if (all) held.push_back(data[0].columns[k]);
+  }
+  if (!held.empty()) {
+    std::printf("held still in every demonstration (kept, the pattern holds them):");
+    for (const auto& h : held) std::printf(" %s", h.c_str());
+    std::printf("\n");
+  }
   std::printf("\n%-28s %10s %10s %10s %12s\n", "sequence", "period", "period", "offset", "rmse");
   std::printf("%-28s %10s %10s %10s %12s\n", "", "[samples]", "[s]", "[samples]", "[deg]");
   for (size_t s = 0; s < r.sequences.size(); ++s) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "controllers/pattern/sequence.h"
 
 #include <cmath>
@@ -116,11 +117,14 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
       hi = std::max(hi, v);
       s.y(r, static_cast<int>(k)) = v * scale;
     }
-    if (hi - lo <= 1e-12 * std::max(1.0, std::abs(hi))) {
-      *error = path + ": column '" + name + "' is constant; drop it with --columns";
-      return false;
-    }
+    // A joint held still in a demonstration (an arm in a walking style, say) is data, not an
+    // error: the pattern holds it too. Only a demonstration in which nothing moves is refused.
+    s.constant.push_back(hi - lo <= 1e-12 * std::max(1.0, std::abs(hi)));
     s.columns.push_back(name);
+  }
+  if (std::all_of(s.constant.begin(), s.constant.end(), [](bool c) { return c; })) {
+    *error = path + ": every column is constant (nothing moves in this demonstration)";
+    return false;
   }
   if (!opt.event_column.empty()) {
     int e = t.find(opt.event_column);

@@ -15,6 +15,7 @@ struct Sequence {
   double dt = 0.0;                    ///< sample interval [s]
   Eigen::MatrixXd y;                  ///< L x D joint angles [rad]
   std::vector<int> events;            ///< sample indices where the event column is nonzero
+  std::vector<bool> constant;         ///< per channel: held at one value in this sequence
 };
 
 /// How to read demonstrations.
@@ -26,7 +27,8 @@ struct SequenceOptions {
 
 /// Loads one sequence. The first column is time (uniform, increasing). Fails with a message
 /// naming the file and column for: unknown columns, unknown or conflicting units, NaN,
-/// constant columns, non-uniform time, too few rows.
+/// non-uniform time, too few rows, and a sequence in which every column is constant. A single
+/// constant column is kept (a joint held still is part of a style) and flagged in `constant`.
 bool load_sequence(const std::string& path, const SequenceOptions& opt, Sequence* out,
                    std::string* error);
 

@@ -21,7 +21,7 @@ const std::vector<std::string> kLinkSignals = {"angle", "velocity", "torque", "p
                                                "linvel", "angvel", "force", "cop", "fz"};
 const std::vector<std::string> kBaseSignals = {"height", "pos", "rpy", "quat", "linvel", "angvel"};
 const std::vector<std::string> kJointsSignals = {"angle", "velocity", "torque"};
-const std::vector<std::string> kBodySignals = {"cop", "torque_total", "com", "mass", "contact_force"};
+const std::vector<std::string> kBodySignals = {"cop", "cop_heading", "torque_total", "com", "mass", "contact_force"};
 const std::vector<std::string> kSupportSignals = {"count", "polygon", "area", "margin"};
 bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 }  // namespace

@@ -38,6 +38,7 @@ BodySignals declare_body_signals(const world::BodyModel& b, bool contact_sensors
   }
   s.contact_force = out("contact_force", 3);
   s.cop = out("cop", 2);
+  s.cop_heading = out("cop_heading", 2);
   s.support_count = out("support.count", 1);
   s.support_polygon = out("support.polygon", 2 * b.n_contact_points);
   s.support_area = out("support.area", 1);

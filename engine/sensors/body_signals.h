@@ -37,6 +37,9 @@ struct BodySignals {
   std::vector<engine::SignalSlot> point_force;  ///< per BodyModel::points entry (invalid if not a contact point) [N]
   std::vector<ContactLinkSlots> contact_links;  ///< per link with contact points
   engine::SignalSlot contact_force, cop, support_count, support_polygon, support_area, cop_margin;
+  /// CoP relative to the base origin in the heading (yaw-only) frame: [forward, left] [m].
+  /// A walker's lateral CoP swing without its drift and turning (what a CoP phase observer needs).
+  engine::SignalSlot cop_heading;
 };
 
 /// Declares body `b`'s signals in ctx (node name = body name) and returns their slots.

@@ -76,6 +76,15 @@ void publish_contact(const BodyModel& b, const world::BodyKinematics& kin, const
   w.vec(s.contact_force, total);
   const Point2 cop = centre_of_pressure(b, kin, c, all);
   w.xy(s.cop, cop);
+  {
+    const LinkState& base = kin.links()[0];
+    const btVector3 origin = frame_origin(b, base, 0);
+    btScalar yaw, pitch, roll;
+    base.rot.getEulerYPR(yaw, pitch, roll);
+    const double dx = cop[0] - origin.x(), dy = cop[1] - origin.y();
+    const double cy = std::cos(yaw), sy = std::sin(yaw);
+    w.xy(s.cop_heading, Point2{cy * dx + sy * dy, -sy * dx + cy * dy});
+  }
   const std::vector<Point2> hull = support_polygon(touching);
   w.scalar(s.support_count, static_cast<double>(hull.size()));
   for (int k = 0; k < s.support_polygon.size; ++k) w.sig[s.support_polygon.offset + k] = 0.0;

@@ -42,6 +42,15 @@ TEST(Sequence, DegreesAreConvertedAndFlagsSkipped) {
   EXPECT_EQ(s.events, (std::vector<int>{0, 21, 42, 63, 84}));
 }
 
+TEST(Sequence, AHeldJointIsKeptAndFlagged) {
+  Sequence s;
+  std::string err;
+  std::string p = write("sp_seq_held.csv", wave(100, false, true));
+  ASSERT_TRUE(load_sequence(p, {{"a", "b"}, "deg", ""}, &s, &err)) << err;
+  EXPECT_EQ(s.constant, (std::vector<bool>{false, true}));
+  EXPECT_NEAR(s.y(7, 1), std::numbers::pi / 180, 1e-12);
+}
+
 TEST(Sequence, BadDataNamesTheFileAndColumn) {
   Sequence s;
   std::string err;
@@ -49,8 +58,8 @@ TEST(Sequence, BadDataNamesTheFileAndColumn) {
   EXPECT_FALSE(load_sequence(p, {{}, "deg", ""}, &s, &err));
   EXPECT_THAT(err, HasSubstr("sp_seq_nan.csv:9: column 'a' is NaN"));
   p = write("sp_seq_const.csv", wave(100, false, true));
-  EXPECT_FALSE(load_sequence(p, {{"a", "b"}, "deg", ""}, &s, &err));
-  EXPECT_THAT(err, HasSubstr("sp_seq_const.csv: column 'b' is constant"));
+  EXPECT_FALSE(load_sequence(p, {{"b"}, "deg", ""}, &s, &err));
+  EXPECT_THAT(err, HasSubstr("sp_seq_const.csv: every column is constant"));
   p = write("sp_seq_ok2.csv", wave(100));
   EXPECT_FALSE(load_sequence(p, {{"a", "knee"}, "deg", ""}, &s, &err));
   EXPECT_THAT(err, HasSubstr("no column 'knee'"));
