@@ -38,7 +38,7 @@ void print_report(const pattern::LearnReport& r, const std::vector<pattern::Sequ
   std::vector<std::string> held;  // channels that do not move in any demonstration
   for (size_t k = 0; k < data[0].columns.size(); ++k) {
     bool all = true;
-    for (const auto& s : data) all = all && s.constant[k];
+    for (const auto& s : data) all = all && k < s.constant.size() && s.constant[k];
     if (all) held.push_back(data[0].columns[k]);
   }
   if (!held.empty()) {

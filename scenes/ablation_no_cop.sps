@@ -5,6 +5,7 @@
 param k_h = 30 /s
 param k_r = 0 /s
 param k_w = 100 /s
+param omega_fast = 16 rad/s
 import "imitation_setup.sps"
 
 experiment ablation_no_cop {
@@ -16,7 +17,17 @@ experiment ablation_no_cop {
             observed.style, err.error, robot.base.pos, robot.base.height]
   fall when robot.base.height < 0.5 m
   metric E_mean = mean(err.error) from 5 s
-  metric phase_diff_after_first = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 30 s to 37.5 s
-  metric phase_diff_after_second = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 42.5 s
+  metric E_second_style = mean(err.error) from 25 s to 37.5 s
+  # Phase locking to the observation: |pg - observed| (true phase of the observed walker) and
+  # |pg - user_motion| (its online estimate, what pg is coupled to), from 5 s after the coupling
+  # starts (15 s) and after each switch (25 s, 37.5 s) to the next.
+  metric lock_before = mean(abs(wrap(pg.phase + model_phase_offset - observed.phase))) from 20 s to 25 s
+  metric lock_second_style = mean(abs(wrap(pg.phase + model_phase_offset - observed.phase))) from 30 s to 37.5 s
+  metric lock_third_style = mean(abs(wrap(pg.phase + model_phase_offset - observed.phase))) from 42.5 s
+  metric lock_est_before = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 20 s to 25 s
+  metric lock_est_second_style = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 30 s to 37.5 s
+  metric lock_est_third_style = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 42.5 s
+  metric cop_lock = mean(abs(wrap(cop.phase - pg.phase - cop_offset))) from 20 s
   metric forward = final(robot.base.pos[0])
+  metric speed = mean(robot.base.linvel[0]) from 20 s
 }

@@ -1,17 +1,19 @@
 # The shared set-up of the imitation experiments of Sec. 4.3 (imitation.sps,
 # ablation_no_cop.sps, coupling_sweep.sps): robot, ground, observed walker, estimators,
 # adaptive pattern generator, PD servo, error E(t). The importing scene declares the gains
-# k_h, k_r, k_w (as `param`) before importing this file and adds the experiment.
+# k_h, k_r, k_w and the observed second style's speed omega_fast (as `param`) before importing
+# this file and adds the experiment.
 # The robot starts with the sinusoidal walker (as scenes/walk.sps) and is handed over to the
 # pattern generator by `handover` (12-15 s), before the first switch of the observation.
 import "bodies/humanoid22.sps"
 
 param cop_offset = 0 rad
-param omega_robot = 6.2832 rad/s        # the pattern generator's own speed (1 s cycle)
+param omega_robot = 11.31 rad/s       # the pattern generator's own speed: walk.sps's measured gait (0.556 s cycle)
+param omega_slow = 11.0 rad/s         # its third style (from 37.5 s)
 # The learned model's phase origin relative to the walker's oscillator phase (alignment puts
 # phase 0 where the first training sequence starts): model phase = pg.phase + this.
 # Measured by scenes/measure_phase_offset.sps (atan2 of its off_sin, off_cos metrics).
-param model_phase_offset = -2.827 rad
+param model_phase_offset = -0.771 rad
 
 world { gravity = [0, 0, -9.81] m/s^2 }
 ground {
@@ -19,7 +21,8 @@ ground {
   kp_z = 30000 N/m;  kd_z = 1000 N*s/m
   kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
 }
-body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374] m }
+param drop = 0 m                       # initial height of the soles above the ground (initial condition)
+body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
 
 model walk = pattern_model { file = "models/walk26.model" }
 
@@ -27,13 +30,13 @@ model walk = pattern_model { file = "models/walk26.model" }
 estimator observed = observed_motion {
   model = walk
   training_rows = [0, 12, 25]
-  omega = [6.2832, 7.5, 6.0] rad/s
+  omega = [omega_robot, omega_fast, omega_slow]
   switch_at = [25, 37.5] s
   blend = 0.5 s
 }
 estimator user_motion = style_phase_em { model = walk; observe = observed.y
                                          Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7 }
-estimator cop = cop_phase { signal = robot.cop[1]; omega = omega_robot; cutoff = 8 Hz }
+estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = omega_robot; cutoff = 8 Hz }
 
 oscillator pg = phase {
   omega = omega_robot

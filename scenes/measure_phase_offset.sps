@@ -6,6 +6,7 @@
 param k_h = 0 /s
 param k_r = 40 /s
 param k_w = 0 /s
+param omega_fast = 12.5 rad/s   # unused here (the observation is not coupled)
 import "imitation_setup.sps"
 estimator robot_est = style_phase_em { model = walk; observe = starter.y
                                        Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7 }

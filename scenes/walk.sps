@@ -33,7 +33,7 @@ ground {
 
 body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }   # soles on the ground
 
-estimator cop = cop_phase { signal = robot.cop[1]; omega = 2 * 3.14159 / period; cutoff = 8 Hz }
+estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = 2 * 3.14159 / period; cutoff = 8 Hz }
 
 controller walker = sine_walker {
   body = robot
@@ -57,7 +57,7 @@ experiment walk60 {
   duration = 60 s
   step = 0.5 ms
   record_every = 10 ms
-  record = [robot.base.pos, robot.base.height, walker.phase, cop.phase, robot.cop, robot.joints.angle]
+  record = [robot.base.pos, robot.base.height, walker.phase, cop.phase, robot.cop, robot.joints.angle, walker.y]
   fall when robot.base.height < 0.5 m
   metric forward = final(robot.base.pos[0])
   metric lateral = final(robot.base.pos[1])

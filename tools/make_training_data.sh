@@ -10,11 +10,14 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$root/build/stylephase}
 out=${SP_TRAINING_DIR:-$root/runs/training}
 styles=$root/scenes/training/styles.txt
-model=$root/scenes/models/walk26.model
+model=${SP_TRAINING_MODEL:-$root/scenes/models/walk26.model}
 steady_from=30
 mkdir -p "$out" "$(dirname "$model")"
 
-columns=$(seq -s, -f 'robot.joints.angle[%g]' 0 21)
+# The pattern generator produces joint targets, so it learns from the walker's targets (walker.y);
+# SP_TRAINING_SIGNAL=robot.joints.angle learns from the measured angles instead.
+signal=${SP_TRAINING_SIGNAL:-walker.y}
+columns=$(seq -s, -f "$signal[%g]" 0 21)
 n=0
 while read -r line; do
   line=${line%%#*}

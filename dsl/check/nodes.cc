@@ -134,6 +134,17 @@ std::optional<spec::Value> Checker::schema_value(const spec::ParamSchema& p, con
         x.nums = {v.num()};
       }
       bool vec = p.kind == VK::Vector;
+      if (x.k == QVal::K::List) {  // a list that did not fold to numbers: name the element
+        for (size_t i = 0; i < x.items.size(); ++i) {
+          const QVal& it = x.items[i];
+          if (it.k == QVal::K::Num && it.expr.is_const()) continue;
+          if (!it.ok()) return std::nullopt;  // already reported
+          std::string why = it.k == QVal::K::Name ? " (no parameter of that name is in scope)" : "";
+          diags_.error(it.span.valid() ? it.span : v.span, "element " + std::to_string(i + 1) + " of '" + what +
+                                                                "' is " + describe(it) + ", not a number" + why);
+          return std::nullopt;
+        }
+      }
       if (vec ? x.k != QVal::K::Vec : (x.k != QVal::K::Mat && x.k != QVal::K::Vec)) {
         diags_.error(v.span, "'" + what + "' must be a " + (vec ? "vector" : "matrix") + ", not " + describe(v));
         return std::nullopt;

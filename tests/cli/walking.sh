@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The walking experiments through `stylephase run` (the real run loop), issue 7: the
+# sinusoidal walker walks 60 s; the model's phase origin in imitation_setup.sps is the one the
+# shipped model measures; the imitation (30, 40, 100) completes 50 s locked to the observation
+# after the last switch; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
+# ablation (observed second style at 16 rad/s) falls.
+# Usage: walking.sh <path-to-stylephase> <source-dir>
+set -u
+exe=$1
+cd "$2" || exit 2
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+bad() { echo "FAIL: $*"; fail=1; }
+metric() { sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$tmp/$1/metrics.json"; }
+outcome() { sed -n 's/^ *"outcome": *"\([a-z]*\)".*/\1/p' "$tmp/$1/manifest.json"; }
+run() {  # run NAME SCENE [--set ...]: exit status 0 expected (completed or fell)
+  local name=$1 scene=$2
+  shift 2
+  "$exe" run "scenes/$scene" -q --no-sweep -o "$tmp/$name" "$@" >"$tmp/$name.out" 2>&1 || bad "$name: exit $?: $(tail -3 "$tmp/$name.out")"
+}
+is() { awk -v a="$1" -v b="$3" "BEGIN { exit !(a $2 b) }"; }
+
+run walk walk.sps
+[ "$(outcome walk)" = completed ] || bad "walk.sps: $(outcome walk)"
+is "$(metric walk forward)" ">" 3.0 || bad "walk.sps forward $(metric walk forward) m <= 3 m"
+lat=$(metric walk lateral); is "${lat#-}" "<" 1.0 || bad "walk.sps lateral drift $lat m"
+
+run offset measure_phase_offset.sps
+used=$(sed -n 's/^param model_phase_offset = \([-0-9.]*\) rad.*/\1/p' scenes/imitation_setup.sps)
+got=$(awk -v s="$(metric offset off_sin)" -v c="$(metric offset off_cos)" 'BEGIN { printf "%.4f", atan2(s, c) }')
+d=$(awk -v a="$got" -v b="$used" 'BEGIN { d = a - b; print (d < 0 ? -d : d) }')
+is "$d" "<" 0.05 || bad "model phase offset measured $got rad, imitation_setup.sps uses $used rad"
+
+run imit imitation.sps
+[ "$(outcome imit)" = completed ] || bad "imitation (30, 40, 100): $(outcome imit)"
+is "$(metric imit lock_third_style)" "<" 0.1 || bad "phase lock after the last switch $(metric imit lock_third_style) rad >= 0.1"
+is "$(metric imit lock_before)" "<" 0.1 || bad "phase lock 20-25 s $(metric imit lock_before) rad >= 0.1"
+
+run k10 coupling_sweep.sps --set k_h=10/s
+run k100 coupling_sweep.sps --set k_h=100/s
+is "$(metric k10 E_mean)" ">" "$(metric k100 E_mean)" || bad "E_mean k_h=10: $(metric k10 E_mean), k_h=100: $(metric k100 E_mean)"
+
+run abl ablation_no_cop.sps
+[ "$(outcome abl)" = fell ] || bad "ablation k_r = 0: $(outcome abl), expected fell"
+
+[ $fail -eq 0 ] && echo "walking: all checks passed (walk forward $(metric walk forward) m, imitation E_mean $(metric imit E_mean), ablation fell)"
+exit $fail

@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# Runs the walking experiments of issue 7 (paper Sec. 4.2-4.3) and writes their tables:
+#   the sinusoidal walker (scenes/walk.sps) for 60 s and from 10 initial conditions;
+#   the learned model's J and energy share (scenes/models/walk26.model);
+#   the phase origin of the model (scenes/measure_phase_offset.sps) against the scenes' value;
+#   the imitation (scenes/imitation.sps) in the paper's three settings {k_h, k_r, k_w};
+#   the ablation k_r = 0 (scenes/ablation_no_cop.sps) at two speeds of the observed walker;
+#   the coupling sweep over k_h (scenes/coupling_sweep.sps) and the smallest k_h that falls;
+#   the imitation from 10 initial conditions.
+# Usage: tools/walking_experiments.sh [stylephase binary] [output markdown]
+#   (defaults build/stylephase, docs/walking-experiments.md); runs go to $SP_RUNS (runs/walking),
+#   $SP_JOBS runs at a time (default 2). Every figure in the output comes from these runs.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=${1:-$root/build/stylephase}
+doc=${2:-$root/docs/walking-experiments.md}
+runs=${SP_RUNS:-$root/runs/walking}
+jobs=${SP_JOBS:-2}
+mkdir -p "$runs"
+[[ -x "$bin" ]] || { echo "walking_experiments: no stylephase binary at $bin" >&2; exit 1; }
+
+# --- the runs: one line per run, "NAME SCENE [--set k=v ...]" ---------------------------------
+list=$runs/jobs.txt
+: >"$list"
+job() { echo "$*" >>"$list"; }
+job walk60 walk.sps
+for mm in 0 1 2 3 4 5 6 7 8 9; do job "walk_drop${mm}mm" walk.sps --set "drop=0.00${mm}m"; done
+job phase_offset measure_phase_offset.sps
+job imit_30_40_100 imitation.sps
+job imit_0_40_100 imitation.sps --set k_h=0/s
+job imit_30_40_0 imitation.sps --set k_w=0/s
+job abl_default_speed ablation_no_cop.sps --set omega_fast=12.5rad/s
+job abl_fast ablation_no_cop.sps
+job abl_fast_with_cop ablation_no_cop.sps --set k_r=40/s
+for k in 10 12.5 30 100 110 120 130 140 150 200 250 300; do
+  job "sweep_kh$k" coupling_sweep.sps --set "k_h=$k/s"
+done
+for mm in 0 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
+
+run_one() {
+  local name=$1 scene=$2
+  shift 2
+  rm -rf "$runs/$name"
+  "$bin" run "$root/scenes/$scene" -q --no-sweep -o "$runs/$name" "$@" >"$runs/$name.log" 2>&1 || true
+  [[ -f "$runs/$name/manifest.json" ]] || { echo "walking_experiments: $name wrote no manifest:" >&2; cat "$runs/$name.log" >&2; return 1; }
+}
+export -f run_one
+export bin root runs
+xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ <"$list"
+
+# --- reading the results ------------------------------------------------------------------------
+metric() {  # metric RUN KEY -> value, or "-" (null: not reached before a fall)
+  local v
+  v=$(sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$runs/$1/metrics.json")
+  [[ -z "$v" || "$v" == null ]] && echo "-" || echo "$v"
+}
+outcome() { sed -n 's/^ *"outcome_text": *"\(.*\)",\{0,1\}$/\1/p' "$runs/$1/manifest.json" | sed 's/ (robot.base.height < 0.5 m)//'; }
+fmt() { [[ "$2" == "-" ]] && echo "-" || awk -v x="$2" "BEGIN { printf \"%.${1}f\", x }"; }
+
+{
+echo "# Walking experiments (issue 7): measured tables"
+echo
+echo "Produced by \`tools/walking_experiments.sh\` on $(date -u +%Y-%m-%d) with $("$bin" --version | head -1); do not edit by hand."
+echo "Every run is a \`stylephase run\` of a shipped scene (runs in \`$(realpath --relative-to="$root" "$runs" 2>/dev/null || echo "$runs")/\`); fall = base height < 0.5 m."
+echo "docs/results-walking.md explains the set-up and what the figures mean."
+echo
+echo "## Learned pattern model (scenes/models/walk26.model, 26 walks)"
+echo
+model=$root/scenes/models/walk26.model
+J=$(sed -n 's/^ *"styles": *\([0-9]*\),$/\1/p' "$model" | head -1)
+kept=$(sed -n 's/^ *"energy_kept": *\([0-9.e-]*\),$/\1/p' "$model" | head -1)
+energy=$(sed -n 's/^ *"energy": *\[\(.*\)\],$/\1/p' "$model" | head -1)
+echo "| J (98 % of the energy) | energy kept | first components [%] |"
+echo "|---|---|---|"
+echo "| $J | $(awk -v x="$kept" 'BEGIN{printf "%.3f %%", 100*x}') | $(echo "$energy" | tr ',' '\n' | head -4 | awk '{printf "%s%.3f", (NR>1?" / ":""), 100*$1}') |"
+echo
+echo "## Sinusoidal walker, scenes/walk.sps (60 s)"
+echo
+echo "| run | outcome | forward [m] | lateral [m] | CoP lock [rad] |"
+echo "|---|---|---|---|---|"
+falls=0; fmin=; fmax=
+for r in walk60 walk_drop{0..9}mm; do
+  o=$(outcome "$r"); [[ "$o" == completed ]] || falls=$((falls + 1))
+  f=$(metric "$r" forward)
+  if [[ "$r" != walk60 ]]; then
+    fmin=$(awk -v a="${fmin:-1e9}" -v b="$f" 'BEGIN{print (b<a)?b:a}'); fmax=$(awk -v a="${fmax:--1e9}" -v b="$f" 'BEGIN{print (b>a)?b:a}')
+  fi
+  echo "| $r | $o | $(fmt 2 "$f") | $(fmt 2 "$(metric "$r" lateral)") | $(fmt 3 "$(metric "$r" lock)") |"
+done
+echo
+echo "10 initial conditions (initial sole height 0-9 mm): **$falls falls** (walk60 included), forward $(fmt 2 "$fmin")-$(fmt 2 "$fmax") m."
+echo
+echo "## Phase origin of the model"
+echo
+c=$(metric phase_offset off_cos); s=$(metric phase_offset off_sin)
+used=$(sed -n 's/^param model_phase_offset = \([-0-9.]*\) rad.*/\1/p' "$root/scenes/imitation_setup.sps")
+echo "measured atan2(off_sin, off_cos) = $(awk -v s="$s" -v c="$c" 'BEGIN{printf "%.3f rad (consistency %.3f)", atan2(s, c), sqrt(s*s + c*c)}'); imitation_setup.sps uses $used rad."
+echo
+echo "## Imitation (scenes/imitation.sps, 50 s; observed speeds 11.31 / 12.5 / 11.0 rad/s)"
+echo
+echo "Phase lock = mean |wrap(pg + offset - observed)| against the true observed phase (in brackets: against the online estimate pg is coupled to), 20-25 s (coupling on at 15 s), 30-37.5 s and 42.5-50 s (5 s after each switch)."
+echo
+echo "| {k_h, k_r, k_w} | outcome | E mean [rad] | E 25-37.5 s | lock 20-25 s | lock 30-37.5 s | lock 42.5-50 s | CoP lock | forward [m] | speed [m/s] |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+row() {
+  local r=$1 label=$2
+  echo "| $label | $(outcome "$r") | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 4 "$(metric "$r" E_second_style)") | $(fmt 3 "$(metric "$r" lock_before)") ($(fmt 3 "$(metric "$r" lock_est_before)")) | $(fmt 3 "$(metric "$r" lock_second_style)") ($(fmt 3 "$(metric "$r" lock_est_second_style)")) | $(fmt 3 "$(metric "$r" lock_third_style)") ($(fmt 3 "$(metric "$r" lock_est_third_style)")) | $(fmt 3 "$(metric "$r" cop_lock)") | $(fmt 2 "$(metric "$r" forward)") | $(fmt 3 "$(metric "$r" speed)") |"
+}
+row imit_30_40_100 "(30, 40, 100)"
+row imit_0_40_100 "(0, 40, 100)"
+row imit_30_40_0 "(30, 40, 0)"
+echo
+echo "## Ablation k_r = 0 (scenes/ablation_no_cop.sps)"
+echo
+echo "| observed second style | {k_h, k_r, k_w} | outcome | E mean [rad] | lock 30-37.5 s | forward [m] |"
+echo "|---|---|---|---|---|---|"
+for r in abl_default_speed:12.5:"(30, 0, 100)" abl_fast:16:"(30, 0, 100)" abl_fast_with_cop:16:"(30, 40, 100)"; do
+  IFS=: read -r name w label <<<"$r"
+  echo "| $w rad/s | $label | $(outcome "$name") | $(fmt 4 "$(metric "$name" E_mean)") | $(fmt 3 "$(metric "$name" lock_second_style)") | $(fmt 2 "$(metric "$name" forward)") |"
+done
+echo
+echo "## Coupling sweep over k_h (scenes/coupling_sweep.sps, k_r = 40, k_w = 100)"
+echo
+echo "| k_h [1/s] | outcome | E mean [rad] | E 25-37.5 s | lock 30-37.5 s | lock 42.5-50 s |"
+echo "|---|---|---|---|---|---|"
+first_fall=
+for k in 10 12.5 30 100 110 120 130 140 150 200 250 300; do
+  r=sweep_kh$k; o=$(outcome "$r")
+  [[ "$o" != completed && -z "$first_fall" ]] && first_fall=$k
+  echo "| $k | $o | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 4 "$(metric "$r" E_second_style)") | $(fmt 3 "$(metric "$r" lock_second_style)") | $(fmt 3 "$(metric "$r" lock_third_style)") |"
+done
+echo
+echo "Smallest k_h of the sweep that falls: **${first_fall:-none} /s** (paper: 250)."
+echo
+echo "## Imitation (30, 40, 100) from 10 initial conditions"
+echo
+falls=0; line=""
+for mm in 0 1 2 3 4 5 6 7 8 9; do
+  r=imit_drop${mm}mm; o=$(outcome "$r"); [[ "$o" == completed ]] || falls=$((falls + 1))
+  line+="| ${mm} mm | $o | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 2 "$(metric "$r" forward)") | $(fmt 3 "$(metric "$r" speed)") |"$'\n'
+done
+echo "| initial sole height | outcome | E mean [rad] | forward [m] | speed [m/s] |"
+echo "|---|---|---|---|---|"
+printf "%s" "$line"
+echo
+echo "**$falls falls in 10.**"
+} >"$doc.tmp"
+mv "$doc.tmp" "$doc"
+echo "wrote $doc"
