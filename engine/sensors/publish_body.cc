@@ -33,59 +33,59 @@ struct Writer {
 // Link frame origin (the joint) of link i and its velocity.
 btVector3 frame_origin(const BodyModel& b, const LinkState& l, int i) { return l.com - l.rot * world::to_bt(b.links[i].com); }
 
-// CoP = sum p_xy fz / sum fz over `points` (paper Eq. 14 generalised to every contact
-// point); with no vertical force, the mean of the points' ground projections.
-Point2 centre_of_pressure(const BodyModel& b, const world::BodyKinematics& kin, const world::BodyContact& c,
-                          const std::vector<int>& points) {
+// CoP = sum p_xy fz / sum fz over a set of contact points (paper Eq. 14 generalised to
+// every contact point); with no vertical force, the mean of the points' ground projections.
+struct CopSum {
   double fz = 0, x = 0, y = 0, mx = 0, my = 0;
-  for (int k : points) {
-    const btVector3 p = kin.point(b.points[k].link, b.points[k].r_com);
-    const double f = c.point_force[k].z();
+  int n = 0;
+  void add(const btVector3& p, double f) {
     fz += f;
     x += p.x() * f;
     y += p.y() * f;
     mx += p.x();
     my += p.y();
+    ++n;
   }
-  if (std::abs(fz) > 1e-9) return {x / fz, y / fz};
-  const double n = points.empty() ? 1.0 : static_cast<double>(points.size());
-  return {mx / n, my / n};
-}
+  Point2 cop() const {
+    if (std::abs(fz) > 1e-9) return {x / fz, y / fz};
+    const double count = n == 0 ? 1.0 : static_cast<double>(n);
+    return {mx / count, my / count};
+  }
+};
 
-void publish_contact(const BodyModel& b, const world::BodyKinematics& kin, const world::BodyContact& c,
-                     const Writer& w) {
+// Contact signals; `origin` and `yaw` are the base frame's (for cop_heading).
+void publish_contact(const BodyModel& b, const world::BodyContact& c, const btVector3& origin, double yaw,
+                     const Writer& w, PublishScratch& scratch) {
   const BodySignals& s = b.signals;
-  std::vector<int> all;
-  std::vector<Point2> touching;
+  std::vector<Point2>& touching = scratch.touching;
+  touching.clear();
+  CopSum all;
   btVector3 total(0, 0, 0);
   for (size_t k = 0; k < b.points.size(); ++k) {
     if (!b.points[k].contact) continue;
-    all.push_back(static_cast<int>(k));
+    const btVector3& p = c.point_pos[k];
     w.vec(s.point_force[k], c.point_force[k]);
     total += c.point_force[k];
-    if (c.in_contact[k]) {
-      const btVector3 p = kin.point(b.points[k].link, b.points[k].r_com);
-      touching.push_back({p.x(), p.y()});
-    }
+    all.add(p, c.point_force[k].z());
+    if (c.in_contact[k]) touching.push_back({p.x(), p.y()});
   }
   for (size_t i = 0; i < b.contact_links.size(); ++i) {
+    CopSum link;
+    for (int k : b.contact_links[i].points) link.add(c.point_pos[k], c.point_force[k].z());
     w.vec(s.contact_links[i].force, c.link_force[i]);
     w.scalar(s.contact_links[i].fz, c.link_force[i].z());
-    w.xy(s.contact_links[i].cop, centre_of_pressure(b, kin, c, b.contact_links[i].points));
+    w.xy(s.contact_links[i].cop, link.cop());
   }
   w.vec(s.contact_force, total);
-  const Point2 cop = centre_of_pressure(b, kin, c, all);
+  const Point2 cop = all.cop();
   w.xy(s.cop, cop);
   {
-    const LinkState& base = kin.links()[0];
-    const btVector3 origin = frame_origin(b, base, 0);
-    btScalar yaw, pitch, roll;
-    base.rot.getEulerYPR(yaw, pitch, roll);
     const double dx = cop[0] - origin.x(), dy = cop[1] - origin.y();
     const double cy = std::cos(yaw), sy = std::sin(yaw);
     w.xy(s.cop_heading, Point2{cy * dx + sy * dy, -sy * dx + cy * dy});
   }
-  const std::vector<Point2> hull = support_polygon(touching);
+  std::vector<Point2>& hull = scratch.hull;
+  support_polygon(touching, hull);
   w.scalar(s.support_count, static_cast<double>(hull.size()));
   for (int k = 0; k < s.support_polygon.size; ++k) w.sig[s.support_polygon.offset + k] = 0.0;
   for (size_t k = 0; k < hull.size(); ++k) {
@@ -99,7 +99,8 @@ void publish_contact(const BodyModel& b, const world::BodyKinematics& kin, const
 }  // namespace
 
 void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKinematics& kin,
-                  const world::BodyContact* contact, const spec::Ground& ground, std::span<double> signals) {
+                  const world::BodyContact* contact, const spec::Ground& ground, std::span<double> signals,
+                  PublishScratch& scratch) {
   const Writer w{signals};
   const BodySignals& s = b.signals;
   const btScalar* v = mb.getVelocityVector();
@@ -112,7 +113,8 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
     signals[s.joints_angle.offset + i] = q;
     signals[s.joints_velocity.offset + i] = qd;
   }
-  btVector3 com(0, 0, 0);
+  btVector3 com(0, 0, 0), base_origin(0, 0, 0);
+  btScalar yaw = 0, pitch = 0, roll = 0;
   for (size_t i = 0; i < kin.links().size(); ++i) {
     const LinkState& l = kin.links()[i];
     const btVector3 origin = frame_origin(b, l, static_cast<int>(i));
@@ -126,7 +128,7 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
     w.vec(s.base_position, origin);
     w.scalar(s.base_height, origin.z() - ground.height);
     w.quat(s.base_quat, l.quat);
-    btScalar yaw, pitch, roll;
+    base_origin = origin;
     l.rot.getEulerYPR(yaw, pitch, roll);
     w.vec(s.base_rpy, btVector3(roll, pitch, yaw));
     w.vec(s.base_velocity, vel);
@@ -134,7 +136,7 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
   }
   w.vec(s.com, com / b.total_mass);
   w.scalar(s.mass, b.total_mass);
-  if (contact && s.cop.valid()) publish_contact(b, kin, *contact, w);
+  if (contact && s.cop.valid()) publish_contact(b, *contact, base_origin, yaw, w, scratch);
 }
 
 }  // namespace sp::sensors

@@ -23,14 +23,20 @@ double distance_to_segment(const Point2& a, const Point2& b, const Point2& p) {
 
 }  // namespace
 
-std::vector<Point2> support_polygon(const std::vector<Point2>& points) {
-  std::vector<Kernel::Point_2> in, out;
-  in.reserve(points.size());
+void support_polygon(const std::vector<Point2>& points, std::vector<Point2>& hull) {
+  // Per thread, reused: the sensors call this every step.
+  thread_local std::vector<Kernel::Point_2> in, out;
+  in.clear();
+  out.clear();
   for (const auto& p : points) in.emplace_back(p[0], p[1]);
   CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(out));
-  std::vector<Point2> hull;
-  hull.reserve(out.size());
+  hull.clear();
   for (const auto& p : out) hull.push_back({p.x(), p.y()});
+}
+
+std::vector<Point2> support_polygon(const std::vector<Point2>& points) {
+  std::vector<Point2> hull;
+  support_polygon(points, hull);
   return hull;
 }
 

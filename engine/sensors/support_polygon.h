@@ -11,6 +11,8 @@ using Point2 = std::array<double, 2>;
 
 /// Convex hull of `points`, counter-clockwise, without repeated or collinear vertices.
 std::vector<Point2> support_polygon(const std::vector<Point2>& points);
+/// The same into `hull` (its storage reused; no allocation once the buffers have grown).
+void support_polygon(const std::vector<Point2>& points, std::vector<Point2>& hull);
 
 /// Area of a counter-clockwise polygon (0 for fewer than three vertices) [m^2].
 double polygon_area(const std::vector<Point2>& hull);

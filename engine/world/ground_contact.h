@@ -13,6 +13,7 @@ namespace sp::world {
 
 /// Contact forces of one body for the current state, world frame.
 struct BodyContact {
+  std::vector<btVector3> point_pos;     ///< world position per BodyModel::points entry (contact points only)
   std::vector<btVector3> point_force;   ///< per BodyModel::points entry (zero if not in contact)
   std::vector<char> in_contact;         ///< per BodyModel::points entry
   std::vector<btVector3> link_force;    ///< per BodyModel::contact_links entry

@@ -28,6 +28,8 @@ struct WorldSim::Impl {
   std::unique_ptr<BulletGround> bullet_ground;
   std::vector<BodyKinematics> kin;
   std::vector<std::vector<double>> inv_inertia;     // PD cache per body (part of the state)
+  InverseInertiaScratch inv_inertia_scratch;
+  sensors::PublishScratch publish_scratch;
   std::vector<BodyContact> contact;                 // for the current state, if forces_valid
   std::vector<CouplingForce> coupling;
   bool forces_valid = false;
@@ -102,7 +104,7 @@ struct WorldSim::Impl {
 
   void refresh_inverse_inertia() {
     for (size_t i = 0; i < bodies.size(); ++i)
-      if (model.bodies[i].n_dofs > 0) inverse_inertia_diagonal(*bodies[i], inv_inertia[i]);
+      if (model.bodies[i].n_dofs > 0) inverse_inertia_diagonal(*bodies[i], inv_inertia[i], inv_inertia_scratch);
   }
 
   // Contact and coupling forces depend only on the state (and dt): computed once per step,
@@ -196,7 +198,7 @@ void WorldSim::publish_sensors(double t, std::span<double> signals) {
   if (contact || !m.model.couplings.empty()) m.ensure_forces(m.forces_valid ? m.forces_dt : m.model.step);
   for (size_t i = 0; i < m.bodies.size(); ++i)
     sensors::publish_body(m.model.bodies[i], *m.bodies[i], m.kin[i], contact ? &m.contact[i] : nullptr,
-                          m.model.ground, signals);
+                          m.model.ground, signals, m.publish_scratch);
 }
 
 engine::StepStatus WorldSim::step(double t, double dt, std::span<double> signals,
