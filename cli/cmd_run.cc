@@ -22,6 +22,8 @@ struct RunOptions {
   std::vector<std::string> plugins;
   bool no_sweep = false;
   bool quiet = false;
+  long point = -1;          ///< --point K: run only sweep point K (0-based), e.g. a Slurm array task
+  bool list_points = false; ///< --list-points: print the sweep points and exit
 };
 
 run::RunInfo run_info(const RunOptions& o, const std::vector<std::string>& sets) {
@@ -84,39 +86,71 @@ int run_command(const RunOptions& o) {
   if (!first.scene) return first.exit_code;
   const std::string dir = o.out.empty() ? "runs/" + std::filesystem::path(o.file).stem().string() : o.out;
   const auto& sweeps = first.scene->experiment.sweeps;
+  if ((o.point >= 0 || o.list_points) && (sweeps.empty() || o.no_sweep)) {
+    std::fprintf(stderr, "stylephase run: error: %s: %s\n", o.list_points ? "--list-points" : "--point",
+                 o.no_sweep ? "cannot be used with --no-sweep" : ("the experiment of " + o.file + " has no sweep").c_str());
+    return 2;
+  }
   if (sweeps.empty() || o.no_sweep) return run_point(o, o.sets, dir, nullptr);
 
-  // Cartesian product of the sweep values, in the order written.
+  // Cartesian product of the sweep values, in the order written (the last varies fastest).
+  struct Point { std::string name, safe; std::vector<std::string> sets; };
+  std::vector<Point> grid;
   std::vector<size_t> idx(sweeps.size(), 0);
-  nlohmann::ordered_json points = nlohmann::ordered_json::array();
-  int status = 0;
+  for (;;) {
+    Point pt{"", "", o.sets};
+    for (size_t i = 0; i < sweeps.size(); ++i) {
+      pt.sets.push_back(sweeps[i].param + "=" + sweeps[i].values[idx[i]]);
+      pt.name += (i ? "," : "") + sweeps[i].param + "=" + sweeps[i].values[idx[i]];
+    }
+    pt.safe = pt.name;
+    for (char& c : pt.safe)
+      if (c == '/' || c == ' ' || c == '*') c = '_';
+    grid.push_back(std::move(pt));
+    size_t k = sweeps.size();
+    while (k > 0 && ++idx[k - 1] == sweeps[k - 1].values.size()) idx[--k] = 0;
+    if (k == 0) break;
+  }
+  if (o.list_points) {
+    for (size_t i = 0; i < grid.size(); ++i) std::printf("%zu\t%s\t%s/%s\n", i, grid[i].name.c_str(), dir.c_str(), grid[i].safe.c_str());
+    return 0;
+  }
   std::string err;
   if (!io::make_dirs(dir, &err)) {
     std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
     return 1;
   }
-  for (;;) {
-    std::vector<std::string> sets = o.sets;
-    std::string name;
-    for (size_t i = 0; i < sweeps.size(); ++i) {
-      sets.push_back(sweeps[i].param + "=" + sweeps[i].values[idx[i]]);
-      name += (i ? "," : "") + sweeps[i].param + "=" + sweeps[i].values[idx[i]];
+  if (o.point >= 0) {  // one point of the grid (a Slurm array task): no sweep.json, others may run
+    if (static_cast<size_t>(o.point) >= grid.size()) {
+      std::fprintf(stderr, "stylephase run: error: --point %ld: the sweep of %s has %zu points (0 to %zu)\n", o.point,
+                   o.file.c_str(), grid.size(), grid.size() - 1);
+      return 2;
     }
-    std::string safe = name;
-    for (char& c : safe)
-      if (c == '/' || c == ' ' || c == '*') c = '_';
-    const std::string pdir = dir + "/" + safe;
-    nlohmann::ordered_json p{{"point", name}, {"dir", safe}};
+    const Point& pt = grid[static_cast<size_t>(o.point)];
+    if (point_done(dir + "/" + pt.safe)) {
+      if (!o.quiet) std::printf("%s: point %ld (%s) already complete\n", o.file.c_str(), o.point, pt.name.c_str());
+      return 0;
+    }
+    return run_point(o, pt.sets, dir + "/" + pt.safe, nullptr);
+  }
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  int status = 0;
+  for (const Point& pt : grid) {
+    const std::string pdir = dir + "/" + pt.safe;
+    nlohmann::ordered_json p{{"point", pt.name}, {"dir", pt.safe}};
     if (point_done(pdir)) {
       p["skipped"] = "already complete";
+      // Metrics of a point run earlier (or by another process) are read back from its run directory.
+      std::string content, e2;
+      if (io::read_file(pdir + "/metrics.json", &content, &e2)) {
+        auto m = nlohmann::ordered_json::parse(content, nullptr, false);
+        if (!m.is_discarded()) p["metrics"] = m;
+      }
     } else {
-      int s = run_point(o, sets, pdir, &p);
+      int s = run_point(o, pt.sets, pdir, &p);
       status = std::max(status, s);
     }
     points.push_back(p);
-    size_t k = sweeps.size();
-    while (k > 0 && ++idx[k - 1] == sweeps[k - 1].values.size()) idx[--k] = 0;
-    if (k == 0) break;
   }
   if (!io::write_file_atomic(dir + "/sweep.json", points.dump(2) + "\n", &err)) {
     std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
@@ -136,6 +170,11 @@ void add_run_command(CLI::App& app, int* exit_code) {
   sub->add_option("--plugin", opts->plugins, "load an oscillator plugin (shared library)")->allow_extra_args(false);
   sub->add_flag("--no-sweep", opts->no_sweep, "ignore the experiment's sweeps: one run");
   sub->add_flag("-q,--quiet", opts->quiet, "print errors only");
+  sub->add_option("--point", opts->point,
+                  "run only sweep point K (0-based, see --list-points), skipped if complete; for job arrays: "
+                  "--point $SLURM_ARRAY_TASK_ID, then one run without --point writes sweep.json")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--list-points", opts->list_points, "print the sweep's points (index, name, directory) and exit");
   sub->callback([opts, exit_code] { *exit_code = run_command(*opts); });
 }
 

@@ -69,6 +69,21 @@ check "sweep writes sweep.json" "[ -s '$tmp/sw/sweep.json' ]"
 check "sweep runs 3 points" "[ \$(ls -d '$tmp'/sw/*/ | wc -l) -eq 3 ]"
 "$sp" run "$tmp/s.sps" -o "$tmp/sw" > "$tmp/sw2.txt" 2>&1
 check "re-running a finished sweep skips every point" "[ \$(grep -c 'already complete' '$tmp/sw/sweep.json') -eq 3 ]"
+check "a skipped point keeps its metrics in sweep.json" "grep -q '\"peak\"' '$tmp/sw/sweep.json'"
+
+# Job arrays: --list-points names the grid; --point K runs one point (no sweep.json); a last run
+# without --point collects them, skipping the points the array tasks completed.
+"$sp" run "$tmp/s.sps" -o "$tmp/arr" --list-points > "$tmp/lp.txt" 2>&1; rc=$?
+check "--list-points exits 0 and prints 3 points" "[ $rc -eq 0 ] && [ \$(wc -l < '$tmp/lp.txt') -eq 3 ] && grep -q '^1	amp=10 deg' '$tmp/lp.txt'"
+"$sp" run "$tmp/s.sps" -o "$tmp/arr" --point 2 -q; rc=$?
+check "--point 2 runs one point only" "[ $rc -eq 0 ] && [ \$(ls -d '$tmp'/arr/*/ | wc -l) -eq 1 ] && [ ! -e '$tmp/arr/sweep.json' ]"
+check "--point 2 is the third value" "grep -q 'amp=15' '$tmp/arr/'*/manifest.json"
+"$sp" run "$tmp/s.sps" -o "$tmp/arr" --point 3 -q 2> "$tmp/p3.txt"; rc=$?
+check "--point out of range exits 2 naming the size" "[ $rc -eq 2 ] && grep -q 'has 3 points' '$tmp/p3.txt'"
+"$sp" run "$tmp/s.sps" -o "$tmp/arr" -q; rc=$?
+check "collecting run skips the array's point" "[ $rc -eq 0 ] && [ \$(grep -c 'already complete' '$tmp/arr/sweep.json') -eq 1 ] && [ \$(ls -d '$tmp'/arr/*/ | wc -l) -eq 3 ]"
+"$sp" run "$tmp/p.sps" -o "$tmp/np" --point 0 -q 2> "$tmp/np.txt"; rc=$?
+check "--point without a sweep exits 2" "[ $rc -eq 2 ] && grep -q 'has no sweep' '$tmp/np.txt'"
 
 # A fall is a clean outcome (exit 0) and says when.
 sed 's/metric peak = max(pendulum.arm.angle)/fall when pendulum.arm.angle < 0 rad/' "$tmp/p.sps" > "$tmp/f.sps"
