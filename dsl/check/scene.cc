@@ -155,6 +155,15 @@ void Checker::world(const ast::Stmt& s, const Env& env) {
                     if (auto g = vec3(v, spec::dims::acceleration, "gravity")) scene_.gravity = *g;
                   },
                   spec::dims::acceleration};
+  f["integrator"] = {[this](const QVal& v) {
+                       auto n = name(v, "integrator");
+                       if (!n) return;
+                       if (*n == "semi_implicit_euler") scene_.physics_integrator = spec::Scene::PhysicsIntegrator::SemiImplicitEuler;
+                       else if (*n == "rk4") scene_.physics_integrator = spec::Scene::PhysicsIntegrator::Rk4;
+                       else diags_.error(v.span, "unknown physics integrator '" + *n + "'",
+                                         did_you_mean(*n, {"semi_implicit_euler", "rk4"}));
+                     },
+                     std::nullopt};
   assign_block(s.block, env, "world", f, "world", nullptr);
 }
 

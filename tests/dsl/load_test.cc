@@ -271,3 +271,19 @@ TEST(Load, ErrorLimitStopsEarly) {
 
 }  // namespace
 }  // namespace sp::dsl
+
+namespace sp::dsl {
+namespace {
+
+TEST(Load, WorldIntegratorDefaultsToSemiImplicitEulerAndAcceptsRk4) {
+  const std::string body = "body p { link base { shape = sphere(0.1 m); mass = 1 kg } }\n";
+  LoadResult a = load_scene_text("world { gravity = [0, 0, -9.81] m/s^2 }\n" + body, "a.sps");
+  ASSERT_TRUE(a.ok()) << a.rendered();
+  EXPECT_EQ(a.scene->physics_integrator, spec::Scene::PhysicsIntegrator::SemiImplicitEuler);
+  LoadResult b = load_scene_text("world { integrator = rk4 }\n" + body, "b.sps");
+  ASSERT_TRUE(b.ok()) << b.rendered();
+  EXPECT_EQ(b.scene->physics_integrator, spec::Scene::PhysicsIntegrator::Rk4);
+}
+
+}  // namespace
+}  // namespace sp::dsl

@@ -28,6 +28,7 @@ inline const spec::SchemaRegistry& test_schemas() {
     two_pi.dim = d::frequency;
     cop.params.push_back(ParamSchema{"omega", VK::Expr, d::frequency, false, two_pi, 0.0, std::nullopt, false, ""});
     cop.params.push_back(ParamSchema{"cutoff", VK::Expr, d::frequency, false, std::nullopt, 0.0, 1000.0, false, ""});
+    cop.params.push_back(ParamSchema{"bands", VK::Vector, d::frequency, false, std::nullopt, std::nullopt, std::nullopt, false, ""});
     r.add(cop);
     NodeSchema model{"pattern_model", spec::Node::Category::Model, false, {}, {}, ""};
     model.params.push_back(ParamSchema{"file", VK::String, {}, true, std::nullopt, std::nullopt, std::nullopt, false, ""});
