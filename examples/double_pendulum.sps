@@ -1,5 +1,6 @@
 # An undamped double pendulum released from (1.2, -0.6) rad: chaotic, energy conserving.
-# Bullet's RK4 keeps its energy to ~1e-11 over 10 s at 0.5 ms (semi-implicit Euler: ~1e-2).
+# world { integrator = rk4 }: Bullet's RK4, which conserves the energy of such a chain to ~1e-11
+# over 10 s at 0.5 ms (tests/world/double_pendulum_test.cc; semi-implicit Euler: ~1e-2).
 world { gravity = [0, 0, -9.81] m/s^2; integrator = rk4 }
 ground { model = none }
 
