@@ -25,6 +25,7 @@ list=$runs/jobs.txt
 job() { echo "$*" >>"$list"; }
 job walk60 walk.sps
 for mm in 0 1 2 3 4 5 6 7 8 9; do job "walk_drop${mm}mm" walk.sps --set "drop=0.00${mm}m"; done
+for p in 0.3 0.35 0.4 0.45 0.55 0.7 1.0; do job "walk_open_p$p" walk.sps --set k_r=0/s --set "period=${p}s"; done
 job phase_offset measure_phase_offset.sps
 job imit_30_40_100 imitation.sps
 job imit_0_40_100 imitation.sps --set k_h=0/s
@@ -89,6 +90,15 @@ for r in walk60 walk_drop{0..9}mm; do
 done
 echo
 echo "10 initial conditions (initial sole height 0-9 mm): **$falls falls** (walk60 included), forward $(fmt 2 "$fmin")-$(fmt 2 "$fmax") m."
+echo
+echo "## Open loop: scenes/walk.sps with k_r = 0 at other periods (what the robot can walk without the CoP coupling)"
+echo
+echo "| period [s] | omega [rad/s] | outcome | forward [m] |"
+echo "|---|---|---|---|"
+for p in 0.3 0.35 0.4 0.45 0.55 0.7 1.0; do
+  r=walk_open_p$p
+  echo "| $p | $(awk -v p="$p" 'BEGIN{printf "%.2f", 6.28318/p}') | $(outcome "$r") | $(fmt 2 "$(metric "$r" forward)") |"
+done
 echo
 echo "## Phase origin of the model"
 echo
