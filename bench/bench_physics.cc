@@ -69,77 +69,85 @@ struct Rate {
   double wall = 0, cpu = 0;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-// Steps per second of `steps` run-loop steps (sensors, then step), median of `reps`.
-Rate world_rate(const spec::Scene& scene, long steps, int reps, world::Stepping stepping) {
-  LocalContext ctx(scene);
-  auto model = world::compile_world(scene, ctx);
-  if (!model || !ctx.errors.empty()) {
-    std::fprintf(stderr, "bench_physics: %s\n", ctx.errors.empty() ? "compile failed" : ctx.errors[0].c_str());
-    std::exit(1);
-  }
+// The runs of one case and their medians (and the spread of the CPU-time rates).
+struct Runs {
   std::vector<double> wall, cpu;
-  const std::vector<engine::SignalSlot> inputs;
-  for (int r = 0; r < reps; ++r) {
-    world::WorldSim sim(*model, stepping);
-    if (stepping == world::Stepping::Auto && !sim.steps_directly()) {
-      std::fprintf(stderr, "bench_physics: expected direct stepping\n");
+  void add(const Rate& r) {
+    wall.push_back(r.wall);
+    cpu.push_back(r.cpu);
+  }
+  static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  }
+  Rate rate() const { return {median(wall), median(cpu)}; }
+  double cpu_min() const { return *std::min_element(cpu.begin(), cpu.end()); }
+  double cpu_max() const { return *std::max_element(cpu.begin(), cpu.end()); }
+};
+
+struct Compiled {
+  explicit Compiled(const spec::Scene& s) : scene(s), ctx(s), model(world::compile_world(s, ctx)) {
+    if (!model || !ctx.errors.empty()) {
+      std::fprintf(stderr, "bench_physics: %s\n", ctx.errors.empty() ? "compile failed" : ctx.errors[0].c_str());
       std::exit(1);
     }
-    std::vector<double> state(sim.state_size()), sig(ctx.table.total_size());
-    sim.initial_state(state);
-    sim.load_state(state);
-    const double dt = scene.experiment.step;
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = thread_cpu_seconds();
-    for (long k = 0; k < steps; ++k) {
-      sim.publish_sensors(k * dt, sig);
-      const engine::StepStatus s = sim.step(k * dt, dt, sig, inputs);
-      if (!s.ok) {
-        std::fprintf(stderr, "bench_physics: %s\n", s.message.c_str());
-        std::exit(1);
-      }
-    }
-    cpu.push_back(steps / (thread_cpu_seconds() - c0));
-    wall.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  return {median(wall), median(cpu)};
+  const spec::Scene& scene;
+  LocalContext ctx;
+  std::unique_ptr<const world::WorldModel> model;
+};
+
+// One run of `steps` run-loop steps (sensors, then step).
+Rate world_run(const Compiled& c, long steps, world::Stepping stepping) {
+  const std::vector<engine::SignalSlot> inputs;
+  world::WorldSim sim(*c.model, stepping);
+  if (stepping == world::Stepping::Auto && !sim.steps_directly()) {
+    std::fprintf(stderr, "bench_physics: expected direct stepping\n");
+    std::exit(1);
+  }
+  std::vector<double> state(sim.state_size()), sig(c.ctx.table.total_size());
+  sim.initial_state(state);
+  sim.load_state(state);
+  const double dt = c.scene.experiment.step;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
+  for (long k = 0; k < steps; ++k) {
+    sim.publish_sensors(k * dt, sig);
+    const engine::StepStatus s = sim.step(k * dt, dt, sig, inputs);
+    if (!s.ok) {
+      std::fprintf(stderr, "bench_physics: %s\n", s.message.c_str());
+      std::exit(1);
+    }
+  }
+  return {steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+          steps / (thread_cpu_seconds() - c0)};
 }
 
 // Baseline: Bullet alone stepping the same humanoid (no forces of ours, no sensors), through
 // the world's stepSimulation or (direct) with the world's per-multibody calls only.
-Rate bullet_rate(const spec::Scene& scene, long steps, int reps, bool direct) {
-  LocalContext ctx(scene);
-  auto model = world::compile_world(scene, ctx);
-  std::vector<double> wall, cpu;
-  for (int r = 0; r < reps; ++r) {
-    btDefaultCollisionConfiguration config;
-    btCollisionDispatcher dispatcher(&config);
-    btDbvtBroadphase broadphase;
-    btMultiBodyConstraintSolver solver;
-    btMultiBodyDynamicsWorld w(&dispatcher, &broadphase, &solver, &config);
-    w.setGravity(btVector3(0, 0, 0));
-    auto mb = world::make_multibody(model->bodies[0], false);
-    w.addMultiBody(mb.get());
-    world::DirectStepper stepper;
-    const double dt = scene.experiment.step;
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = thread_cpu_seconds();
-    for (long k = 0; k < steps; ++k) {
-      if (direct)
-        stepper.step(w, *mb, dt);
-      else
-        w.stepSimulation(dt, 0, dt);
-    }
-    cpu.push_back(steps / (thread_cpu_seconds() - c0));
-    wall.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    w.removeMultiBody(mb.get());
+Rate bullet_run(const Compiled& c, long steps, bool direct) {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld w(&dispatcher, &broadphase, &solver, &config);
+  w.setGravity(btVector3(0, 0, 0));
+  auto mb = world::make_multibody(c.model->bodies[0], false);
+  w.addMultiBody(mb.get());
+  world::DirectStepper stepper;
+  const double dt = c.scene.experiment.step;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
+  for (long k = 0; k < steps; ++k) {
+    if (direct)
+      stepper.step(w, *mb, dt);
+    else
+      w.stepSimulation(dt, 0, dt);
   }
-  return {median(wall), median(cpu)};
+  const Rate r{steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               steps / (thread_cpu_seconds() - c0)};
+  w.removeMultiBody(mb.get());
+  return r;
 }
 
 spec::Scene load(const dsl::LoadResult& r, const char* what) {
@@ -159,17 +167,26 @@ int main() {
   const long steps = 20000;   // 10 s simulated
   const int reps = 5;
   const double real_time = 1.0 / one.experiment.step;
-  const Rate base = bullet_rate(one, steps, reps, false);
-  const Rate base_direct = bullet_rate(one, steps, reps, true);
-  const Rate r1_world = world_rate(one, steps, reps, world::Stepping::World);
-  const Rate r1 = world_rate(one, steps, reps, world::Stepping::Auto);
-  const Rate r2_world = world_rate(pair, steps, reps, world::Stepping::World);
-  const Rate r2 = world_rate(pair, steps, reps, world::Stepping::Auto);
-  std::printf("bench_physics: dt = %.2f ms, %ld steps x %d runs, median; steps/s by wall clock | by thread CPU time\n",
+  // The runs of the cases alternate (run r of every case, then run r + 1), so a change in
+  // the machine's load falls on all of them alike.
+  const Compiled c1(one), c2(pair);
+  Runs base, base_direct, r1_world, r1, r2_world, r2;
+  for (int r = 0; r < reps; ++r) {
+    base.add(bullet_run(c1, steps, false));
+    base_direct.add(bullet_run(c1, steps, true));
+    r1_world.add(world_run(c1, steps, world::Stepping::World));
+    r1.add(world_run(c1, steps, world::Stepping::Auto));
+    r2_world.add(world_run(c2, steps, world::Stepping::World));
+    r2.add(world_run(c2, steps, world::Stepping::Auto));
+  }
+  const Rate b = base.rate();
+  std::printf("bench_physics: dt = %.2f ms, %ld steps x %d runs (alternating), median; steps/s by wall clock | "
+              "by thread CPU time [min-max of the CPU-time runs]\n",
               one.experiment.step * 1e3, steps, reps);
-  auto row = [&](const char* what, const Rate& r, const char* goal) {
-    std::printf("  %-58s %8.0f | %8.0f steps/s  %5.1fx | %5.1fx real time  %.2f of baseline (CPU)%s\n", what, r.wall, r.cpu,
-                r.wall / real_time, r.cpu / real_time, r.cpu / base.cpu, goal);
+  auto row = [&](const char* what, const Runs& runs, const char* goal) {
+    const Rate r = runs.rate();
+    std::printf("  %-58s %8.0f | %8.0f steps/s [%6.0f-%6.0f]  %5.1fx | %5.1fx real time  %.2f of baseline (CPU)%s\n", what,
+                r.wall, r.cpu, runs.cpu_min(), runs.cpu_max(), r.wall / real_time, r.cpu / real_time, r.cpu / b.cpu, goal);
   };
   row("baseline: Bullet alone, 1 humanoid, no forces", base, "");
   row("Bullet alone, 1 humanoid, no forces, direct stepping", base_direct, "");
