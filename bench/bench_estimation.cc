@@ -1,6 +1,8 @@
 // Cost of one style-phase EM update (D = 22 channels, J = 6 styles; goal: a few microseconds
 // on the fast path) against a baseline measured in the same process: one evaluation of the
 // model's bases with derivatives on the table path (the least any EKF update must do).
+// The white model-error update (the paper's) and the AR(1) one (EmConfig::error_time) are
+// timed beside the defaults.
 // The model is learned from synthetic sequences of an analytic 22-channel model.
 #include <algorithm>
 #include <chrono>
@@ -77,9 +79,10 @@ int main() {
   }
   double sink = 0;
   double base = per_call([&](int i) { table.bases(0.05 * i, F, &dF); sink += F(0, 0); }, n);
-  auto em_cost = [&](const sp::pattern::LearnedModel& m, bool acquire, int calls) {
+  auto em_cost = [&](const sp::pattern::LearnedModel& m, bool acquire, int calls, double error_time = -1) {
     sp::estimation::EmConfig cfg;
     cfg.acquire = acquire;
+    if (error_time >= 0) cfg.error_time = error_time;
     sp::estimation::StylePhaseEm em(m, cfg);
     std::vector<double> s(em.state_size());
     em.init(s);
@@ -87,6 +90,8 @@ int main() {
     return per_call([&](int i) { em.update(s, ys[i % ys.size()], 0.01, ws); }, calls);
   };
   double em_fast = em_cost(table, false, n);
+  double em_white = em_cost(table, false, n, 0.0);
+  double em_ar1 = em_cost(table, false, n, 0.08);
   double em_acq = em_cost(table, true, n);
   double em_exact = em_cost(exact, false, n / 20);
   sp::estimation::CopPhaseObserver cop({});
@@ -96,6 +101,10 @@ int main() {
   std::printf("baseline: bases + derivatives, table path (D = %d, J = %d): %8.3f us\n", D, J, base * 1e6);
   std::printf("EM update, fast path (table), no acquisition:      %8.3f us  (%.2f x baseline)\n", em_fast * 1e6,
               em_fast / base);
+  std::printf("  the same, white model error (the paper):         %8.3f us  (%.2f x baseline)\n", em_white * 1e6,
+              em_white / base);
+  std::printf("  the same, AR(1) model error (0.08 s):            %8.3f us  (%.2f x baseline)\n", em_ar1 * 1e6,
+              em_ar1 / base);
   std::printf("EM update, fast path, with phase acquisition:      %8.3f us  (%.2f x baseline)\n", em_acq * 1e6,
               em_acq / base);
   std::printf("EM update, exact GP path, no acquisition:          %8.3f us  (%.2f x baseline)\n", em_exact * 1e6,

@@ -22,7 +22,7 @@ bool finite(const Eigen::Ref<const Eigen::VectorXd>& v) { return v.allFinite(); 
 
 }  // namespace
 
-EmLayout::EmLayout(int styles, int hypotheses) : J(styles), G(hypotheses) {
+EmLayout::EmLayout(int channels, int styles, int hypotheses) : D(channels), J(styles), G(hypotheses) {
   A = w + J;
   b = A + J * J;
   eta = b + J;
@@ -34,7 +34,11 @@ EmLayout::EmLayout(int styles, int hypotheses) : J(styles), G(hypotheses) {
   steps = checks + 1;
   converged = steps + 1;
   hyp = converged + 1;
-  size = hyp + G;
+  has_prev = hyp + G;
+  prev_y = has_prev + 1;
+  prev_yhat = prev_y + D;
+  prev_h = prev_yhat + D;
+  size = prev_h + D;
 }
 
 void EmWorkspace::resize(int D, int J) {
@@ -45,16 +49,19 @@ void EmWorkspace::resize(int D, int J) {
   yhat.resize(D);
   h.resize(D);
   e.resize(D);
+  u.resize(D);
+  v.resize(D);
   b.resize(J);
   w.resize(J);
   llt = Eigen::LLT<Eigen::MatrixXd>(J);
 }
 
 StylePhaseEm::StylePhaseEm(const pattern::ObservationModel& model, EmConfig cfg)
-    : model_(model), cfg_(cfg), layout_(model.styles(), std::max(cfg.hypotheses, 2)) {
+    : model_(model), cfg_(cfg), layout_(model.channels(), model.styles(), std::max(cfg.hypotheses, 2)) {
   require(model.channels() > 0 && model.styles() > 0, "the model has no channels or styles");
   require(cfg.q_phi >= 0 && cfg.q_omega >= 0, "Q must be >= 0");
   require(cfg.r > 0 && std::isfinite(cfg.r), "R must be > 0");
+  require(cfg.error_time >= 0 && std::isfinite(cfg.error_time), "error_time must be >= 0");
   require(cfg.lambda >= 0 && cfg.lambda <= 1, "lambda must be in [0, 1]");
   require(cfg.lambda > 0 || cfg.forget_time > 0, "forget_time must be > 0 when lambda is not set");
   require(cfg.omega_min > 0 && cfg.omega_min < cfg.omega_max, "need 0 < omega_min < omega_max");
@@ -92,6 +99,7 @@ bool StylePhaseEm::update(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   s[L.init] = 1.0;
   e_step(s, y, dt, ws);
   m_step(s, y, dt, ws);
+  remember(s, y, ws);
   if (cfg_.acquire) check_hypotheses(s, y, dt, ws);
   s[L.time] += dt;
   bool fits = !cfg_.acquire || s[L.checks] == 0 || s[L.res] < cfg_.converge_residual;
@@ -112,6 +120,7 @@ void StylePhaseEm::acquire_initial_phase(std::span<double> s,
   }
   s[layout_.phi] = best_phi;
   s[layout_.p00] = std::pow(kTwoPi / kAcquireGrid, 2);
+  s[layout_.has_prev] = 0.0;
 }
 
 void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -128,19 +137,47 @@ void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   ws.yhat.noalias() = ws.F * w;
   ws.h.noalias() = ws.dF * w;
   ws.e = y - ws.yhat;
-  // Update (Eqs. 27-28, gain per NOTES.md item 3). With R = (r / dt) I and H of rank one,
-  // K (y - mu) = S[:, 0] z / (1 + S00 sh), sh = h'h / R, z = h'e / R.
-  double inv_r = dt / cfg_.r;
-  double sh = ws.h.squaredNorm() * inv_r, z = ws.h.dot(ws.e) * inv_r;
-  double denom = 1.0 + p00 * sh;
-  double dphi = p00 * z / denom, domega = p01 * z / denom;
+  // Update (Eqs. 27-28, gain per NOTES.md item 3) for an observation matrix H = [h0 h1]
+  // (D x 2) and R = rk I: K = P H' (H P H' + rk I)^-1 = (I + P G)^-1 P H' / rk with
+  // G = H'H / rk (2 x 2), so the update costs O(D), not a D x D inverse.
+  //  - white error: innovation y - F(phi) w, h0 = dF(phi) w, h1 = 0, rk = r / dt;
+  //  - AR(1) error v_k = a v_{k-1} + u_k (EmConfig::error_time): the whitened observation
+  //    y_k - a y_{k-1} has white noise u_k, var(u) = r (1 - a^2) / (2 error_time), and is
+  //    predicted by F(phi) w - a F(phi_{k-1}) w with phi_{k-1} = phi - omega dt, so
+  //    h0 = dF(phi) w - a h_prev and h1 = a dt h_prev (h_prev = dF(phi_{k-1}) w).
+  double g00, g01 = 0.0, g11 = 0.0, z0, z1 = 0.0;
+  if (cfg_.error_time > 0 && s[L.has_prev] != 0.0) {
+    Eigen::Map<const Eigen::VectorXd> prev_y(&s[L.prev_y], L.D), prev_yhat(&s[L.prev_yhat], L.D),
+        prev_h(&s[L.prev_h], L.D);
+    const double a = std::exp(-dt / cfg_.error_time);
+    const double inv_r = 2.0 * cfg_.error_time / (cfg_.r * (1.0 - a * a));
+    ws.v.noalias() = ws.e - a * (prev_y - prev_yhat);   // whitened innovation
+    ws.u.noalias() = ws.h - a * prev_h;                  // h0
+    const double c = a * dt;                             // h1 = c h_prev
+    g00 = ws.u.squaredNorm() * inv_r;
+    g01 = c * ws.u.dot(prev_h) * inv_r;
+    g11 = c * c * prev_h.squaredNorm() * inv_r;
+    z0 = ws.u.dot(ws.v) * inv_r;
+    z1 = c * prev_h.dot(ws.v) * inv_r;
+  } else {
+    const double inv_r = dt / cfg_.r;
+    g00 = ws.h.squaredNorm() * inv_r;
+    z0 = ws.h.dot(ws.e) * inv_r;
+  }
+  // M = I + P G; posterior covariance M^-1 P, correction M^-1 P z (z = H' nu / rk).
+  const double m00 = 1.0 + p00 * g00 + p01 * g01, m01 = p00 * g01 + p01 * g11;
+  const double m10 = p01 * g00 + p11 * g01, m11 = 1.0 + p01 * g01 + p11 * g11;
+  const double det = m00 * m11 - m01 * m10;   // >= 1: det(I + P G) with P, G >= 0
+  const double c0 = p00 * z0 + p01 * z1, c1 = p01 * z0 + p11 * z1;
+  double dphi = (m11 * c0 - m01 * c1) / det, domega = (m00 * c1 - m10 * c0) / det;
   double limit = cfg_.max_phase_step;
   if (std::abs(dphi) > limit) {
     double scale = limit / std::abs(dphi);
     dphi *= scale;
     domega *= scale;
   }
-  double n00 = p00 / denom, n01 = p01 / denom, n11 = p11 - p01 * p01 * sh / denom;
+  double n00 = (m11 * p00 - m01 * p01) / det, n01 = (m11 * p01 - m01 * p11) / det;
+  double n11 = (m00 * p11 - m10 * p01) / det;
   // Keep the covariance symmetric positive definite.
   const double eps = 1e-12;
   if (!(n00 > eps) || !(n11 > eps) || !std::isfinite(n01)) {
@@ -155,9 +192,20 @@ void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   s[L.p00] = n00;
   s[L.p01] = n01;
   s[L.p11] = n11;
-  // First-order move of the bases to the corrected phase, used by the M-step (fast path:
-  // no second evaluation of the model).
+  // First-order move of the bases and the prediction to the corrected phase, used by the
+  // M-step and the next whitened update (fast path: no second evaluation of the model).
   ws.F += dphi * ws.dF;
+  ws.yhat += dphi * ws.h;
+}
+
+void StylePhaseEm::remember(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                            const EmWorkspace& ws) const {
+  const EmLayout& L = layout_;
+  if (!(cfg_.error_time > 0)) return;
+  std::copy(y.data(), y.data() + L.D, s.begin() + L.prev_y);
+  std::copy(ws.yhat.data(), ws.yhat.data() + L.D, s.begin() + L.prev_yhat);
+  std::copy(ws.h.data(), ws.h.data() + L.D, s.begin() + L.prev_h);
+  s[L.has_prev] = 1.0;
 }
 
 void StylePhaseEm::m_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -230,6 +278,7 @@ void StylePhaseEm::check_hypotheses(std::span<double> s,
   double offset = kTwoPi * best / G;
   if (offset > std::numbers::pi) offset -= kTwoPi;
   s[L.phi] = phi + offset;
+  s[L.has_prev] = 0.0;   // the previous prediction belongs to the old phase
   std::rotate(s.begin() + L.hyp, s.begin() + L.hyp + best, s.begin() + L.hyp + G);
   s[L.last_jump] = s[L.time];
   s[L.p00] = std::max(s[L.p00], std::pow(kTwoPi / G, 2));

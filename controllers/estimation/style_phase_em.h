@@ -2,7 +2,9 @@
 // phase phi, phase velocity omega and style w from observed joint angles y, on the learned
 // two-factor observation model y = F(phi) w.
 //   E-step: an extended Kalman filter on x = (phi, omega) with A = [[1, dt], [0, 1]]
-//           (NOTES.md item 4) and the filtered-form gain K = S H^T (H S H^T + R)^-1 (item 3).
+//           (NOTES.md item 4) and the filtered-form gain K = S H^T (H S H^T + R)^-1 (item 3);
+//           the model error may be white (the paper) or AR(1) in time (measurement
+//           differencing, see EmConfig::error_time).
 //   M-step: forgetting-factor weighted least squares for w (Eqs. 31-36), regularised by a
 //           weak pull toward the model's mean style.
 // All changing values live in a flat block of doubles (EmLayout), so a run state or a CLI
@@ -22,9 +24,18 @@ struct EmConfig {
   /// covariance is diag(q_phi, q_omega) * dt, so results do not depend on the step.
   double q_phi = 0.02;
   double q_omega = 2.0;
-  /// Observation noise density [y^2 s]; the per-step covariance is (r / dt) I. Large on
-  /// purpose: the model error is strongly correlated in time, not white.
+  /// Observation noise density [y^2 s] (the model error's power spectral density at low
+  /// frequency). White error (error_time = 0): the per-step covariance is (r / dt) I. Large
+  /// on purpose: the error is a misfit of the pattern that lasts, not sensor noise, and the
+  /// filter must not chase it.
   double r = 0.03;
+  /// Correlation time of the model error [s]: the misfit of a learned pattern against a
+  /// user it was not learned on lasts a good part of a step. 0: white error (the paper's R).
+  /// > 0: an AR(1) (Ornstein-Uhlenbeck) error v_k = a v_{k-1} + u_k, a = exp(-dt /
+  /// error_time), of stationary variance r / (2 error_time); the E-step then works on the
+  /// whitened observation y_k - a y_{k-1} (measurement differencing, Bryson and Henrikson
+  /// 1968), so a lasting misfit is not counted as fresh evidence at every sample.
+  double error_time = 0.0;
   /// Forgetting time constant of the M-step [s]; lambda per step = exp(-dt / forget_time).
   /// Set lambda > 0 to give the per-step factor directly instead (the paper's lambda).
   double forget_time = 0.15;
@@ -56,11 +67,14 @@ struct EmConfig {
 
 /// Offsets of every quantity in the flat state block of one estimator.
 struct EmLayout {
-  int J = 0, G = 0;
+  int D = 0, J = 0, G = 0;
   int phi = 0, omega = 1, p00 = 2, p01 = 3, p11 = 4;
   int w = 5, A = 0, b = 0, eta = 0, time = 0, init = 0, last_jump = 0, res = 0, checks = 0, steps = 0,
       hyp = 0, converged = 0, size = 0;
-  EmLayout(int styles, int hypotheses);
+  /// The previous sample for the whitened (AR(1)) update: a flag, y_{k-1}, the prediction
+  /// F(phi_{k-1}) w and its phase derivative dF(phi_{k-1}) w at the corrected phase.
+  int has_prev = 0, prev_y = 0, prev_yhat = 0, prev_h = 0;
+  EmLayout(int channels, int styles, int hypotheses);
 };
 
 /// Everything one update produces (a snapshot; the state block holds the rest).
@@ -75,7 +89,7 @@ struct EmOutput {
 /// Scratch matrices for one update; reused so that updates do not allocate.
 struct EmWorkspace {
   Eigen::MatrixXd F, dF, A;
-  Eigen::VectorXd yhat, h, e, b, w;
+  Eigen::VectorXd yhat, h, e, u, v, b, w;
   Eigen::LLT<Eigen::MatrixXd> llt;
   void resize(int D, int J);
 };
@@ -114,6 +128,8 @@ class StylePhaseEm {
               EmWorkspace& ws) const;
   void m_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
               EmWorkspace& ws) const;
+  void remember(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                const EmWorkspace& ws) const;
 
   const pattern::ObservationModel& model_;
   EmConfig cfg_;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "controllers/estimation/phase_metrics.h"
 #include "tests/estimation/fourier_model.h"
@@ -146,19 +147,110 @@ TEST(StylePhaseEm, ForgettingFactorTradesAdaptationSpeedForNoise) {
   EXPECT_GT(steady_jitter[1], steady_jitter[2]);
 }
 
+// White error (the paper) and AR(1) error (the default) alike: densities, not per-step values.
 TEST(StylePhaseEm, ResultsDoNotDependOnTheStep) {
   FourierModel m(8, 3);
+  for (double error_time : {0.0, 0.08}) {
+    std::vector<double> err;
+    for (double dt : {0.005, 0.02}) {
+      auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi * 1.1)}}, {{0}, {style_b(m)}}, 0.0);
+      EmConfig cfg;
+      cfg.acquire = false;
+      cfg.phi0 = 0.6;
+      cfg.error_time = error_time;
+      StylePhaseEm em(m, cfg);
+      Trace tr = run(em, g, dt);
+      err.push_back(max_error(g, tr, 0.2, 0.4));   // still converging: compare the transients
+    }
+    EXPECT_GT(err[0], 0.8) << "error_time " << error_time << ": the transient must still be visible";
+    EXPECT_NEAR(err[0], err[1], 0.3 * std::max(err[0], err[1]) + 0.2) << "error_time " << error_time;
+  }
+}
+
+// One whitened (AR(1) error) update against the Kalman update of the differenced observation
+// z = y - a y_prev written out with D x D matrices: H = [dF w - a h_prev, a dt h_prev],
+// R = r (1 - a^2) / (2 error_time) I, K = P H' (H P H' + R)^-1, P+ = (I - K H) P.
+TEST(StylePhaseEm, WhitenedUpdateIsTheKalmanUpdateOfTheDifferencedObservation) {
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  auto g = make_gait(m, 1.0, dt, {{0}, {scalar(2 * kPi * 1.1)}}, {{0}, {style_b(m)}}, 0.05, 0.4);
+  EmConfig cfg;
+  cfg.acquire = false;
+  cfg.error_time = 0.07;
+  cfg.r = 0.02;
+  cfg.phi0 = 0.3;
+  StylePhaseEm em(m, cfg);
+  const EmLayout& L = em.layout();
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  for (int i = 0; i < 40; ++i) ASSERT_TRUE(em.update(s, g.y[i], dt, ws));
+  ASSERT_EQ(s[L.has_prev], 1.0);
+  const int D = 8;
+  Eigen::Map<const Eigen::VectorXd> w(&s[L.w], 3), prev_y(&s[L.prev_y], D), prev_yhat(&s[L.prev_yhat], D),
+      prev_h(&s[L.prev_h], D);
+  Eigen::Matrix2d P;
+  P << s[L.p00], s[L.p01], s[L.p01], s[L.p11];
+  ASSERT_GT(std::abs(s[L.p01]), 1e-6);   // a correlated prior, so the omega row matters
+  Eigen::Matrix2d A;
+  A << 1, dt, 0, 1;
+  Eigen::Matrix2d Pp = A * P * A.transpose();
+  Pp(0, 0) += cfg.q_phi * dt;
+  Pp(1, 1) += cfg.q_omega * dt;
+  Eigen::Vector2d x(s[L.phi] + s[L.omega] * dt, s[L.omega]);
+  Eigen::MatrixXd F(D, 3), dF(D, 3);
+  m.bases(x(0), F, &dF);
+  const Eigen::VectorXd& y = g.y[40];
+  const double a = std::exp(-dt / cfg.error_time);
+  Eigen::MatrixXd H(D, 2);
+  H.col(0) = dF * w - a * prev_h;
+  H.col(1) = a * dt * prev_h;
+  Eigen::VectorXd nu = (y - a * prev_y) - (F * w - a * prev_yhat);
+  Eigen::MatrixXd R = cfg.r * (1 - a * a) / (2 * cfg.error_time) * Eigen::MatrixXd::Identity(D, D);
+  Eigen::MatrixXd K = Pp * H.transpose() * (H * Pp * H.transpose() + R).inverse();
+  Eigen::Vector2d expect = x + K * nu;
+  Eigen::Matrix2d expect_P = (Eigen::Matrix2d::Identity() - K * H) * Pp;
+  ASSERT_LT(std::abs((K * nu)(0)), cfg.max_phase_step);   // no step limit in play
+  ASSERT_TRUE(em.update(s, y, dt, ws));
+  EXPECT_NEAR(s[L.phi], expect(0), 1e-9);
+  EXPECT_NEAR(s[L.omega], expect(1), 1e-7);
+  EXPECT_NEAR(s[L.p00], expect_P(0, 0), 1e-9 * expect_P(0, 0));
+  EXPECT_NEAR(s[L.p01], expect_P(0, 1), 1e-9 * std::abs(expect_P(0, 1)) + 1e-15);
+  EXPECT_NEAR(s[L.p11], expect_P(1, 1), 1e-9 * expect_P(1, 1));
+}
+
+// A model error that lasts (AR(1), 1 s, as long as a gait cycle) on top of the pattern: the
+// white filter takes each sample of it as fresh evidence and follows it with the phase; the
+// filter that knows the error is correlated (error_time) is disturbed less (measured: 0.73 %
+// vs 0.49 % RMSE). Same r (the error's low-frequency density) for both.
+TEST(StylePhaseEm, CorrelatedErrorModelFollowsALastingMisfitLess) {
+  FourierModel m(8, 3);
+  const double dt = 0.01, tau = 1.0;
+  auto g = make_gait(m, 30.0, dt, {{0}, {scalar(2 * kPi)}}, {{0}, {style_a(m)}}, 0.0);
+  std::mt19937 gen(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double a = std::exp(-dt / tau), sd = 0.5;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(8);
+  for (auto& y : g.y) {
+    for (int d = 0; d < 8; ++d) v(d) = a * v(d) + sd * std::sqrt(1 - a * a) * n(gen);
+    y += v;
+  }
   std::vector<double> err;
-  for (double dt : {0.005, 0.02}) {
-    auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi * 1.1)}}, {{0}, {style_b(m)}}, 0.0);
+  for (double error_time : {0.0, tau}) {
     EmConfig cfg;
     cfg.acquire = false;
-    cfg.phi0 = 0.6;
+    cfg.error_time = error_time;
+    cfg.r = 2 * sd * sd * tau;   // the true low-frequency density of the error
+    cfg.style_pull = 1e3;        // style held at the (true) mean style: only the phase moves
     StylePhaseEm em(m, cfg);
     Trace tr = run(em, g, dt);
-    err.push_back(max_error(g, tr, 1.0, 1.2));   // still converging: compare the transients
+    double sq = 0;
+    int k = 0;
+    for (size_t i = 0; i < g.t.size(); ++i)
+      if (g.t[i] >= 5.0) sq += std::pow(50.0 / kPi * phase_difference(tr.phase[i], g.phi[i]), 2), ++k;
+    err.push_back(std::sqrt(sq / k));
   }
-  EXPECT_NEAR(err[0], err[1], 0.3 * std::max(err[0], err[1]) + 0.2);
+  EXPECT_LT(err[1], 0.8 * err[0]) << "white " << err[0] << " %, AR(1) " << err[1] << " %";
 }
 
 TEST(StylePhaseEm, RejectsNonFiniteInputAndKeepsState) {
@@ -234,6 +326,9 @@ TEST(StylePhaseEm, RejectsBadConfigurationWithAMessage) {
   FourierModel m(6, 2);
   EmConfig cfg;
   cfg.r = 0;
+  EXPECT_THROW({ StylePhaseEm em(m, cfg); }, std::invalid_argument);
+  cfg = {};
+  cfg.error_time = -0.1;
   EXPECT_THROW({ StylePhaseEm em(m, cfg); }, std::invalid_argument);
   cfg = {};
   cfg.omega0 = 100;
