@@ -1,5 +1,5 @@
 // stylephase estimate --model MODEL DATA.csv -o OUT.csv [--method em|afo|time] [--predict S]
-//                     [--Q q_phi,q_omega] [--R r] [--lambda l] [--truth COLUMN] ...
+//                     [--Q q_phi,q_omega] [--R r] [--error-time s] [--lambda l] [--truth COLUMN] ...
 // stylephase estimate --table DATA_DIR -o REPORT.md   (the leave-subjects-out real-data table)
 // Runs an estimator over recorded joint angles and writes t,phase,omega,phase_pred,style_*.
 #include <cmath>
@@ -24,9 +24,9 @@ struct EstimateArgs {
   std::vector<double> Q;
   std::vector<std::string> columns;
   int styles = 0;
-  double R = -1, lambda = -1, forget_time = -1, pull = -1, predict = 0.0, from = -1.0;
+  double R = -1, lambda = -1, forget_time = -1, pull = -1, error_time = -1, predict = 0.0, from = -1.0;
   double omega0 = -1, phi0 = 0.0;
-  bool no_acquire = false;
+  bool no_acquire = false, no_tune = false;
 };
 
 bool write_text(const std::string& path, const std::string& text, std::string* err) {
@@ -56,6 +56,7 @@ bool apply_overrides(const EstimateArgs& a, estimation::RecordedOptions* ro, std
     ro->em.q_omega = a.Q[1];
   }
   if (a.R >= 0) ro->em.r = a.R;
+  if (a.error_time >= 0) ro->em.error_time = a.error_time;
   if (a.lambda >= 0) ro->em.lambda = a.lambda;
   if (a.forget_time > 0) ro->em.forget_time = a.forget_time;
   if (a.pull >= 0) ro->em.style_pull = a.pull;
@@ -74,10 +75,12 @@ int run_table(const EstimateArgs& a, const std::string& command) {
   std::string err;
   if (!apply_overrides(a, &opt.base, &err)) return fail(err, 2);
   opt.base.predict = opt.predict;
-  std::vector<estimation::TableRow> rows;
+  // Values given on the command line are used as given: no nested choice.
+  opt.tune = !a.no_tune && a.R < 0 && a.error_time < 0 && a.forget_time <= 0 && a.lambda < 0;
+  estimation::TableResult result;
   auto log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
-  if (!estimation::run_leave_out_table(opt, &rows, &err, log)) return fail(err);
-  std::string md = estimation::format_table(opt, rows, command);
+  if (!estimation::run_leave_out_table(opt, &result, &err, log)) return fail(err);
+  std::string md = estimation::format_table(opt, result, command);
   if (a.output.empty()) {
     std::fputs(md.c_str(), stdout);
   } else if (!write_text(a.output, md, &err)) {
@@ -161,6 +164,8 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--predict", a->predict, "prediction horizon [s] for phase_pred");
   sub->add_option("--Q", a->Q, "q_phi,q_omega: process noise densities [rad^2/s, rad^2/s^3]")->delimiter(',');
   sub->add_option("--R", a->R, "observation noise density [rad^2 s]");
+  sub->add_option("--error-time", a->error_time,
+                  "correlation time of the model error [s] (0: white, the paper's R)");
   sub->add_option("--lambda", a->lambda, "forgetting factor per sample (overrides --forget-time)");
   sub->add_option("--forget-time", a->forget_time, "forgetting time constant [s] (default 0.15)");
   sub->add_option("--style-pull", a->pull, "pull of the style toward the mean style (default 0.1)");
@@ -173,6 +178,8 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--afo-channel", a->afo_channel, "channel the AFO follows (default r_hip_flex)");
   sub->add_option("--table", a->table, "real-data folder: write the leave-subjects-out table");
   sub->add_option("--styles", a->styles, "with --table: J of the learned models (default: 98 % energy)");
+  sub->add_flag("--no-tune", a->no_tune,
+                "with --table: no nested choice of r, error_time, forget_time (use the defaults)");
   sub->add_option("--columns", a->columns, "with --table: model channels (default: the 13 joint angles)")
       ->delimiter(',');
   sub->callback([a, exit_code, &app] {
@@ -181,6 +188,16 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
         std::string cmd = "stylephase estimate --table " + a->table;
         if (a->styles > 0) cmd += " --styles " + std::to_string(a->styles);
         for (size_t i = 0; i < a->columns.size(); ++i) cmd += (i ? "," : " --columns ") + a->columns[i];
+        if (a->no_tune) cmd += " --no-tune";
+        auto num = [](double v) {
+          std::ostringstream o;
+          o << v;
+          return o.str();
+        };
+        if (a->R >= 0) cmd += " --R " + num(a->R);
+        if (a->error_time >= 0) cmd += " --error-time " + num(a->error_time);
+        if (a->forget_time > 0) cmd += " --forget-time " + num(a->forget_time);
+        if (a->lambda >= 0) cmd += " --lambda " + num(a->lambda);
         if (!a->output.empty()) cmd += " -o " + a->output;
         *exit_code = run_table(*a, cmd);
       } else {

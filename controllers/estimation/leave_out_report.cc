@@ -28,10 +28,62 @@ struct Stats {
   std::vector<double> rmse, pred, conv;
 };
 
+std::string setting_text(const EmSetting& g) {
+  return "r = " + fmt("%g", g.r) + ", error_time = " + fmt("%.3g s", g.error_time) + ", forget_time = " +
+         fmt("%g s", g.forget_time);
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// How the EM setting was chosen: per fold, the inner halves, the choice and a few
+// reference settings; then the combined choice and the library defaults.
+std::string tuning_section(const TableOptions& opt, const std::vector<FoldTuning>& tuning) {
+  if (tuning.empty()) return "";
+  std::string md = "\n## How the EM setting was chosen (nested validation)\n\n";
+  md += "For each held-out fold, only its training runners are used: they are split in two halves "
+        "(alternating by sorted name) and a model is learned on each half (J = " +
+        (opt.styles > 0 ? std::to_string(opt.styles) : std::string("by energy")) +
+        "). (1) The model error is identified on the other half's trials: each trial is fitted with its "
+        "best constant style at its true phase, and the 1/e time of the pooled autocorrelation of the "
+        "residual is the correlation time of an AR(1) error (`error_time`). (2) Each setting of a " +
+        std::to_string(tuning[0].grid.size()) +
+        "-point grid (error_time in {0 = white error as in the paper, the identified time}, r in {0.01, 0.03, "
+        "0.1, 0.3, 1} rad^2 s, forget_time in {0.1, 0.15, 0.3} s; the other parameters at their defaults) "
+        "runs on the other half's single-speed trials. The setting with the lowest mean phase RMSE over "
+        "both halves is used on the held-out fold.\n\n";
+  md += "| held-out fold | training halves | model error: RMS, correlation time | chosen | inner mean RMSE "
+        "[%] | best white setting | its inner mean RMSE [%] |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& t : tuning) {
+    int white = -1;
+    for (size_t g = 0; g < t.grid.size(); ++g)
+      if (t.grid[g].error_time == 0.0 && (white < 0 || t.score[g] < t.score[white])) white = static_cast<int>(g);
+    md += "| " + std::to_string(t.fold + 1) + " | " + join(t.half[0]) + " / " + join(t.half[1]) + " | " +
+          fmt("%.1f deg, ", t.error_sd * 180.0 / 3.14159265358979) + fmt("%.3f s", t.error_time) + " | " +
+          setting_text(t.grid[t.chosen]) + " | " + fmt("%.3f", t.score[t.chosen]) + " | " +
+          (white >= 0 ? setting_text(t.grid[white]) + " | " + fmt("%.3f", t.score[white]) : std::string("- | -")) +
+          " |\n";
+  }
+  EmSetting c;
+  combined_choice(tuning, &c);
+  EmConfig def;
+  auto near = [](double a, double b) { return std::abs(a - b) <= 0.005 + 1e-9; };
+  bool same = near(c.r, def.r) && near(c.error_time, def.error_time) && near(c.forget_time, def.forget_time);
+  md += "\nLowest summed inner score over both folds (error_time: the mean identified time): " + setting_text(c) +
+        ". The library defaults (`EmConfig`: the scene node and `stylephase estimate`) are " +
+        setting_text({def.r, def.error_time, def.forget_time}) +
+        (same ? ": that setting (error_time rounded to 0.01 s).\n" : ": **not** that setting.\n");
+  return md;
+}
+
 }  // namespace
 
-std::string format_table(const TableOptions& opt, const std::vector<TableRow>& rows,
+std::string format_table(const TableOptions& opt, const TableResult& result,
                          const std::string& command) {
+  const std::vector<TableRow>& rows = result.rows;
   std::string md;
   md += "# Estimation on real running data (leave-subjects-out)\n\n";
   md += "Produced by `" + command + "`; do not edit by hand.\n\n";
@@ -85,10 +137,16 @@ std::string format_table(const TableOptions& opt, const std::vector<TableRow>& r
   md += "| better than the AFO | EM better on " + std::to_string(better) + " of " + std::to_string(n) +
         " trials; median " + fmt("%.2f", median(em.rmse)) + " vs " + fmt("%.2f %%", median(afo.rmse)) + " | " +
         verdict(better == n) + " |\n";
-  md += "\nLimits: this data set has runners only, so the goal on walkers is untested here; the EM "
-        "defaults (r, q, forget time, style pull) and J were chosen by looking at leave-out runs on this "
-        "same data set, so the held-out runners are not untouched by that tuning. `inf` = some starting "
-        "phase never got below 10 % error.\n";
+  md += tuning_section(opt, result.tuning);
+  md += "\nLimits: this data set has runners only, so the goal on walkers is untested here. " +
+        std::string(result.tuning.empty()
+                        ? "The EM parameters were not tuned in this run (the values given on the command line or the "
+                          "library defaults were used). "
+                        : "The EM noise parameters were chosen by nested validation (above), so the held-out "
+                          "runners did not influence that choice; the grid itself, the estimator's structure, J "
+                          "and the parameters outside the grid (q, style pull, acquisition) were settled while "
+                          "looking at results on this data set. ") +
+        "`inf` = some starting phase never got below 10 % error.\n";
   md += "\nPublished figures for comparison: EKF with a data-driven model 4.8 %, adaptive oscillators about "
         "2.5-4.4 %, CNN estimators about 5 %.\n";
   md += "\n## Every trial\n\n| trial | method | RMSE [%] | max [%] | prediction RMSE [%] | converged (< 10 %) at [s] "

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 
+#include "controllers/estimation/error_model.h"
 #include "controllers/pattern/learn.h"
 
 namespace sp::estimation {
@@ -60,10 +62,75 @@ pattern::Sequence splice(const std::vector<const pattern::Sequence*>& parts, con
   return out;
 }
 
+std::optional<pattern::LearnedModel> learn_on(const std::vector<const Trial*>& trials,
+                                              const TableOptions& opt, std::string* error) {
+  std::vector<pattern::Sequence> train;
+  for (const Trial* t : trials)
+    if (!kArtefacts.count(t->stem)) train.push_back(t->seq);
+  pattern::LearnOptions lo;
+  lo.columns = opt.columns;
+  lo.units = "deg";
+  lo.event_column = opt.event;
+  lo.styles = opt.styles;
+  return pattern::learn(train, lo, nullptr, error);
+}
+
+// Mean EM phase RMSE [%] of every grid setting on `trials` with `model`.
+bool score_grid(const pattern::ObservationModel& model, const std::vector<const Trial*>& trials,
+                const TableOptions& opt, const std::vector<EmSetting>& grid, std::vector<double>* sum,
+                int* count, std::string* error) {
+  for (size_t g = 0; g < grid.size(); ++g) {
+    RecordedOptions ro = opt.base;
+    ro.method = Method::Em;
+    ro.predict = opt.predict;
+    grid[g].apply(&ro.em);
+    for (const Trial* t : trials) {
+      RecordedEstimate est;
+      RecordedAccuracy acc;
+      if (!estimate_recorded(model, t->seq, ro, &est, error)) return false;
+      if (!recorded_accuracy(t->seq, est, opt.predict, -1.0, &acc, error)) return false;
+      (*sum)[g] += acc.rmse_percent;
+    }
+  }
+  *count += static_cast<int>(trials.size());
+  return true;
+}
+
 }  // namespace
 
-bool run_leave_out_table(const TableOptions& opt_in, std::vector<TableRow>* rows, std::string* error,
+void EmSetting::apply(EmConfig* cfg) const {
+  cfg->r = r;
+  cfg->error_time = error_time;
+  cfg->forget_time = forget_time;
+  cfg->lambda = 0.0;
+}
+
+std::vector<EmSetting> tuning_grid(double error_time) {
+  std::vector<EmSetting> g;
+  for (double tau : {0.0, error_time})
+    for (double r : {0.01, 0.03, 0.1, 0.3, 1.0})
+      for (double f : {0.1, 0.15, 0.3}) g.push_back({r, tau, f});
+  return g;
+}
+
+bool combined_choice(const std::vector<FoldTuning>& tuning, EmSetting* out) {
+  if (tuning.empty()) return false;
+  int best = -1;
+  double best_sum = INFINITY, tau = 0.0;
+  for (const auto& t : tuning) tau += t.error_time / tuning.size();
+  for (size_t g = 0; g < tuning[0].score.size(); ++g) {
+    double sum = 0.0;
+    for (const auto& t : tuning) sum += t.score[g];
+    if (sum < best_sum) best_sum = sum, best = static_cast<int>(g);
+  }
+  *out = tuning[0].grid[best];
+  if (out->error_time > 0) out->error_time = tau;
+  return true;
+}
+
+bool run_leave_out_table(const TableOptions& opt_in, TableResult* out, std::string* error,
                          void (*log)(const std::string&)) {
+  std::vector<TableRow>* rows = &out->rows;
   namespace fs = std::filesystem;
   TableOptions opt = opt_in;
   if (opt.columns.empty()) opt.columns = default_columns();
@@ -94,24 +161,67 @@ bool run_leave_out_table(const TableOptions& opt_in, std::vector<TableRow>* rows
     if (!pattern::load_sequence(t.path, so, &t.seq, error)) return false;
 
   for (int f = 0; f < 2; ++f) {
+    RecordedOptions base = opt.base;
+    if (opt.tune) {
+      // Nested validation on the training runners only: halves alternating by sorted name.
+      FoldTuning tu;
+      tu.fold = f;
+      for (const auto& subj : subjects)
+        if (fold[subj] != f) tu.half[tu.half[0].size() > tu.half[1].size() ? 1 : 0].push_back(subj);
+      std::vector<pattern::LearnedModel> inner;
+      std::vector<std::vector<const Trial*>> check(2);
+      double tau_sum = 0.0, var_sum = 0.0;
+      int tau_n = 0;
+      for (int h = 0; h < 2; ++h) {
+        std::set<std::string> held(tu.half[h].begin(), tu.half[h].end());
+        std::vector<const Trial*> learn_set;
+        for (const auto& t : trials) {
+          if (fold[t.subject] == f) continue;
+          (held.count(t.subject) ? check[h] : learn_set).push_back(&t);
+        }
+        auto m = learn_on(learn_set, opt, error);
+        if (!m) return false;
+        inner.push_back(std::move(*m));
+        // The model error of the other half's runners, at their true phase.
+        std::vector<const pattern::Sequence*> seqs;
+        for (const Trial* t : check[h]) seqs.push_back(&t->seq);
+        ErrorModelFit fit;
+        if (!fit_error_model(inner.back(), seqs, &fit, error)) return false;
+        tau_sum += fit.correlation_time * fit.samples;
+        var_sum += fit.variance * fit.samples;
+        tau_n += fit.samples;
+      }
+      tu.error_time = tau_sum / tau_n;
+      tu.error_sd = std::sqrt(var_sum / tau_n);
+      tu.grid = tuning_grid(tu.error_time);
+      tu.score.assign(tu.grid.size(), 0.0);
+      int count = 0;
+      for (int h = 0; h < 2; ++h)
+        if (!score_grid(inner[h], check[h], opt, tu.grid, &tu.score, &count, error)) return false;
+      for (double& v : tu.score) v /= std::max(count, 1);
+      tu.chosen = static_cast<int>(std::min_element(tu.score.begin(), tu.score.end()) - tu.score.begin());
+      const EmSetting& c = tu.grid[tu.chosen];
+      c.apply(&base.em);
+      if (log)
+        log("fold " + std::to_string(f + 1) + ": model-error correlation time " + std::to_string(tu.error_time) +
+            " s; nested choice r = " + std::to_string(c.r) + ", error_time = " + std::to_string(c.error_time) +
+            " s, forget_time = " + std::to_string(c.forget_time) + " s (inner mean RMSE " +
+            std::to_string(tu.score[tu.chosen]) + " %)");
+      out->tuning.push_back(std::move(tu));
+    }
     // Learn on the other fold.
-    std::vector<pattern::Sequence> train;
+    std::vector<const Trial*> train;
     for (const auto& t : trials)
-      if (fold[t.subject] != f && !kArtefacts.count(t.stem)) train.push_back(t.seq);
-    pattern::LearnOptions lo;
-    lo.columns = opt.columns;
-    lo.units = "deg";
-    lo.event_column = opt.event;
-    lo.styles = opt.styles;
-    pattern::LearnReport rep;
-    if (log) log("fold " + std::to_string(f + 1) + ": learning on " + std::to_string(train.size()) + " trials");
-    auto model = pattern::learn(train, lo, &rep, error);
+      if (fold[t.subject] != f) train.push_back(&t);
+    if (log) log("fold " + std::to_string(f + 1) + ": learning on the " + std::to_string(train.size()) +
+                 " trials of the other fold (artefact trials left out)");
+    auto model = learn_on(train, opt, error);
     if (!model) return false;
     if (log) log("  J = " + std::to_string(model->styles()));
     auto evaluate = [&](const pattern::Sequence& seq, const std::string& stem, const std::string& subj,
                         double speed) -> bool {
       for (Method m : {Method::Em, Method::Afo, Method::Time}) {
-        RecordedOptions ro = opt.base;
+        RecordedOptions ro = base;
         ro.method = m;
         ro.predict = opt.predict;
         RecordedEstimate est;
