@@ -30,5 +30,5 @@ experiment coupling_sweep {
   metric cop_lock = mean(abs(wrap(cop.phase - pg.phase - cop_offset))) from 20 s
   metric forward = final(robot.base.pos[0])
   metric speed = mean(robot.base.linvel[0]) from 20 s
-  sweep k_h in [10, 12.5, 30, 100, 150, 200, 250, 300] /s
+  sweep k_h in [10, 12.5, 30, 100, 150, 200, 250, 300, 500, 1000] /s
 }

@@ -33,7 +33,7 @@ job imit_30_40_0 imitation.sps --set k_w=0/s
 job abl_default_speed ablation_no_cop.sps --set omega_fast=12.5rad/s
 job abl_fast ablation_no_cop.sps
 job abl_fast_with_cop ablation_no_cop.sps --set k_r=40/s
-for k in 10 12.5 30 100 110 120 130 140 150 200 250 300; do
+for k in 10 12.5 30 100 150 200 250 300 500 1000; do
   job "sweep_kh$k" coupling_sweep.sps --set "k_h=$k/s"
 done
 for mm in 0 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
@@ -134,7 +134,7 @@ echo
 echo "| k_h [1/s] | outcome | E mean [rad] | E 25-37.5 s | lock 30-37.5 s | lock 42.5-50 s |"
 echo "|---|---|---|---|---|---|"
 first_fall=
-for k in 10 12.5 30 100 110 120 130 140 150 200 250 300; do
+for k in 10 12.5 30 100 150 200 250 300 500 1000; do
   r=sweep_kh$k; o=$(outcome "$r")
   [[ "$o" != completed && -z "$first_fall" ]] && first_fall=$k
   echo "| $k | $o | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 4 "$(metric "$r" E_second_style)") | $(fmt 3 "$(metric "$r" lock_second_style)") | $(fmt 3 "$(metric "$r" lock_third_style)") |"
