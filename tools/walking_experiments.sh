@@ -36,6 +36,9 @@ job abl_fast_with_cop ablation_no_cop.sps --set k_r=40/s
 for k in 10 12.5 30 100 150 200 250 300 500 1000; do
   job "sweep_kh$k" coupling_sweep.sps --set "k_h=$k/s"
 done
+for k in 10 12.5 30 100 300; do
+  job "sweepfast_kh$k" coupling_sweep.sps --set "k_h=$k/s" --set omega_fast=16rad/s
+done
 for mm in 0 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
 
 run_one() {
@@ -141,6 +144,15 @@ for k in 10 12.5 30 100 150 200 250 300 500 1000; do
 done
 echo
 echo "Smallest k_h of the sweep that falls: **${first_fall:-none} /s** (paper: 250)."
+echo
+echo "The same sweep with the observed second style at 16 rad/s (beyond the open-loop range):"
+echo
+echo "| k_h [1/s] | outcome | E mean [rad] |"
+echo "|---|---|---|"
+for k in 10 12.5 30 100 300; do
+  r=sweepfast_kh$k
+  echo "| $k | $(outcome "$r") | $(fmt 4 "$(metric "$r" E_mean)") |"
+done
 echo
 echo "## Imitation (30, 40, 100) from 10 initial conditions"
 echo
