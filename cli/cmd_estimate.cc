@@ -60,7 +60,10 @@ bool apply_overrides(const EstimateArgs& a, estimation::RecordedOptions* ro, std
   if (a.lambda >= 0) ro->em.lambda = a.lambda;
   if (a.forget_time > 0) ro->em.forget_time = a.forget_time;
   if (a.pull >= 0) ro->em.style_pull = a.pull;
-  if (a.omega0 > 0) ro->em.omega0 = ro->afo.omega0 = a.omega0;
+  if (a.omega0 > 0) {
+    ro->em.omega0 = ro->afo.omega0 = a.omega0;
+    ro->em.omega0_from_model = ro->afo_omega0_from_model = false;
+  }
   ro->em.phi0 = a.phi0;
   ro->em.acquire = !a.no_acquire;
   return true;
@@ -169,7 +172,7 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--lambda", a->lambda, "forgetting factor per sample (overrides --forget-time)");
   sub->add_option("--forget-time", a->forget_time, "forgetting time constant [s] (default 0.15)");
   sub->add_option("--style-pull", a->pull, "pull of the style toward the mean style (default 0.1)");
-  sub->add_option("--initial-omega", a->omega0, "initial phase velocity [rad/s]");
+  sub->add_option("--initial-omega", a->omega0, "initial phase velocity [rad/s] (default: the middle of the model's training range)");
   sub->add_option("--initial-phase", a->phi0, "initial phase [rad] (used with --no-acquire)");
   sub->add_flag("--no-acquire", a->no_acquire, "no global phase search / re-lock");
   sub->add_option("--units", a->units, "deg | rad, when the file does not state them");

@@ -6,10 +6,7 @@
 
 #include "controllers/estimation/heel_strike_timer.h"
 #include "controllers/estimation/phase_metrics.h"
-#include "controllers/pattern/learned_model.h"
 
-#include <nlohmann/json.hpp>
-#include <numbers>
 
 namespace sp::estimation {
 
@@ -57,7 +54,9 @@ void run_em(const pattern::ObservationModel& model, const pattern::Sequence& seq
 
 void run_afo(const pattern::ObservationModel& model, const pattern::Sequence& seq, int channel,
              const RecordedOptions& opt, RecordedEstimate* out) {
-  AdaptiveOscillator afo(opt.afo);
+  AfoConfig cfg = opt.afo;
+  if (opt.afo_omega0_from_model) cfg.omega0 = initial_frequency(model, cfg.omega0, cfg.omega_min, cfg.omega_max);
+  AdaptiveOscillator afo(cfg);
   std::vector<double> s(afo.state_size());
   afo.init(s);
   const double delta_m = model_fundamental_phase(model, channel);
@@ -166,23 +165,6 @@ bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est
   r.pred_rmse_percent = phase_accuracy(t2, pred2, truth2, from).rmse_percent;
   *out = r;
   return true;
-}
-
-std::optional<std::pair<double, double>> training_frequency_range(const pattern::ObservationModel& model) {
-  const auto* learned = dynamic_cast<const pattern::LearnedModel*>(&model);
-  if (!learned || !learned->valid()) return std::nullopt;
-  auto j = nlohmann::json::parse(learned->info().provenance_json, nullptr, false);
-  if (j.is_discarded() || !j.contains("sequences") || !j["sequences"].is_array()) return std::nullopt;
-  double lo = INFINITY, hi = 0.0;
-  for (const auto& s : j["sequences"]) {
-    if (!s.contains("period_s") || !s["period_s"].is_number()) continue;
-    double w = 2.0 * std::numbers::pi / s["period_s"].get<double>();
-    if (!std::isfinite(w) || w <= 0) continue;
-    lo = std::min(lo, w);
-    hi = std::max(hi, w);
-  }
-  if (!(hi > 0)) return std::nullopt;
-  return std::make_pair(lo, hi);
 }
 
 double median_omega(const RecordedEstimate& est, double from) {

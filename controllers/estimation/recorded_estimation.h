@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controllers/estimation/adaptive_oscillator.h"
+#include "controllers/estimation/model_frequency.h"
 #include "controllers/estimation/style_phase_em.h"
 #include "controllers/pattern/sequence.h"
 
@@ -25,6 +26,9 @@ struct RecordedOptions {
   AfoConfig afo;
   std::string afo_channel = "r_hip_flex";  ///< the channel the AFO follows (a model channel)
   double predict = 0.0;        ///< prediction horizon [s]
+  /// The AFO starts at the middle of the model's training frequencies as the EM estimator
+  /// does (EmConfig::omega0_from_model), not at afo.omega0, unless this is false.
+  bool afo_omega0_from_model = true;
 };
 
 /// Estimates at every sample: phases unwrapped [rad], omega [rad/s], style (L x J; EM only).
@@ -51,10 +55,6 @@ struct RecordedAccuracy {
 /// the first two cycles). False + *error when there are fewer than 2 events.
 bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est, double predict,
                        double from, RecordedAccuracy* out, std::string* error);
-
-/// The frequency range [rad/s] of the model's training sequences (from a learned model's
-/// provenance: 2 pi / period of each); none for models that do not record it.
-std::optional<std::pair<double, double>> training_frequency_range(const pattern::ObservationModel& model);
 
 /// Median of the estimated omega after `from` seconds [rad/s] (NaN if no samples).
 double median_omega(const RecordedEstimate& est, double from);

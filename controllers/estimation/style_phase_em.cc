@@ -2,6 +2,8 @@
 // (forgetting-factor least squares for the style). See style_phase_em.h.
 #include "controllers/estimation/style_phase_em.h"
 
+#include "controllers/estimation/model_frequency.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -71,6 +73,8 @@ StylePhaseEm::StylePhaseEm(const pattern::ObservationModel& model, EmConfig cfg)
   require(cfg.hypotheses >= 2 && cfg.check_every >= 1, "hypotheses >= 2 and check_every >= 1");
   require(cfg.max_phase_step > 0, "max_phase_step must be > 0");
   mean_style_ = model.mean_style();
+  omega0_ = cfg.omega0_from_model ? initial_frequency(model, cfg.omega0, cfg.omega_min, cfg.omega_max)
+                                  : cfg.omega0;
   require(mean_style_.size() == model.styles() && mean_style_.allFinite(),
           "the model's mean style has the wrong size or is not finite");
 }
@@ -83,7 +87,7 @@ void StylePhaseEm::init(std::span<double> s) const {
   const EmLayout& L = layout_;
   std::fill(s.begin(), s.begin() + L.size, 0.0);
   s[L.phi] = cfg_.phi0;
-  s[L.omega] = cfg_.omega0;
+  s[L.omega] = omega0_;
   s[L.p00] = cfg_.sd_phi0 * cfg_.sd_phi0;
   s[L.p11] = cfg_.sd_omega0 * cfg_.sd_omega0;
   for (int j = 0; j < L.J; ++j) s[L.w + j] = mean_style_[j];

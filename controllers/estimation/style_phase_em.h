@@ -42,8 +42,12 @@ struct EmConfig {
   double lambda = 0.0;
   /// Strength of the pull of w toward the mean style, relative to trace(<F^T F>) / J.
   double style_pull = 0.1;
-  /// Initial state and its standard deviations.
+  /// Initial state and its standard deviations. With omega0_from_model, the initial omega is
+  /// the middle of the frequency range the model was trained on (learned models record it;
+  /// model_frequency.h) and omega0 only the fallback: the EKF converges in omega only from
+  /// nearby, so a 11 rad/s walker started at 6 rad/s stays at a wrong frequency.
   double phi0 = 0.0, omega0 = 6.0;
+  bool omega0_from_model = true;
   double sd_phi0 = 1.0, sd_omega0 = 3.0;
   /// Guard band for omega [rad/s]: keeps omega from collapsing to 0 or running away.
   double omega_min = 1.5, omega_max = 25.0;
@@ -101,6 +105,8 @@ class StylePhaseEm {
 
   const EmLayout& layout() const { return layout_; }
   const EmConfig& config() const { return cfg_; }
+  /// The initial omega init() uses [rad/s].
+  double initial_omega() const { return omega0_; }
   const pattern::ObservationModel& model() const { return model_; }
   int state_size() const { return layout_.size; }
 
@@ -135,6 +141,7 @@ class StylePhaseEm {
   EmConfig cfg_;
   EmLayout layout_;
   Eigen::VectorXd mean_style_;
+  double omega0_;   // the initial omega used (see EmConfig::omega0_from_model)
 };
 
 }  // namespace sp::estimation

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "controllers/estimation/phase_metrics.h"
+#include "controllers/pattern/learn.h"
 #include "tests/estimation/fourier_model.h"
 #include "tests/estimation/synthetic_gait.h"
 
@@ -251,6 +252,55 @@ TEST(StylePhaseEm, CorrelatedErrorModelFollowsALastingMisfitLess) {
     err.push_back(std::sqrt(sq / k));
   }
   EXPECT_LT(err[1], 0.8 * err[0]) << "white " << err[0] << " %, AR(1) " << err[1] << " %";
+}
+
+// A model learned from 0.55 s cycles (11.4 rad/s, the humanoid walker's frequency): the
+// estimator starts at the model's training frequency and tracks. (On the simulated walker,
+// whose joints move a few degrees, the fixed start of 6 rad/s stayed at about 6.4 rad/s;
+// on this clean synthetic gait it would converge anyway, so that is not asserted here.)
+// A model that records no training frequencies starts at the fallback omega0.
+TEST(StylePhaseEm, StartsAtTheTrainingFrequencyOfALearnedModel) {
+  FourierModel truth(8, 3);
+  const double dt = 0.01, period = 0.55, omega = 2 * kPi / period;
+  std::vector<pattern::Sequence> data;
+  Eigen::MatrixXd F(8, 3);
+  for (int k = 0; k < 6; ++k) {
+    pattern::Sequence q;
+    q.source = "cycle" + std::to_string(k);
+    for (int d = 0; d < 8; ++d) q.columns.push_back("ch" + std::to_string(d));
+    q.dt = dt;
+    Eigen::VectorXd w = truth.mean_style();
+    w(1) = 0.2 * std::sin(1.3 * k);
+    w(2) = 0.2 * std::cos(0.7 * k);
+    const int L = static_cast<int>(5 * period / dt);
+    q.y.resize(L, 8);
+    for (int i = 0; i < L; ++i) {
+      truth.bases(omega * i * dt, F, nullptr);
+      q.y.row(i) = (F * w).transpose();
+      if (i % 55 == 0) q.events.push_back(i);
+    }
+    data.push_back(std::move(q));
+  }
+  pattern::LearnOptions lo;
+  lo.styles = 3;
+  lo.restarts = 0;
+  lo.event_column = "ev";
+  std::string err;
+  auto model = pattern::learn(data, lo, nullptr, &err);
+  ASSERT_TRUE(model) << err;
+  auto g = make_gait(truth, 10.0, dt, {{0}, {scalar(omega)}}, {{0}, {style_a(truth)}}, 0.02, 1.0);
+  EmConfig cfg;
+  StylePhaseEm em(*model, cfg);
+  EXPECT_NEAR(em.initial_omega(), omega, 0.03 * omega);
+  Trace tr = run(em, g, dt);
+  EXPECT_LT(max_error(g, tr, 3.0, 10.0), 5.0);
+  EXPECT_NEAR(mean_of(tr.omega, g, 5.0, 10.0), omega, 0.05 * omega);
+  StylePhaseEm analytic(truth, cfg);   // no provenance: the fallback
+  EXPECT_DOUBLE_EQ(analytic.initial_omega(), cfg.omega0);
+  cfg.omega0_from_model = false;
+  cfg.omega0 = 7.0;
+  StylePhaseEm fixed(*model, cfg);
+  EXPECT_DOUBLE_EQ(fixed.initial_omega(), 7.0);
 }
 
 TEST(StylePhaseEm, RejectsNonFiniteInputAndKeepsState) {
