@@ -166,13 +166,14 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--method", a->method, "em | afo | time (time uses the --truth events)");
   sub->add_option("--predict", a->predict, "prediction horizon [s] for phase_pred");
   sub->add_option("--Q", a->Q, "q_phi,q_omega: process noise densities [rad^2/s, rad^2/s^3]")->delimiter(',');
-  sub->add_option("--R", a->R, "observation noise density [rad^2 s]");
+  sub->add_option("--R", a->R, "observation noise density [rad^2 s] (default 0.3)");
   sub->add_option("--error-time", a->error_time,
-                  "correlation time of the model error [s] (0: white, the paper's R)");
+                  "correlation time of the model error [s] (default 0.08; 0: white, the paper's R)");
   sub->add_option("--lambda", a->lambda, "forgetting factor per sample (overrides --forget-time)");
-  sub->add_option("--forget-time", a->forget_time, "forgetting time constant [s] (default 0.15)");
+  sub->add_option("--forget-time", a->forget_time, "forgetting time constant [s] (default 0.3)");
   sub->add_option("--style-pull", a->pull, "pull of the style toward the mean style (default 0.1)");
-  sub->add_option("--initial-omega", a->omega0, "initial phase velocity [rad/s] (default: the middle of the model's training range)");
+  sub->add_option("--initial-omega", a->omega0,
+                  "initial phase velocity [rad/s] (default: the middle of the model's training range)");
   sub->add_option("--initial-phase", a->phi0, "initial phase [rad] (used with --no-acquire)");
   sub->add_flag("--no-acquire", a->no_acquire, "no global phase search / re-lock");
   sub->add_option("--units", a->units, "deg | rad, when the file does not state them");

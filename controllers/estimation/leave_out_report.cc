@@ -137,8 +137,18 @@ std::string format_table(const TableOptions& opt, const TableResult& result,
   md += "| better than the AFO | EM better on " + std::to_string(better) + " of " + std::to_string(n) +
         " trials; median " + fmt("%.2f", median(em.rmse)) + " vs " + fmt("%.2f %%", median(afo.rmse)) + " | " +
         verdict(better == n) + " |\n";
+  std::string losses;
+  for (const auto& r : rows)
+    if (r.method == Method::Em && r.speed != 0.0 && !(r.acc.rmse_percent < afo_of[r.trial]))
+      losses += (losses.empty() ? "" : ", ") + r.trial + " (" + fmt("%.2f", r.acc.rmse_percent) + " vs " +
+                fmt("%.2f; ", afo_of[r.trial]) + "EM mean error " + fmt("%+.2f %%)", r.acc.mean_percent);
+  if (!losses.empty())
+    md += "\nTrials where the AFO is as good or better: " + losses +
+          ". The EM error there is an offset of the whole cycle (mean error close to the RMSE): the runner's "
+          "joint pattern is shifted against its heel strike relative to the training runners.\n";
   md += tuning_section(opt, result.tuning);
-  md += "\nLimits: this data set has runners only, so the goal on walkers is untested here. " +
+  md += "\nLimits: this data set has runners only; a test on simulated humanoid walks (learn on 13, estimate "
+        "the other 13) is described in estimation.md, not in this table. " +
         std::string(result.tuning.empty()
                         ? "The EM parameters were not tuned in this run (the values given on the command line or the "
                           "library defaults were used). "
@@ -149,11 +159,13 @@ std::string format_table(const TableOptions& opt, const TableResult& result,
         "`inf` = some starting phase never got below 10 % error.\n";
   md += "\nPublished figures for comparison: EKF with a data-driven model 4.8 %, adaptive oscillators about "
         "2.5-4.4 %, CNN estimators about 5 %.\n";
-  md += "\n## Every trial\n\n| trial | method | RMSE [%] | max [%] | prediction RMSE [%] | converged (< 10 %) at [s] "
-        "| worst from other starts [s] |\n|---|---|---|---|---|---|---|\n";
+  md += "\n## Every trial\n\n`mean` = mean signed error (estimate ahead of the truth: > 0).\n\n"
+        "| trial | method | RMSE [%] | mean [%] | max [%] | prediction RMSE [%] | converged (< 10 %) at [s] "
+        "| worst from other starts [s] |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     md += "| " + r.trial + " | " + method_name(r.method) + " | " + fmt("%.2f", r.acc.rmse_percent) + " | " +
-          fmt("%.1f", r.acc.max_percent) + " | " + fmt("%.2f", r.acc.pred_rmse_percent) + " | " +
+          fmt("%+.2f", r.acc.mean_percent) + " | " + fmt("%.1f", r.acc.max_percent) + " | " +
+          fmt("%.2f", r.acc.pred_rmse_percent) + " | " +
           (r.acc.converge_time ? fmt("%.2f", *r.acc.converge_time) : std::string("never")) + " | " +
           (r.method == Method::Time ? std::string("-") : fmt("%.2f", r.worst_converge)) + " |\n";
   return md;

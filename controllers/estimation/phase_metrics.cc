@@ -42,21 +42,26 @@ PhaseAccuracy phase_accuracy(const std::vector<double>& t, const std::vector<dou
                              const std::vector<double>& truth, double from,
                              double threshold_percent) {
   PhaseAccuracy acc;
-  double sum2 = 0.0;
+  double sum2 = 0.0, sum = 0.0;
   double last_bad = -INFINITY, first_good = INFINITY;
   bool any = false;
   for (size_t i = 0; i < t.size(); ++i) {
     if (std::isnan(truth[i])) continue;
-    double e = 100.0 * std::abs(phase_difference(estimate[i], truth[i])) / kTwoPi;
-    if (std::isnan(estimate[i])) e = 50.0;
+    double signed_e = 100.0 * phase_difference(estimate[i], truth[i]) / kTwoPi;
+    double e = std::abs(signed_e);
+    if (std::isnan(estimate[i])) e = 50.0, signed_e = 0.0;
     if (!any) first_good = t[i], any = true;
     if (e >= threshold_percent) last_bad = t[i];
     if (t[i] < from) continue;
     sum2 += e * e;
+    sum += signed_e;
     acc.max_percent = std::max(acc.max_percent, e);
     ++acc.samples;
   }
-  if (acc.samples > 0) acc.rmse_percent = std::sqrt(sum2 / acc.samples);
+  if (acc.samples > 0) {
+    acc.rmse_percent = std::sqrt(sum2 / acc.samples);
+    acc.mean_percent = sum / acc.samples;
+  }
   if (any) {
     // The first sample after the last bad one (or the first compared sample).
     if (last_bad == -INFINITY) {

@@ -21,6 +21,7 @@ std::vector<double> event_times(const std::vector<double>& t, const std::vector<
 struct PhaseAccuracy {
   double rmse_percent = 0.0;    ///< RMSE of the wrapped error after `from`, % of the cycle
   double max_percent = 0.0;     ///< largest |error| after `from`, % of the cycle
+  double mean_percent = 0.0;    ///< mean signed error after `from` (an offset), % of the cycle
   int samples = 0;              ///< samples that entered the RMSE
   std::optional<double> converge_time;  ///< first time after which |error| < threshold stays; none if never
 };

@@ -151,6 +151,7 @@ bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est
   RecordedAccuracy r;
   r.rmse_percent = a.rmse_percent;
   r.max_percent = a.max_percent;
+  r.mean_percent = a.mean_percent;
   r.samples = a.samples;
   r.converge_time = a.converge_time;
   r.from = from;

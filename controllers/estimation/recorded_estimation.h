@@ -45,6 +45,7 @@ bool estimate_recorded(const pattern::ObservationModel& model, const pattern::Se
 
 struct RecordedAccuracy {
   double rmse_percent = 0.0, max_percent = 0.0;
+  double mean_percent = 0.0;        ///< mean signed error (estimate ahead: > 0)
   double pred_rmse_percent = 0.0;   ///< phase_pred(t) against the truth at t + predict
   double from = 0.0;                ///< start of the compared stretch [s]
   int samples = 0;

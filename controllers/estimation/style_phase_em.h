@@ -27,18 +27,21 @@ struct EmConfig {
   /// Observation noise density [y^2 s] (the model error's power spectral density at low
   /// frequency). White error (error_time = 0): the per-step covariance is (r / dt) I. Large
   /// on purpose: the error is a misfit of the pattern that lasts, not sensor noise, and the
-  /// filter must not chase it.
-  double r = 0.03;
+  /// filter must not chase it. The defaults of r, error_time and forget_time were chosen by
+  /// nested validation on the running data (docs/estimation-results.md: error_time is the
+  /// identified correlation time of the model error of held-out training runners, r and
+  /// forget_time the best grid setting on them; the held-out runners take no part).
+  double r = 0.3;
   /// Correlation time of the model error [s]: the misfit of a learned pattern against a
   /// user it was not learned on lasts a good part of a step. 0: white error (the paper's R).
   /// > 0: an AR(1) (Ornstein-Uhlenbeck) error v_k = a v_{k-1} + u_k, a = exp(-dt /
   /// error_time), of stationary variance r / (2 error_time); the E-step then works on the
   /// whitened observation y_k - a y_{k-1} (measurement differencing, Bryson and Henrikson
   /// 1968), so a lasting misfit is not counted as fresh evidence at every sample.
-  double error_time = 0.0;
+  double error_time = 0.08;
   /// Forgetting time constant of the M-step [s]; lambda per step = exp(-dt / forget_time).
   /// Set lambda > 0 to give the per-step factor directly instead (the paper's lambda).
-  double forget_time = 0.15;
+  double forget_time = 0.3;
   double lambda = 0.0;
   /// Strength of the pull of w toward the mean style, relative to trace(<F^T F>) / J.
   double style_pull = 0.1;

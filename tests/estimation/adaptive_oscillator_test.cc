@@ -66,6 +66,13 @@ TEST(PhaseMetrics, TruthFromEventsAndRmse) {
   for (size_t i = 0; i < t.size(); ++i) est[i] = truth[i] + (t[i] < 1.0 ? 2.0 : 0.02 * 2 * kPi);
   auto acc = phase_accuracy(t, est, truth, 1.0);
   EXPECT_NEAR(acc.rmse_percent, 2.0, 1e-9);
+  EXPECT_NEAR(acc.mean_percent, 2.0, 1e-9);   // a constant lead of 2 %
+  for (size_t i = 0; i < t.size(); ++i) est[i] = truth[i] + (i % 2 ? 1 : -1) * 0.02 * 2 * kPi;
+  acc = phase_accuracy(t, est, truth, 1.0);
+  EXPECT_NEAR(acc.rmse_percent, 2.0, 1e-9);
+  EXPECT_LT(std::abs(acc.mean_percent), 0.05);   // no offset, the same RMSE
+  for (size_t i = 0; i < t.size(); ++i) est[i] = truth[i] + (t[i] < 1.0 ? 2.0 : 0.02 * 2 * kPi);
+  acc = phase_accuracy(t, est, truth, 1.0);
   ASSERT_TRUE(acc.converge_time.has_value());
   EXPECT_NEAR(*acc.converge_time, 1.0, 1e-12);
   EXPECT_NEAR(phase_difference(0.1, 2 * kPi - 0.1), 0.2, 1e-12);
