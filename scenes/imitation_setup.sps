@@ -35,7 +35,7 @@ estimator observed = observed_motion {
   blend = 0.5 s
 }
 estimator user_motion = style_phase_em { model = walk; observe = observed.y
-                                         Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7 }
+                                         Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7; error_time = 0 s }
 estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = omega_robot; cutoff = 8 Hz }
 
 oscillator pg = phase {

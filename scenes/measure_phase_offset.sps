@@ -9,7 +9,7 @@ param k_w = 0 /s
 param omega_fast = 12.5 rad/s   # unused here (the observation is not coupled)
 import "imitation_setup.sps"
 estimator robot_est = style_phase_em { model = walk; observe = starter.y
-                                       Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7 }
+                                       Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7; error_time = 0 s }
 experiment probe {
   duration = 12 s
   record_every = 10 ms

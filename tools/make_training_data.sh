@@ -8,7 +8,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$root/build/stylephase}
-out=${SP_TRAINING_DIR:-$root/runs/training}
+cd "$root"   # relative paths: the model's provenance names runs/training/sNN.csv, not this machine's path
+out=${SP_TRAINING_DIR:-runs/training}
 styles=$root/scenes/training/styles.txt
 model=${SP_TRAINING_MODEL:-$root/scenes/models/walk26.model}
 steady_from=30

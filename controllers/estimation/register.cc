@@ -119,17 +119,14 @@ std::unique_ptr<engine::Node> make_style_phase_em(const spec::Node& n, BuildCont
   cfg.q_omega = p.number("q_omega", cfg.q_omega);
   if (n.param("R")) cfg.r = p.number("R", 0.0) / rate;
   cfg.r = p.number("r", cfg.r);
-  // A scene that sets the observation noise was written for the paper's estimator: white
-  // error, and the initial omega of `initial_omega` (6 rad/s unless given). Without R and r
-  // the EmConfig defaults hold: AR(1) error, initial omega from the model's training range.
-  const bool paper_form = n.param("R") || n.param("r");
-  if (paper_form) cfg.error_time = 0.0;
+  // The model error: AR(1) with correlation time error_time (0: white, the paper's R).
+  cfg.error_time = p.number("error_time", cfg.error_time);
   cfg.lambda = p.number("lambda", 0.0);
   cfg.forget_time = p.number("forget_time", cfg.forget_time);
   cfg.style_pull = p.number("style_pull", cfg.style_pull);
   cfg.phi0 = p.number("initial_phase", cfg.phi0);
   cfg.omega0 = p.number("initial_omega", cfg.omega0);
-  cfg.omega0_from_model = !paper_form && !n.param("initial_omega");
+  cfg.omega0_from_model = !n.param("initial_omega");  // default: middle of the training frequencies
   cfg.omega_min = p.number("omega_min", cfg.omega_min);
   cfg.omega_max = p.number("omega_max", cfg.omega_max);
   cfg.predict_horizon = p.number("prediction", 0.0);
