@@ -6,6 +6,7 @@
 // contact, couplings or PD. The scenes run as a run does (Stepping::Auto: each multibody
 // stepped directly, docs/physics.md) and, for comparison, through stepSimulation; the
 // second baseline line is Bullet alone stepped directly.
+#include <cstdlib>
 #include <time.h>
 
 #include <algorithm>
@@ -164,8 +165,9 @@ int main() {
   const std::string root = SP_SOURCE_DIR;
   const spec::Scene one = load(dsl::load_scene(root + "/examples/humanoid_standing.sps"), "humanoid_standing.sps");
   const spec::Scene pair = load(dsl::load_scene_text(kPair, root + "/bench_pair.sps"), "the coupled pair");
-  const long steps = 20000;   // 10 s simulated
-  const int reps = 5;
+  // SP_BENCH_STEPS / SP_BENCH_REPS shorten the runs (for profiling under valgrind).
+  const long steps = std::getenv("SP_BENCH_STEPS") ? std::atol(std::getenv("SP_BENCH_STEPS")) : 20000;   // 10 s simulated
+  const int reps = std::getenv("SP_BENCH_REPS") ? std::atoi(std::getenv("SP_BENCH_REPS")) : 5;
   const double real_time = 1.0 / one.experiment.step;
   // The runs of the cases alternate (run r of every case, then run r + 1), so a change in
   // the machine's load falls on all of them alike.
