@@ -2,7 +2,7 @@
 # The walking experiments through `stylephase run` (the real run loop), issue 7: the
 # sinusoidal walker walks 60 s; the model's phase origin in imitation_setup.sps is the one the
 # shipped model measures; the imitation (30, 40, 100) completes 50 s locked to the observation
-# after the last switch; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
+# after the last switch, and gives byte-identical output when run twice; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
 # ablation (observed second style at 16 rad/s) falls.
 # Usage: walking.sh <path-to-stylephase> <source-dir>
 set -u
@@ -36,6 +36,10 @@ run imit imitation.sps
 [ "$(outcome imit)" = completed ] || bad "imitation (30, 40, 100): $(outcome imit)"
 is "$(metric imit lock_third_style)" "<" 0.1 || bad "phase lock after the last switch $(metric imit lock_third_style) rad >= 0.1"
 is "$(metric imit lock_before)" "<" 0.1 || bad "phase lock 20-25 s $(metric imit lock_before) rad >= 0.1"
+
+run imit2 imitation.sps
+cmp -s "$tmp/imit/signals.csv" "$tmp/imit2/signals.csv" && cmp -s "$tmp/imit/metrics.json" "$tmp/imit2/metrics.json" ||
+  bad "two runs of imitation.sps differ (signals.csv or metrics.json)"
 
 run k10 coupling_sweep.sps --set k_h=10/s
 run k100 coupling_sweep.sps --set k_h=100/s
