@@ -20,7 +20,16 @@ experiment imitation {
   record_every = 10 ms
   # Fig. 9 (phases), Fig. 10 (styles), Fig. 11 (E(t)), the gait.
   record = [pg.phase, user_motion.phase, observed.phase, cop.phase, pg_style.w, user_motion.style,
-            observed.style, err.error, robot.base.pos, robot.base.height]
+            observed.style, err.error, robot.base.pos, robot.base.height,
+            # link origins for the report's 3D replay
+            robot.pelvis.pos, robot.waist_yaw.pos, robot.waist_pitch.pos, robot.head.pos,
+            robot.l_hip_yaw.pos, robot.l_hip_roll.pos, robot.l_hip_pitch.pos, robot.l_knee.pos,
+            robot.l_ankle_pitch.pos, robot.l_ankle_roll.pos, robot.l_foot.pos,
+            robot.l_shoulder_pitch.pos, robot.l_shoulder_roll.pos, robot.l_shoulder_yaw.pos,
+            robot.l_elbow.pos, robot.r_hip_yaw.pos, robot.r_hip_roll.pos, robot.r_hip_pitch.pos,
+            robot.r_knee.pos, robot.r_ankle_pitch.pos, robot.r_ankle_roll.pos, robot.r_foot.pos,
+            robot.r_shoulder_pitch.pos, robot.r_shoulder_roll.pos, robot.r_shoulder_yaw.pos,
+            robot.r_elbow.pos]
   fall when robot.base.height < 0.5 m
   metric E_mean = mean(err.error) from 5 s
   metric E_second_style = mean(err.error) from 25 s to 37.5 s
