@@ -7,6 +7,7 @@
 // stepped directly, docs/physics.md) and, for comparison, through stepSimulation; the
 // second baseline line is Bullet alone stepped directly.
 #include <cstdlib>
+#include <string>
 #include <time.h>
 
 #include <algorithm>
@@ -173,6 +174,13 @@ int main() {
   // the machine's load falls on all of them alike.
   const Compiled c1(one), c2(pair);
   Runs base, base_direct, r1_world, r1, r2_world, r2;
+  // SP_BENCH_ONLY=pair (or one) runs that direct-stepping case alone (for profiling).
+  const std::string only = std::getenv("SP_BENCH_ONLY") ? std::getenv("SP_BENCH_ONLY") : "";
+  if (!only.empty()) {
+    const Rate x = world_run(only == "pair" ? c2 : c1, steps, world::Stepping::Auto);
+    std::printf("bench_physics: %s only: %.0f steps/s (CPU)\n", only.c_str(), x.cpu);
+    return 0;
+  }
   for (int r = 0; r < reps; ++r) {
     base.add(bullet_run(c1, steps, false));
     base_direct.add(bullet_run(c1, steps, true));
