@@ -35,12 +35,14 @@ void print_report(const pattern::LearnReport& r, const std::vector<pattern::Sequ
               data[0].columns.size(), r.samples,
               opt.event_column.empty() ? "by cross-correlation with the shortest-period sequence"
                                        : ("at the first event of '" + opt.event_column + "'").c_str());
-  std::vector<std::string> held;  // channels that do not move in any demonstration
-  for (size_t k = 0; k < data[0].columns.size(); ++k) {
-    bool all = true;
-    for (const auto& s : data) all = all && k < s.constant.size() && s.constant[k];
-    if (all) held.push_back(data[0].columns[k]);
+  std::vector<bool> still = pattern::constant_channels(data[0]);  // in every demonstration
+  for (const auto& s : data) {
+    const std::vector<bool> c = pattern::constant_channels(s);
+    for (size_t k = 0; k < still.size(); ++k) still[k] = still[k] && c[k];
   }
+  std::vector<std::string> held;
+  for (size_t k = 0; k < still.size(); ++k)
+    if (still[k]) held.push_back(data[0].columns[k]);
   if (!held.empty()) {
     std::printf("held still in every demonstration (kept, the pattern holds them):");
     for (const auto& h : held) std::printf(" %s", h.c_str());

@@ -7,7 +7,6 @@
 #include "controllers/estimation/heel_strike_timer.h"
 #include "controllers/estimation/phase_metrics.h"
 
-
 namespace sp::estimation {
 
 std::optional<Method> parse_method(const std::string& s) {

@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "controllers/pattern/sequence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -106,23 +106,20 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
       *error = path + ": column '" + name + "': unit '" + unit + "' is not an angle (deg or rad)";
       return false;
     }
-    double lo = INFINITY, hi = -INFINITY;
     for (int r = 0; r < L; ++r) {
       double v = t.columns[i][r];
       if (!std::isfinite(v)) {
         *error = path + ":" + std::to_string(t.lines[r]) + ": column '" + name + "' is NaN";
         return false;
       }
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
       s.y(r, static_cast<int>(k)) = v * scale;
     }
-    // A joint held still in a demonstration (an arm in a walking style, say) is data, not an
-    // error: the pattern holds it too. Only a demonstration in which nothing moves is refused.
-    s.constant.push_back(hi - lo <= 1e-12 * std::max(1.0, std::abs(hi)));
     s.columns.push_back(name);
   }
-  if (std::all_of(s.constant.begin(), s.constant.end(), [](bool c) { return c; })) {
+  // A joint held still in a demonstration (an arm in a walking style, say) is data, not an
+  // error: the pattern holds it too. Only a demonstration in which nothing moves is refused.
+  const std::vector<bool> held = constant_channels(s);
+  if (std::all_of(held.begin(), held.end(), [](bool c) { return c; })) {
     *error = path + ": every column is constant (nothing moves in this demonstration)";
     return false;
   }
@@ -141,6 +138,16 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
   }
   *out = std::move(s);
   return true;
+}
+
+std::vector<bool> constant_channels(const Sequence& s) {
+  std::vector<bool> held(static_cast<size_t>(s.y.cols()), true);
+  for (int k = 0; k < s.y.cols(); ++k) {
+    if (s.y.rows() == 0) continue;
+    const double lo = s.y.col(k).minCoeff(), hi = s.y.col(k).maxCoeff();
+    held[k] = hi - lo <= 1e-12 * std::max(1.0, std::abs(hi));
+  }
+  return held;
 }
 
 bool check_same_columns(const std::vector<Sequence>& data, std::string* error) {

@@ -15,8 +15,11 @@ struct Sequence {
   double dt = 0.0;                    ///< sample interval [s]
   Eigen::MatrixXd y;                  ///< L x D joint angles [rad]
   std::vector<int> events;            ///< sample indices where the event column is nonzero
-  std::vector<bool> constant;         ///< per channel: held at one value in this sequence
 };
+
+/// Per channel of `s`: true if it is held at one value over the whole sequence (a joint held
+/// still in a style, which the pattern keeps holding).
+std::vector<bool> constant_channels(const Sequence& s);
 
 /// How to read demonstrations.
 struct SequenceOptions {
@@ -28,7 +31,7 @@ struct SequenceOptions {
 /// Loads one sequence. The first column is time (uniform, increasing). Fails with a message
 /// naming the file and column for: unknown columns, unknown or conflicting units, NaN,
 /// non-uniform time, too few rows, and a sequence in which every column is constant. A single
-/// constant column is kept (a joint held still is part of a style) and flagged in `constant`.
+/// constant column is kept (a joint held still is part of a style; see constant_channels).
 bool load_sequence(const std::string& path, const SequenceOptions& opt, Sequence* out,
                    std::string* error);
 

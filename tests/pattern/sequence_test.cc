@@ -47,7 +47,7 @@ TEST(Sequence, AHeldJointIsKeptAndFlagged) {
   std::string err;
   std::string p = write("sp_seq_held.csv", wave(100, false, true));
   ASSERT_TRUE(load_sequence(p, {{"a", "b"}, "deg", ""}, &s, &err)) << err;
-  EXPECT_EQ(s.constant, (std::vector<bool>{false, true}));
+  EXPECT_EQ(constant_channels(s), (std::vector<bool>{false, true}));
   EXPECT_NEAR(s.y(7, 1), std::numbers::pi / 180, 1e-12);
 }
 
