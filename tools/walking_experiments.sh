@@ -23,8 +23,8 @@ mkdir -p "$runs"
 list=$runs/jobs.txt
 : >"$list"
 job() { echo "$*" >>"$list"; }
-job walk60 walk.sps
-for mm in 0 1 2 3 4 5 6 7 8 9; do job "walk_drop${mm}mm" walk.sps --set "drop=0.00${mm}m"; done
+job walk_drop0mm walk.sps   # the scene as shipped (drop = 0 m)
+for mm in 1 2 3 4 5 6 7 8 9; do job "walk_drop${mm}mm" walk.sps --set "drop=0.00${mm}m"; done
 for p in 0.3 0.35 0.4 0.45 0.55 0.7 1.0; do job "walk_open_p$p" walk.sps --set k_r=0/s --set "period=${p}s"; done
 job phase_offset measure_phase_offset.sps
 job imit_30_40_100 imitation.sps
@@ -39,7 +39,8 @@ done
 for k in 10 12.5 30 100 300; do
   job "sweepfast_kh$k" coupling_sweep.sps --set "k_h=$k/s" --set omega_fast=16rad/s
 done
-for mm in 0 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
+# drop = 0 m is imit_30_40_100 itself
+for mm in 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
 
 run_one() {
   local name=$1 scene=$2
@@ -83,16 +84,14 @@ echo
 echo "| run | outcome | forward [m] | lateral [m] | CoP lock [rad] |"
 echo "|---|---|---|---|---|"
 falls=0; fmin=; fmax=
-for r in walk60 walk_drop{0..9}mm; do
+for r in walk_drop{0..9}mm; do
   o=$(outcome "$r"); [[ "$o" == completed ]] || falls=$((falls + 1))
   f=$(metric "$r" forward)
-  if [[ "$r" != walk60 ]]; then
-    fmin=$(awk -v a="${fmin:-1e9}" -v b="$f" 'BEGIN{print (b<a)?b:a}'); fmax=$(awk -v a="${fmax:--1e9}" -v b="$f" 'BEGIN{print (b>a)?b:a}')
-  fi
+  fmin=$(awk -v a="${fmin:-1e9}" -v b="$f" 'BEGIN{print (b<a)?b:a}'); fmax=$(awk -v a="${fmax:--1e9}" -v b="$f" 'BEGIN{print (b>a)?b:a}')
   echo "| $r | $o | $(fmt 2 "$f") | $(fmt 2 "$(metric "$r" lateral)") | $(fmt 3 "$(metric "$r" lock)") |"
 done
 echo
-echo "10 initial conditions (initial sole height 0-9 mm): **$falls falls** (walk60 included), forward $(fmt 2 "$fmin")-$(fmt 2 "$fmax") m."
+echo "10 initial conditions (initial sole height 0-9 mm; 0 mm is the scene as shipped): **$falls falls**, forward $(fmt 2 "$fmin")-$(fmt 2 "$fmax") m."
 echo
 echo "## Open loop: scenes/walk.sps with k_r = 0 at other periods (what the robot can walk without the CoP coupling)"
 echo
@@ -158,7 +157,8 @@ echo "## Imitation (30, 40, 100) from 10 initial conditions"
 echo
 falls=0; line=""
 for mm in 0 1 2 3 4 5 6 7 8 9; do
-  r=imit_drop${mm}mm; o=$(outcome "$r"); [[ "$o" == completed ]] || falls=$((falls + 1))
+  r=imit_drop${mm}mm; [[ $mm == 0 ]] && r=imit_30_40_100
+  o=$(outcome "$r"); [[ "$o" == completed ]] || falls=$((falls + 1))
   line+="| ${mm} mm | $o | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 2 "$(metric "$r" forward)") | $(fmt 3 "$(metric "$r" speed)") |"$'\n'
 done
 echo "| initial sole height | outcome | E mean [rad] | forward [m] | speed [m/s] |"
