@@ -16,8 +16,20 @@ namespace sp::pattern::testing {
 
 /// A file name in the temporary directory unique to this process (ctest runs tests in
 /// parallel processes).
+/// The files live in one directory per process, removed when the test program exits.
 inline std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string();
+  struct Dir {
+    std::filesystem::path path;
+    Dir() : path(std::filesystem::temp_directory_path() / ("sp_pattern_test_" + std::to_string(::getpid()))) {
+      std::filesystem::create_directories(path);
+    }
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return (dir.path / name).string();
 }
 
 /// Channel d of a style-s pattern at phase phi: a fundamental plus harmonics whose mix
