@@ -7,7 +7,7 @@ find_package(NLopt REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenSSL REQUIRED)   # SHA-256 of scene files for the manifest
+find_package(OpenSSL REQUIRED)   # SHA-256 of scene files (dsl/spec/sha256.cc)
 
 # Bullet: the double-precision libraries only. BT_USE_DOUBLE_PRECISION must be defined in
 # every translation unit that includes a Bullet header (engine/world/bullet.h checks it).

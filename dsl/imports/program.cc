@@ -1,10 +1,9 @@
 #include "dsl/imports/program.h"
 
-#include <openssl/evp.h>
-
 #include <filesystem>
 
 #include "dsl/parse/parser.h"
+#include "dsl/spec/sha256.h"
 #include "dsl/source/source_registry.h"
 
 namespace sp::dsl {
@@ -12,19 +11,6 @@ namespace sp::dsl {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string sha256_hex(const std::string& data) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned i = 0; i < len; ++i) {
-    out += hex[md[i] >> 4];
-    out += hex[md[i] & 15];
-  }
-  return out;
-}
 
 std::string canonical_key(const std::string& path) {
   std::error_code ec;
@@ -38,7 +24,7 @@ class Loader {
 
   void add_text(std::string text, const std::string& path, const std::string& key) {
     register_source(path, text);
-    prog_.sources.push_back({path, sha256_hex(text)});
+    prog_.sources.push_back({path, spec::sha256_hex(text)});
     size_t errors_before = diags_.size();
     auto file = std::make_unique<ast::File>(parse_file(text, path, diags_, ParseOptions{limits_.max_depth}));
     bool clean = diags_.size() == errors_before;  // imports of a broken file are not followed

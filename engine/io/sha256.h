@@ -3,10 +3,11 @@
 
 #include <string>
 
+#include "dsl/spec/sha256.h"
+
 namespace sp::io {
 
-/// Lower-case hex SHA-256 of `data`.
-std::string sha256_hex(const std::string& data);
+using spec::sha256_hex;  ///< lower-case hex SHA-256 of a string (shared with the front end)
 /// SHA-256 of a file's bytes; empty string if the file cannot be read.
 std::string sha256_file(const std::string& path);
 
