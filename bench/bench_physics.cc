@@ -3,20 +3,23 @@
 // one thread. Each figure is a median of repeated runs in this process, printed with its
 // real-time factor and its ratio to the baseline measured here: Bullet's world
 // (btMultiBodyDynamicsWorld::stepSimulation) stepping the same humanoid with no sensors,
-// contact, couplings or PD. The scenes run as a run does (Stepping::Auto: each multibody
-// stepped directly, docs/physics.md) and, for comparison, through stepSimulation; the
-// second baseline line is Bullet alone stepped directly.
-#include <cstdlib>
-#include <string>
+// contact, couplings or PD. The scenes are compiled by the run compiler, so the world
+// publishes what each scene's experiment reads (its records, fall rules and metrics, as in
+// a run: docs/physics.md, "Speed"), and step as the run loop's stages 1 and 5 do
+// (publish_sensors, then step; Stepping::Auto: each multibody stepped directly) and, for
+// comparison, through stepSimulation; the second baseline line is Bullet alone stepped
+// directly.
 #include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "dsl/load.h"
+#include "engine/run/compile.h"
 #include "engine/world/bullet.h"
 #include "engine/world/direct_step.h"
 #include "engine/world/multibody_factory.h"
@@ -25,20 +28,6 @@
 namespace {
 
 using namespace sp;
-
-struct LocalContext : engine::BuildContext {
-  explicit LocalContext(const spec::Scene& s) : sc(s) {}
-  engine::SignalSlot output(const std::string& n, const std::string& o, int size, bool phase, const spec::Span& sp) override {
-    return table.add(n + "." + o, size, phase, sp);
-  }
-  engine::InputId input(const std::string&, int, const spec::Span&) override { return 0; }
-  void error(const spec::Span&, const std::string& m) override { errors.push_back(m); }
-  const spec::Scene& scene() const override { return sc; }
-  std::string resolve_path(const std::string& p, const spec::Span&) const override { return p; }
-  const spec::Scene& sc;
-  engine::SignalTable table;
-  std::vector<std::string> errors;
-};
 
 const char* kPair = R"(
 import "scenes/bodies/humanoid22.sps"
@@ -55,7 +44,25 @@ for s in [l, r] {
   coupling cuff_{s}_upper_arm { a = robot.{s}_shoulder_yaw @ [0, 0, -0.14] m; b = user.{s}_shoulder_yaw @ [0, 0, -0.14] m; kp = 150 N/m; kd = 5 N*s/m }
   coupling cuff_{s}_forearm { a = robot.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = 150 N/m; kd = 5 N*s/m }
 }
-experiment e { duration = 10 s; step = 0.5 ms }
+# What a coupled run reads (cf. scenes/imitation.sps, which reads the same of its one
+# robot): fall rules on both bodies, each body's lateral CoP in its heading frame (a CoP
+# phase observer), the base's forward speed; recorded every 10 ms: base positions and
+# heights, CoPs, joint angles (the user's are what a style-phase estimator observes), total
+# torques and the 11 coupling forces. Not read: link poses and velocities, contact points,
+# the support polygon.
+experiment e {
+  duration = 10 s; step = 0.5 ms; record_every = 10 ms
+  record = [robot.base.pos, robot.base.height, user.base.pos, user.base.height, robot.cop, user.cop,
+            robot.joints.angle, user.joints.angle, robot.torque_total, user.torque_total,
+            cuff_pelvis.force, cuff_l_thigh.force, cuff_r_thigh.force, cuff_l_shank.force, cuff_r_shank.force,
+            cuff_l_foot.force, cuff_r_foot.force, cuff_l_upper_arm.force, cuff_r_upper_arm.force,
+            cuff_l_forearm.force, cuff_r_forearm.force]
+  fall when robot.base.height < 0.5 m
+  fall when user.base.height < 0.5 m
+  metric robot_cop = mean(robot.cop_heading[1])
+  metric user_cop = mean(user.cop_heading[1])
+  metric speed = mean(robot.base.linvel[0])
+}
 )";
 
 // CPU time of this thread [s]: on a shared, oversubscribed machine the wall clock also
@@ -87,27 +94,28 @@ struct Runs {
   double cpu_max() const { return *std::max_element(cpu.begin(), cpu.end()); }
 };
 
+// A scene compiled as a run compiles it: the world publishes only what the experiment reads.
 struct Compiled {
-  explicit Compiled(const spec::Scene& s) : scene(s), ctx(s), model(world::compile_world(s, ctx)) {
-    if (!model || !ctx.errors.empty()) {
-      std::fprintf(stderr, "bench_physics: %s\n", ctx.errors.empty() ? "compile failed" : ctx.errors[0].c_str());
+  explicit Compiled(const spec::Scene& s) : scene(s), result(run::compile_model(s)) {
+    if (!result.model) {
+      std::fprintf(stderr, "bench_physics: %s\n", result.errors.empty() ? "compile failed" : result.errors[0].message.c_str());
       std::exit(1);
     }
   }
+  const world::WorldModel& world() const { return *result.model->world; }
   const spec::Scene& scene;
-  LocalContext ctx;
-  std::unique_ptr<const world::WorldModel> model;
+  run::CompileResult result;
 };
 
 // One run of `steps` run-loop steps (sensors, then step).
 Rate world_run(const Compiled& c, long steps, world::Stepping stepping) {
-  const std::vector<engine::SignalSlot> inputs;
-  world::WorldSim sim(*c.model, stepping);
+  const std::vector<engine::SignalSlot>& inputs = c.result.model->inputs;
+  world::WorldSim sim(c.world(), stepping);
   if (stepping == world::Stepping::Auto && !sim.steps_directly()) {
     std::fprintf(stderr, "bench_physics: expected direct stepping\n");
     std::exit(1);
   }
-  std::vector<double> state(sim.state_size()), sig(c.ctx.table.total_size());
+  std::vector<double> state(sim.state_size()), sig(c.result.model->signals.total_size());
   sim.initial_state(state);
   sim.load_state(state);
   const double dt = c.scene.experiment.step;
@@ -134,7 +142,7 @@ Rate bullet_run(const Compiled& c, long steps, bool direct) {
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld w(&dispatcher, &broadphase, &solver, &config);
   w.setGravity(btVector3(0, 0, 0));
-  auto mb = world::make_multibody(c.model->bodies[0], false);
+  auto mb = world::make_multibody(c.world().bodies[0], false);
   w.addMultiBody(mb.get());
   world::DirectStepper stepper;
   const double dt = c.scene.experiment.step;
@@ -198,6 +206,14 @@ int main() {
     std::printf("  %-58s %8.0f | %8.0f steps/s [%6.0f-%6.0f]  %5.1fx | %5.1fx real time  %.2f of baseline (CPU)%s\n", what,
                 r.wall, r.cpu, runs.cpu_min(), runs.cpu_max(), r.wall / real_time, r.cpu / real_time, r.cpu / b.cpu, goal);
   };
+  auto published = [](const Compiled& c) {
+    int dropped = 0;
+    for (const engine::SignalSlot& u : c.world().unpublished) dropped += u.size;
+    const int total = c.result.model->signals.total_size();
+    return std::to_string(total - dropped) + " of " + std::to_string(total);
+  };
+  std::printf("  signal values published (what the experiment reads): 1 humanoid %s, pair %s\n", published(c1).c_str(),
+              published(c2).c_str());
   row("baseline: Bullet alone, 1 humanoid, no forces", base, "");
   row("Bullet alone, 1 humanoid, no forces, direct stepping", base_direct, "");
   row("1 humanoid, paper contact, PD, sensors, via stepSimulation", r1_world, "");

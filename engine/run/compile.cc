@@ -3,6 +3,7 @@
 // signal table, so references may point forward in the scene text.
 #include "engine/run/compile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -97,7 +98,7 @@ CompileResult compile_model(const spec::Scene& scene, const CompileOptions& opti
   model->record_stride = ex.record_every > 0 ? std::max(1L, std::lround(ex.record_every / ex.step)) : 1;
 
   // Stage 1 and 5: the physics world (bodies, ground, couplings, sensors, actuators).
-  model->world = world::compile_world(sc, ctx);
+  std::unique_ptr<world::WorldModel> world = world::compile_world(sc, ctx);
 
   // Stage 3: the oscillator network.
   network::NetworkOptions nopt;
@@ -146,11 +147,18 @@ CompileResult compile_model(const spec::Scene& scene, const CompileOptions& opti
   model->inputs = ctx.resolve_inputs();
   for (const auto& r : ex.record) add_record_columns(r, ex.span, model->signals, model->record, ctx.errors());
 
-  if (!ctx.errors().empty() || !model->world || !model->network) {
+  if (!ctx.errors().empty() || !world || !model->network) {
     result.errors = std::move(ctx.errors());
     if (result.errors.empty()) result.errors.push_back({sc.experiment.span, "the scene could not be compiled", {}});
     return result;
   }
+  // The world publishes only what some input (of a node, the network, an actuator, a metric
+  // or stop expression) or a recorded column reads.
+  std::vector<char> read(model->signals.total_size(), 0);
+  for (const engine::SignalSlot& s : model->inputs) std::fill_n(read.begin() + s.offset, s.size, 1);
+  for (const RecordColumn& r : model->record) read[r.slot.offset] = 1;
+  world::publish_only_read(*world, read);
+  model->world = std::move(world);
   order_by_dependencies(model->estimators, est_reads);
   order_by_dependencies(model->controllers, ctl_reads);
   int offset = 0;

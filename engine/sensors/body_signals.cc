@@ -46,4 +46,25 @@ BodySignals declare_body_signals(const world::BodyModel& b, bool contact_sensors
   return s;
 }
 
+void keep_read_signals(BodySignals& s, std::span<const char> read, std::vector<engine::SignalSlot>& dropped) {
+  auto keep = [&](engine::SignalSlot& slot) {
+    if (!slot.valid()) return;
+    for (int i = 0; i < slot.size; ++i)
+      if (read[slot.offset + i]) return;
+    dropped.push_back(slot);
+    slot = {};
+  };
+  for (engine::SignalSlot* slot : {&s.joints_angle, &s.joints_velocity, &s.joints_torque, &s.torque_total,
+                                   &s.base_position, &s.base_height, &s.base_quat, &s.base_rpy, &s.base_velocity,
+                                   &s.base_omega, &s.com, &s.mass, &s.contact_force, &s.cop, &s.support_count,
+                                   &s.support_polygon, &s.support_area, &s.cop_margin, &s.cop_heading})
+    keep(*slot);
+  for (auto* v : {&s.joint_angle, &s.joint_velocity, &s.joint_torque, &s.point_force})
+    for (engine::SignalSlot& slot : *v) keep(slot);
+  for (LinkSlots& l : s.links)
+    for (engine::SignalSlot* slot : {&l.position, &l.quat, &l.velocity, &l.omega}) keep(*slot);
+  for (ContactLinkSlots& c : s.contact_links)
+    for (engine::SignalSlot* slot : {&c.force, &c.fz, &c.cop}) keep(*slot);
+}
+
 }  // namespace sp::sensors

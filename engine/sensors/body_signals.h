@@ -2,6 +2,7 @@
 // once by declare_body_signals while compiling; written by the sensors every step.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,10 @@ struct BodySignals {
 
 /// Declares body `b`'s signals in ctx (node name = body name) and returns their slots.
 BodySignals declare_body_signals(const world::BodyModel& b, bool contact_sensors, engine::BuildContext& ctx);
+
+/// Keeps only the slots that some reader uses: a slot none of whose elements is marked in
+/// `read` (one entry per element of the signal vector) becomes invalid, is not published,
+/// and is appended to `dropped`.
+void keep_read_signals(BodySignals& s, std::span<const char> read, std::vector<engine::SignalSlot>& dropped);
 
 }  // namespace sp::sensors

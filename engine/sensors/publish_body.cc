@@ -10,21 +10,28 @@ namespace {
 using world::BodyModel;
 using world::LinkState;
 
+// Writes a slot's values; a slot that no reader uses is invalid and not written
+// (keep_read_signals, body_signals.h).
 struct Writer {
   std::span<double> sig;
-  void scalar(const engine::SignalSlot& s, double v) const { sig[s.offset] = v; }
+  void scalar(const engine::SignalSlot& s, double v) const {
+    if (s.valid()) sig[s.offset] = v;
+  }
   void vec(const engine::SignalSlot& s, const btVector3& v) const {
+    if (!s.valid()) return;
     sig[s.offset] = v.x();
     sig[s.offset + 1] = v.y();
     sig[s.offset + 2] = v.z();
   }
   void quat(const engine::SignalSlot& s, const btQuaternion& q) const {
+    if (!s.valid()) return;
     sig[s.offset] = q.x();
     sig[s.offset + 1] = q.y();
     sig[s.offset + 2] = q.z();
     sig[s.offset + 3] = q.w();
   }
   void xy(const engine::SignalSlot& s, const Point2& p) const {
+    if (!s.valid()) return;
     sig[s.offset] = p[0];
     sig[s.offset + 1] = p[1];
   }
@@ -53,10 +60,13 @@ struct CopSum {
   }
 };
 
-// Contact signals; `origin` and `yaw` are the base frame's (for cop_heading).
+// Contact signals; `origin` and `yaw` are the base frame's (for cop_heading). Only the
+// published slots are computed: the convex hull only if a support signal is read.
 void publish_contact(const BodyModel& b, const world::BodyContact& c, const btVector3& origin, double yaw,
                      const Writer& w, PublishScratch& scratch) {
   const BodySignals& s = b.signals;
+  const bool hull_read = s.support_count.valid() || s.support_polygon.valid() || s.support_area.valid() || s.cop_margin.valid();
+  const bool cop_read = s.cop.valid() || s.cop_heading.valid() || s.cop_margin.valid();
   std::vector<Point2>& touching = scratch.touching;
   touching.clear();
   CopSum all;
@@ -67,34 +77,42 @@ void publish_contact(const BodyModel& b, const world::BodyContact& c, const btVe
     w.vec(s.point_force[k], c.point_force[k]);
     total += c.point_force[k];
     all.add(p, c.point_force[k].z());
-    if (c.in_contact[k]) touching.push_back({p.x(), p.y()});
+    if (hull_read && c.in_contact[k]) touching.push_back({p.x(), p.y()});
   }
   for (size_t i = 0; i < b.contact_links.size(); ++i) {
+    const ContactLinkSlots& cs = s.contact_links[i];
+    w.vec(cs.force, c.link_force[i]);
+    w.scalar(cs.fz, c.link_force[i].z());
+    if (!cs.cop.valid()) continue;
     CopSum link;
     for (int k : b.contact_links[i].points) link.add(c.point_pos[k], c.point_force[k].z());
-    w.vec(s.contact_links[i].force, c.link_force[i]);
-    w.scalar(s.contact_links[i].fz, c.link_force[i].z());
-    w.xy(s.contact_links[i].cop, link.cop());
+    w.xy(cs.cop, link.cop());
   }
   w.vec(s.contact_force, total);
+  if (!cop_read) return;
   const Point2 cop = all.cop();
   w.xy(s.cop, cop);
-  {
+  if (s.cop_heading.valid()) {
     const double dx = cop[0] - origin.x(), dy = cop[1] - origin.y();
     const double cy = std::cos(yaw), sy = std::sin(yaw);
     w.xy(s.cop_heading, Point2{cy * dx + sy * dy, -sy * dx + cy * dy});
   }
+  if (!hull_read) return;
   std::vector<Point2>& hull = scratch.hull;
   support_polygon(touching, hull);
   w.scalar(s.support_count, static_cast<double>(hull.size()));
-  for (int k = 0; k < s.support_polygon.size; ++k) w.sig[s.support_polygon.offset + k] = 0.0;
-  for (size_t k = 0; k < hull.size(); ++k) {
-    w.sig[s.support_polygon.offset + 2 * k] = hull[k][0];
-    w.sig[s.support_polygon.offset + 2 * k + 1] = hull[k][1];
+  if (s.support_polygon.valid()) {
+    for (int k = 0; k < s.support_polygon.size; ++k) w.sig[s.support_polygon.offset + k] = 0.0;
+    for (size_t k = 0; k < hull.size(); ++k) {
+      w.sig[s.support_polygon.offset + 2 * k] = hull[k][0];
+      w.sig[s.support_polygon.offset + 2 * k + 1] = hull[k][1];
+    }
   }
-  w.scalar(s.support_area, polygon_area(hull));
+  if (s.support_area.valid()) w.scalar(s.support_area, polygon_area(hull));
   w.scalar(s.cop_margin, signed_distance(hull, cop));
 }
+
+bool any_valid(const LinkSlots& l) { return l.position.valid() || l.quat.valid() || l.velocity.valid() || l.omega.valid(); }
 
 }  // namespace
 
@@ -104,39 +122,58 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
   const Writer w{signals};
   const BodySignals& s = b.signals;
   const btScalar* v = mb.getVelocityVector();
+  const bool joints_angle = s.joints_angle.valid(), joints_velocity = s.joints_velocity.valid();
   for (size_t i = 0; i < b.joints.size(); ++i) {
     const world::JointModel& j = b.joints[i];
-    const double q = mb.getJointPosMultiDof(j.link - 1)[0];
-    const double qd = v[6 + j.dof];
-    w.scalar(s.joint_angle[i], q);
-    w.scalar(s.joint_velocity[i], qd);
-    signals[s.joints_angle.offset + i] = q;
-    signals[s.joints_velocity.offset + i] = qd;
+    const bool angle = joints_angle || s.joint_angle[i].valid(), velocity = joints_velocity || s.joint_velocity[i].valid();
+    if (angle) {
+      const double q = mb.getLink(j.link - 1).m_jointPos[0];
+      w.scalar(s.joint_angle[i], q);
+      if (joints_angle) signals[s.joints_angle.offset + i] = q;
+    }
+    if (velocity) {
+      const double qd = v[6 + j.dof];
+      w.scalar(s.joint_velocity[i], qd);
+      if (joints_velocity) signals[s.joints_velocity.offset + i] = qd;
+    }
   }
-  btVector3 com(0, 0, 0), base_origin(0, 0, 0);
+  const bool contact_read = contact && !s.contact_links.empty();
+  // The base frame: its own signals, and origin and yaw for cop_heading.
+  btVector3 base_origin(0, 0, 0);
   btScalar yaw = 0, pitch = 0, roll = 0;
-  for (size_t i = 0; i < kin.links().size(); ++i) {
-    const LinkState& l = kin.links()[i];
-    const btVector3 origin = frame_origin(b, l, static_cast<int>(i));
-    const btVector3 vel = l.vel + l.omega.cross(origin - l.com);
-    w.vec(s.links[i].position, origin);
-    w.quat(s.links[i].quat, l.quat);
-    w.vec(s.links[i].velocity, vel);
-    w.vec(s.links[i].omega, l.omega);
-    com += b.links[i].mass * l.com;
-    if (i != 0) continue;
-    w.vec(s.base_position, origin);
-    w.scalar(s.base_height, origin.z() - ground.height);
+  if (any_valid(s.links[0]) || s.base_position.valid() || s.base_height.valid() || s.base_quat.valid() ||
+      s.base_rpy.valid() || s.base_velocity.valid() || s.base_omega.valid() || (contact_read && s.cop_heading.valid())) {
+    const LinkState& l = kin.links()[0];
+    base_origin = frame_origin(b, l, 0);
+    const btVector3 vel = l.vel + l.omega.cross(base_origin - l.com);
+    w.vec(s.links[0].position, base_origin);
+    w.quat(s.links[0].quat, l.quat);
+    w.vec(s.links[0].velocity, vel);
+    w.vec(s.links[0].omega, l.omega);
+    w.vec(s.base_position, base_origin);
+    w.scalar(s.base_height, base_origin.z() - ground.height);
     w.quat(s.base_quat, l.quat);
-    base_origin = origin;
-    l.rot.getEulerYPR(yaw, pitch, roll);
+    if (s.base_rpy.valid() || s.cop_heading.valid()) l.rot.getEulerYPR(yaw, pitch, roll);
     w.vec(s.base_rpy, btVector3(roll, pitch, yaw));
     w.vec(s.base_velocity, vel);
     w.vec(s.base_omega, l.omega);
   }
-  w.vec(s.com, com / b.total_mass);
+  for (size_t i = 1; i < kin.links().size(); ++i) {
+    if (!any_valid(s.links[i])) continue;
+    const LinkState& l = kin.links()[i];
+    const btVector3 origin = frame_origin(b, l, static_cast<int>(i));
+    w.vec(s.links[i].position, origin);
+    w.quat(s.links[i].quat, l.quat);
+    if (s.links[i].velocity.valid()) w.vec(s.links[i].velocity, l.vel + l.omega.cross(origin - l.com));
+    w.vec(s.links[i].omega, l.omega);
+  }
+  if (s.com.valid()) {
+    btVector3 com(0, 0, 0);
+    for (size_t i = 0; i < kin.links().size(); ++i) com += b.links[i].mass * kin.links()[i].com;
+    w.vec(s.com, com / b.total_mass);
+  }
   w.scalar(s.mass, b.total_mass);
-  if (contact && s.cop.valid()) publish_contact(b, *contact, base_origin, yaw, w, scratch);
+  if (contact_read) publish_contact(b, *contact, base_origin, yaw, w, scratch);
 }
 
 }  // namespace sp::sensors

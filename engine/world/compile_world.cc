@@ -161,7 +161,7 @@ bool resolve_end(const WorldModel& m, const spec::Scene& scene, const std::strin
 
 bool handles_node_kind(const std::string& kind) { return kind == "pd" || kind == "joint_torque"; }
 
-std::unique_ptr<const WorldModel> compile_world(const spec::Scene& scene, engine::BuildContext& ctx) {
+std::unique_ptr<WorldModel> compile_world(const spec::Scene& scene, engine::BuildContext& ctx) {
   auto m = std::make_unique<WorldModel>();
   m->gravity = scene.gravity;
   m->step = scene.experiment.step;
@@ -202,6 +202,17 @@ std::unique_ptr<const WorldModel> compile_world(const spec::Scene& scene, engine
   }
   if (!ok) return nullptr;
   return m;
+}
+
+void publish_only_read(WorldModel& m, std::span<const char> read) {
+  for (BodyModel& b : m.bodies) sensors::keep_read_signals(b.signals, read, m.unpublished);
+  for (CouplingModel& c : m.couplings) {
+    bool any = false;
+    for (int i = 0; c.force.valid() && i < c.force.size; ++i) any = any || read[c.force.offset + i];
+    if (any || !c.force.valid()) continue;
+    m.unpublished.push_back(c.force);
+    c.force = {};
+  }
 }
 
 }  // namespace sp::world

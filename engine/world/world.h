@@ -20,8 +20,16 @@ class WorldModel;
 
 /// Declares every published physics signal in `ctx` (signal "robot.r_knee.angle" is output
 /// "r_knee.angle" of node "robot"), requests actuator inputs, and reports scene errors at
-/// their spans. Returns null after errors.
-std::unique_ptr<const WorldModel> compile_world(const spec::Scene& scene, engine::BuildContext& ctx);
+/// their spans. Returns null after errors. The model publishes every signal it declares
+/// until publish_only_read restricts it.
+std::unique_ptr<WorldModel> compile_world(const spec::Scene& scene, engine::BuildContext& ctx);
+
+/// Publishes only the world signals that some reader uses. `read` has one entry per element
+/// of the signal vector, non-zero where an input, a recorded column or an expression reads
+/// it (the run compiler marks them once every reader is known). A signal none of whose
+/// elements is read is not computed or written; WorldSim sets its values to NaN once, so
+/// an unpublished value can never be taken for a current one.
+void publish_only_read(WorldModel& model, std::span<const char> read);
 
 /// True for node kinds the world implements ("pd", "joint_torque"): the run compiler skips them.
 bool handles_node_kind(const std::string& kind);

@@ -117,6 +117,8 @@ class WorldModel {
   std::vector<PdGroup> pd;
   std::vector<TorqueGroup> torques;
   int state_size = 0;
+  /// Declared signals that no reader uses (publish_only_read): not published, NaN.
+  std::vector<engine::SignalSlot> unpublished;
 
   /// Body index by name; -1 if absent.
   int find_body(const std::string& name) const {

@@ -1,6 +1,7 @@
 // WorldSim: one run's btMultiBodyDynamicsWorld, its state I/O and the fixed step.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "engine/sensors/publish_body.h"
 #include "engine/world/body_kinematics.h"
@@ -40,6 +41,16 @@ struct WorldSim::Impl {
   std::vector<JointState> joint_state;
   bool direct = false;                              // steps bypass stepSimulation (world.h)
   DirectStepper stepper;
+  const double* unpublished_marked = nullptr;       // signal vector whose unpublished slots are NaN
+
+  // Sets the signals that no reader uses (WorldModel::unpublished) to NaN, once per signal
+  // vector: they are never written, so no stale value can pass for a current one.
+  void mark_unpublished(std::span<double> signals) {
+    if (unpublished_marked == signals.data()) return;
+    for (const engine::SignalSlot& s : model.unpublished)
+      std::fill_n(signals.begin() + s.offset, s.size, std::numeric_limits<double>::quiet_NaN());
+    unpublished_marked = signals.data();
+  }
 
   Impl(const WorldModel& m, Stepping stepping) : model(m) {
     world.setGravity(to_bt(m.gravity));
@@ -148,6 +159,7 @@ struct WorldSim::Impl {
       const CouplingForce& f = coupling[c];
       add_force(cm.body_b, cm.link_b, f.force_b, f.point_b);
       add_force(cm.body_a, cm.link_a, -f.force_b, f.point_a);
+      if (!cm.force.valid()) continue;
       signals[cm.force.offset] = f.force_b.x();
       signals[cm.force.offset + 1] = f.force_b.y();
       signals[cm.force.offset + 2] = f.force_b.z();
@@ -173,11 +185,11 @@ struct WorldSim::Impl {
       for (size_t k = 0; k < b.joints.size(); ++k) {
         const JointModel& j = b.joints[k];
         bodies[i]->addJointTorque(j.link - 1, tau[i][k] + joint_damping_torque(j, joint_state[i], dt));
-        signals[s.joints_torque.offset + k] = tau[i][k];
-        signals[s.joint_torque[k].offset] = tau[i][k];
+        if (s.joints_torque.valid()) signals[s.joints_torque.offset + k] = tau[i][k];
+        if (s.joint_torque[k].valid()) signals[s.joint_torque[k].offset] = tau[i][k];
         total += std::abs(tau[i][k]);
       }
-      signals[s.torque_total.offset] = total;
+      if (s.torque_total.valid()) signals[s.torque_total.offset] = total;
     }
   }
 };
@@ -194,6 +206,7 @@ bool WorldSim::steps_directly() const { return impl_->direct; }
 
 void WorldSim::publish_sensors(double t, std::span<double> signals) {
   Impl& m = *impl_;
+  m.mark_unpublished(signals);
   const bool contact = m.model.ground.model == spec::Ground::Model::SpringDamper;
   if (contact || !m.model.couplings.empty()) m.ensure_forces(m.forces_valid ? m.forces_dt : m.model.step);
   for (size_t i = 0; i < m.bodies.size(); ++i)
@@ -205,6 +218,7 @@ engine::StepStatus WorldSim::step(double t, double dt, std::span<double> signals
                                   const std::vector<engine::SignalSlot>& inputs) {
   Impl& m = *impl_;
   if (!(dt > 0) || !std::isfinite(dt)) return engine::StepStatus::fail("world step: dt must be positive");
+  m.mark_unpublished(signals);
   const long k = std::lround(t / dt);
   if (k % BulletSettings::inertia_refresh_steps == 0 && k > 0) m.refresh_inverse_inertia();
   m.ensure_forces(dt);
