@@ -4,7 +4,9 @@
 #   the learned model's J and energy share (scenes/models/walk26.model);
 #   the phase origin of the model (scenes/measure_phase_offset.sps) against the scenes' value;
 #   the imitation (scenes/imitation.sps) in the paper's three settings {k_h, k_r, k_w};
-#   the ablation k_r = 0 (scenes/ablation_no_cop.sps) at two speeds of the observed walker;
+#   the ablation k_r = 0 (scenes/ablation_no_cop.sps): which k_r keeps the robot up against
+#   which speed of the observed second style, the three settings at 17 rad/s with k_r = 80,
+#   10 initial conditions with and without the CoP coupling, a k_h sweep at 17 rad/s;
 #   the coupling sweep over k_h (scenes/coupling_sweep.sps) and the smallest k_h that falls;
 #   the imitation from 10 initial conditions.
 # Usage: tools/walking_experiments.sh [stylephase binary] [output markdown]
@@ -30,14 +32,23 @@ job phase_offset measure_phase_offset.sps
 job imit_30_40_100 imitation.sps
 job imit_0_40_100 imitation.sps --set k_h=0/s
 job imit_30_40_0 imitation.sps --set k_w=0/s
-job abl_default_speed ablation_no_cop.sps --set omega_fast=12.5rad/s
-job abl_fast ablation_no_cop.sps
-job abl_fast_with_cop ablation_no_cop.sps --set k_r=40/s
+# Ablation: outcome over the observed second style's speed and k_r (k_h = 30, k_w = 100).
+abl_speeds="12.5 15 15.8 16 17 18 20"
+abl_krs="0 40 60 80"
+for w in $abl_speeds; do
+  for kr in $abl_krs; do job "abl_w${w}_kr$kr" ablation_no_cop.sps --set "omega_fast=${w}rad/s" --set "k_r=$kr/s"; done
+done
 for k in 10 12.5 30 100 150 200 250 300 500 1000; do
   job "sweep_kh$k" coupling_sweep.sps --set "k_h=$k/s"
 done
-for k in 10 12.5 30 100 300; do
-  job "sweepfast_kh$k" coupling_sweep.sps --set "k_h=$k/s" --set omega_fast=16rad/s
+# At 17 rad/s (the ablation scene as shipped) with k_r = 80: the other two settings, a k_h sweep
+# (k_h = 30 is abl_w17_kr80), and 10 initial conditions with k_r = 0 and k_r = 80.
+job abl17_0_80_100 ablation_no_cop.sps --set k_r=80/s --set k_h=0/s
+job abl17_30_80_0 ablation_no_cop.sps --set k_r=80/s --set k_w=0/s
+for k in 10 12.5 100 250; do job "abl17_kh$k" ablation_no_cop.sps --set k_r=80/s --set "k_h=$k/s"; done
+for mm in 1 2 3 4 5 6 7 8 9; do
+  job "abl17_kr0_drop${mm}mm" ablation_no_cop.sps --set "drop=0.00${mm}m"
+  job "abl17_kr80_drop${mm}mm" ablation_no_cop.sps --set k_r=80/s --set "drop=0.00${mm}m"
 done
 # drop = 0 m is imit_30_40_100 itself
 for mm in 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
@@ -122,13 +133,44 @@ row imit_30_40_100 "(30, 40, 100)"
 row imit_0_40_100 "(0, 40, 100)"
 row imit_30_40_0 "(30, 40, 0)"
 echo
-echo "## Ablation k_r = 0 (scenes/ablation_no_cop.sps)"
+echo "## Ablation k_r = 0 (scenes/ablation_no_cop.sps, k_h = 30, k_w = 100)"
 echo
-echo "| observed second style | {k_h, k_r, k_w} | outcome | E mean [rad] | lock 30-37.5 s | forward [m] |"
+echo "Outcome against the speed of the observed second style (25-37.5 s; the robot's gait is 11.31 rad/s, open loop it walks up to 15.7 rad/s) and the CoP coupling k_r:"
+echo
+hdr="| second style [rad/s] |"; sep="|---|"
+for kr in $abl_krs; do hdr+=" k_r = $kr |"; sep+="---|"; done
+echo "$hdr"; echo "$sep"
+for w in $abl_speeds; do
+  line="| $w |"
+  for kr in $abl_krs; do line+=" $(outcome "abl_w${w}_kr$kr") |"; done
+  echo "$line"
+done
+echo
+echo "The scene as shipped (second style 17 rad/s): the paper's three settings with the nearest working CoP gain, k_r = 80, against k_r = 0 and the paper's 40:"
+echo
+echo "| {k_h, k_r, k_w} | outcome | E mean [rad] | E 25-37.5 s | lock 42.5-50 s | forward [m] |"
 echo "|---|---|---|---|---|---|"
-for r in abl_default_speed:12.5:"(30, 0, 100)" abl_fast:16:"(30, 0, 100)" abl_fast_with_cop:16:"(30, 40, 100)"; do
-  IFS=: read -r name w label <<<"$r"
-  echo "| $w rad/s | $label | $(outcome "$name") | $(fmt 4 "$(metric "$name" E_mean)") | $(fmt 3 "$(metric "$name" lock_second_style)") | $(fmt 2 "$(metric "$name" forward)") |"
+for r in abl_w17_kr0:"(30, 0, 100)" abl_w17_kr40:"(30, 40, 100)" abl_w17_kr80:"(30, 80, 100)" abl17_0_80_100:"(0, 80, 100)" abl17_30_80_0:"(30, 80, 0)"; do
+  IFS=: read -r name label <<<"$r"
+  echo "| $label | $(outcome "$name") | $(fmt 4 "$(metric "$name" E_mean)") | $(fmt 4 "$(metric "$name" E_second_style)") | $(fmt 3 "$(metric "$name" lock_third_style)") | $(fmt 2 "$(metric "$name" forward)") |"
+done
+echo
+for kr in 0 80; do
+  falls=0; done_=0
+  for mm in 0 1 2 3 4 5 6 7 8 9; do
+    r=abl17_kr${kr}_drop${mm}mm; [[ $mm == 0 ]] && r=abl_w17_kr$kr
+    [[ "$(outcome "$r")" == completed ]] && done_=$((done_ + 1)) || falls=$((falls + 1))
+  done
+  echo "10 initial conditions (sole height 0-9 mm), k_r = $kr: **$falls falls**, $done_ completed."
+  echo
+done
+echo "k_h sweep at 17 rad/s with k_r = 80, k_w = 100:"
+echo
+echo "| k_h [1/s] | outcome | E mean [rad] |"
+echo "|---|---|---|"
+for k in 10 12.5 30 100 250; do
+  r=abl17_kh$k; [[ $k == 30 ]] && r=abl_w17_kr80
+  echo "| $k | $(outcome "$r") | $(fmt 4 "$(metric "$r" E_mean)") |"
 done
 echo
 echo "## Coupling sweep over k_h (scenes/coupling_sweep.sps, k_r = 40, k_w = 100)"
@@ -143,15 +185,6 @@ for k in 10 12.5 30 100 150 200 250 300 500 1000; do
 done
 echo
 echo "Smallest k_h of the sweep that falls: **${first_fall:-none} /s** (paper: 250)."
-echo
-echo "The same sweep with the observed second style at 16 rad/s (beyond the open-loop range):"
-echo
-echo "| k_h [1/s] | outcome | E mean [rad] |"
-echo "|---|---|---|"
-for k in 10 12.5 30 100 300; do
-  r=sweepfast_kh$k
-  echo "| $k | $(outcome "$r") | $(fmt 4 "$(metric "$r" E_mean)") |"
-done
 echo
 echo "## Imitation (30, 40, 100) from 10 initial conditions"
 echo

@@ -3,7 +3,8 @@
 # sinusoidal walker walks 60 s; the model's phase origin in imitation_setup.sps is the one the
 # shipped model measures; the imitation (30, 40, 100) completes 50 s locked to the observation
 # after the last switch, and gives byte-identical output when run twice; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
-# ablation (observed second style at 16 rad/s) falls.
+# ablation (observed second style at 17 rad/s, beyond what the robot walks) falls, and the same
+# run with the CoP coupling (k_r = 80) completes.
 # Usage: walking.sh <path-to-stylephase> <source-dir>
 set -u
 exe=$1
@@ -47,6 +48,8 @@ is "$(metric k10 E_mean)" ">" "$(metric k100 E_mean)" || bad "E_mean k_h=10: $(m
 
 run abl ablation_no_cop.sps
 [ "$(outcome abl)" = fell ] || bad "ablation k_r = 0: $(outcome abl), expected fell"
+run abl80 ablation_no_cop.sps --set k_r=80/s
+[ "$(outcome abl80)" = completed ] || bad "ablation with k_r = 80: $(outcome abl80), expected completed"
 
-[ $fail -eq 0 ] && echo "walking: all checks passed (walk forward $(metric walk forward) m, imitation E_mean $(metric imit E_mean), ablation fell)"
+[ $fail -eq 0 ] && echo "walking: all checks passed (walk forward $(metric walk forward) m, imitation E_mean $(metric imit E_mean), ablation fell with k_r = 0, completed with k_r = 80)"
 exit $fail
