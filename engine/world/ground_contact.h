@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "engine/world/body_kinematics.h"
 
 namespace sp::world {
@@ -19,6 +21,11 @@ struct BodyContact {
   std::vector<btVector3> link_force;    ///< per BodyModel::contact_links entry
   std::vector<btVector3> link_torque;   ///< about the link COM, per contact_links entry
 };
+
+/// The implicit dampers' matrix: C += J^T diag(d) J for one contact point at r from the
+/// link's COM (J = [I, -skew(r)] maps the link's (v, omega) to the point's velocity),
+/// bit for bit what the 6x6 product gives, at a fraction of its cost.
+void add_damping_term(const Eigen::Vector3d& d, const Eigen::Vector3d& r, Eigen::Matrix<double, 6, 6>& C);
 
 /// Computes the contact forces of body `b` at its current kinematics for a step of dt.
 void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const spec::Ground& g, double dt,

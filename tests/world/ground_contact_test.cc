@@ -2,6 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "engine/world/ground_contact.h"
 
 #include "tests/world/scene_builder.h"
 #include "tests/world/test_context.h"
@@ -42,6 +48,35 @@ TEST(GroundContact, SlidingBoxIsSlowedByViscousFriction) {
   while (hs.t < 1.0) ASSERT_TRUE(hs.step().ok);
   EXPECT_LT(std::abs(hs.get("box.base.linvel[0]")), 1e-3);
   EXPECT_GT(hs.get("box.base.pos[0]"), 0.0);
+}
+
+// add_damping_term gives C += J^T D J with the bits of the 6x6 product it replaces, over
+// random contact offsets (and zero components) and dampings, accumulated as in a foot solve.
+TEST(GroundContact, DampingTermHasTheBitsOfTheProduct) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> pos(-0.2, 0.2), gain(0.0, 5000.0);
+  int compared = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Eigen::Vector3d d(gain(rng), gain(rng), trial % 3 == 0 ? 1000.0 : gain(rng));
+    Eigen::Matrix<double, 6, 6> fast = Eigen::Matrix<double, 6, 6>::Zero(), product = fast;
+    for (int point = 0; point < 1 + trial % 8; ++point) {
+      Eigen::Vector3d r(pos(rng), pos(rng), pos(rng));
+      if (trial % 101 == 0) r[point % 3] = 0.0;
+      Eigen::Matrix3d s;
+      s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+      Eigen::Matrix<double, 3, 6> J;
+      J << Eigen::Matrix3d::Identity(), -s;
+      product += J.transpose() * d.asDiagonal() * J;
+      add_damping_term(d, r, fast);
+    }
+    for (int i = 0; i < 36; ++i) {
+      const double a = fast.data()[i], b = product.data()[i];
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "trial " << trial << ", entry " << i % 6 << "," << i / 6 << ": "
+                                                   << a << " vs " << b;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 20000 * 36);
 }
 
 }  // namespace
