@@ -1,18 +1,32 @@
 #include "engine/world/body_kinematics.h"
 
+#include <limits>
+
 namespace sp::world {
+
+void BodyKinematics::set_needed(std::vector<char> needed) {
+  needed_ = std::move(needed);
+  for (int i = 0; i < static_cast<int>(links_.size()); ++i)
+    if (!this->needed(i)) clear(i);
+}
 
 // The link poses are those of btMultiBody::forwardKinematics, computed here with the same
 // operations in the same order (so the same bits) but without what it also does and no one
 // reads: the parent-to-link rotation matrices and Bullet's cached link world transforms
-// (stale after a direct step, as after stepSimulation; docs/physics.md).
+// (stale after a direct step, as after stepSimulation; docs/physics.md). The chain of
+// rotations and COM positions covers every link; the rotation matrix and world-frame
+// velocities only the needed ones.
 void BodyKinematics::refresh(btMultiBody& mb) {
   const int n = mb.getNumLinks() + 1;
-  links_.resize(n);
-  world_to_local_.resize(n);
-  local_origin_.resize(n);
-  omega_local_.resize(n);
-  vel_local_.resize(n);
+  if (static_cast<int>(links_.size()) != n) {
+    links_.resize(n);
+    world_to_local_.resize(n);
+    local_origin_.resize(n);
+    omega_local_.resize(n);
+    vel_local_.resize(n);
+    for (int i = 0; i < n; ++i)
+      if (!needed(i)) clear(i);
+  }
   world_to_local_[0] = mb.getWorldToBaseRot();
   local_origin_[0] = mb.getBasePos();
   for (int k = 0; k + 1 < n; ++k) {
@@ -22,13 +36,33 @@ void BodyKinematics::refresh(btMultiBody& mb) {
   }
   mb.compTreeLinkVelocities(omega_local_.data(), vel_local_.data());
   for (int i = 0; i < n; ++i) {
-    LinkState& l = links_[i];
-    l.quat = world_to_local_[i].inverse();
-    l.rot = btMatrix3x3(l.quat);
-    l.com = local_origin_[i];
-    l.omega = l.rot * omega_local_[i];
-    l.vel = l.rot * vel_local_[i];
+    links_[i].com = local_origin_[i];
+    if (needed(i)) finish(i);
+    else if (completed_) clear(i);
   }
+  completed_ = false;
+}
+
+void BodyKinematics::complete() {
+  for (int i = 0; i < static_cast<int>(links_.size()); ++i)
+    if (!needed(i)) finish(i);
+  completed_ = true;
+}
+
+void BodyKinematics::finish(int i) {
+  LinkState& l = links_[i];
+  l.quat = world_to_local_[i].inverse();
+  l.rot = btMatrix3x3(l.quat);
+  l.omega = l.rot * omega_local_[i];
+  l.vel = l.rot * vel_local_[i];
+}
+
+void BodyKinematics::clear(int i) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  LinkState& l = links_[i];
+  l.quat = btQuaternion(nan, nan, nan, nan);
+  l.rot = btMatrix3x3(nan, nan, nan, nan, nan, nan, nan, nan, nan);
+  l.omega = l.vel = btVector3(nan, nan, nan);
 }
 
 }  // namespace sp::world

@@ -16,10 +16,39 @@ std::string num(double v, const char* unit) {
 
 bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
-}  // namespace
+// True if every check of report() passes, by a cheaper route: the speed of a link whose
+// world-frame velocity is not computed is its link-frame speed (a rotation keeps lengths;
+// the margin covers rounding), and joint positions are read from the links directly.
+// Anything doubtful fails here and is left to report().
+bool quick_pass(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin, const spec::Ground& ground) {
+  const double cap = BulletSettings::max_coordinate_velocity * DivergenceLimits::pinned_fraction;
+  const btQuaternion r = mb.getWorldToBaseRot();
+  if (!finite(mb.getBasePos()) || !std::isfinite(r.x() + r.y() + r.z() + r.w())) return false;
+  const btScalar* v = mb.getVelocityVector();
+  bool ok = true;
+  for (int k = b.fixed_base ? 6 : 0; k < 6 + b.n_dofs; ++k) ok &= std::abs(v[k]) < cap;   // false for NaN
+  for (const JointModel& j : b.joints) ok &= std::isfinite(mb.getLink(j.link - 1).m_jointPos[0]);
+  constexpr double margin = 1.0 - 1e-6;
+  const double max_speed2 = DivergenceLimits::max_link_speed * DivergenceLimits::max_link_speed * margin;
+  for (int i = 0; i < static_cast<int>(kin.links().size()); ++i) {
+    const LinkState& l = kin.links()[i];
+    ok &= finite(l.com);
+    if (kin.needed(i)) {
+      ok &= l.vel.length2() < max_speed2;   // false for NaN
+    } else {
+      const double q2 = kin.world_to_local(i).length2();
+      ok &= q2 > 0.5 && q2 < 2.0 && kin.vel_local(i).length2() < max_speed2;
+    }
+  }
+  if (!ok) return false;
+  if (ground.model != spec::Ground::Model::SpringDamper) return true;
+  for (const PointModel& p : b.points)
+    if (p.contact && !(ground.height - kin.point(p.link, p.r_com).z() <= DivergenceLimits::max_penetration)) return false;
+  return true;
+}
 
-std::string check_divergence(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin,
-                             const spec::Ground& ground) {
+// Every check, in order, with the message of the first that fails (all links complete).
+std::string report(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin, const spec::Ground& ground) {
   const double cap = BulletSettings::max_coordinate_velocity * DivergenceLimits::pinned_fraction;
   const btQuaternion r = mb.getWorldToBaseRot();
   if (!finite(mb.getBasePos()) || !std::isfinite(r.x() + r.y() + r.z() + r.w()))
@@ -62,6 +91,15 @@ std::string check_divergence(const BodyModel& b, const btMultiBody& mb, const Bo
              " below the ground, limit " + num(DivergenceLimits::max_penetration, "m)");
   }
   return {};
+}
+
+}  // namespace
+
+std::string check_divergence(const BodyModel& b, const btMultiBody& mb, BodyKinematics& kin,
+                             const spec::Ground& ground) {
+  if (quick_pass(b, mb, kin, ground)) return {};
+  kin.complete();
+  return report(b, mb, kin, ground);
 }
 
 }  // namespace sp::world

@@ -10,8 +10,10 @@
 namespace sp::world {
 
 /// Empty if body b is healthy; otherwise what diverged, e.g. "body 'robot', link 'l_foot':
-/// joint speed of 'l_ankle_roll' pinned at the 100 rad/s cap (99.9 rad/s)".
-std::string check_divergence(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin,
+/// joint speed of 'l_ankle_roll' pinned at the 100 rad/s cap (99.9 rad/s)". A healthy body
+/// passes a cheaper check first; only a doubtful one has its kinematics completed
+/// (BodyKinematics::complete) and every check run in order.
+std::string check_divergence(const BodyModel& b, const btMultiBody& mb, BodyKinematics& kin,
                              const spec::Ground& ground);
 
 }  // namespace sp::world

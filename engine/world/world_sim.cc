@@ -61,6 +61,7 @@ struct WorldSim::Impl {
     if (m.ground.model == spec::Ground::Model::Bullet) bullet_ground = std::make_unique<BulletGround>(m, bodies, world);
     direct = stepping == Stepping::Auto && !m.rk4 && DirectStepper::applies(world);
     kin.resize(m.bodies.size());
+    set_needed_links();
     contact.resize(m.bodies.size());
     coupling.resize(m.couplings.size());
     inv_inertia.resize(m.bodies.size());
@@ -76,6 +77,27 @@ struct WorldSim::Impl {
     load(initial);
     refresh_inverse_inertia();
     save(initial);
+  }
+
+  // World-frame rotations and velocities are computed for the links that something reads
+  // every step: the base, contact links, coupled links and links whose signals are published.
+  void set_needed_links() {
+    std::vector<std::vector<char>> needed(model.bodies.size());
+    for (size_t i = 0; i < model.bodies.size(); ++i) {
+      const BodyModel& b = model.bodies[i];
+      needed[i].assign(b.links.size(), 0);
+      needed[i][0] = 1;
+      for (const ContactLink& c : b.contact_links) needed[i][c.link] = 1;
+      for (size_t l = 0; l < b.links.size(); ++l) {
+        const sensors::LinkSlots& s = b.signals.links[l];
+        if (s.position.valid() || s.quat.valid() || s.velocity.valid() || s.omega.valid()) needed[i][l] = 1;
+      }
+    }
+    for (const CouplingModel& c : model.couplings) {
+      needed[c.body_a][c.link_a] = 1;
+      needed[c.body_b][c.link_b] = 1;
+    }
+    for (size_t i = 0; i < model.bodies.size(); ++i) kin[i].set_needed(std::move(needed[i]));
   }
 
   ~Impl() {
