@@ -37,7 +37,7 @@ struct WorldSim::Impl {
   double forces_dt = 0.0;
   std::vector<double> initial;
   std::vector<std::vector<double>> tau;             // actuator torques of the last step
-  std::vector<std::vector<double>> q, qd;           // joint state scratch per body
+  std::vector<std::vector<double>> q;               // joint positions per body (scratch)
   std::vector<JointState> joint_state;
   bool direct = false;                              // steps bypass stepSimulation (world.h)
   DirectStepper stepper;
@@ -66,7 +66,6 @@ struct WorldSim::Impl {
     coupling.resize(m.couplings.size());
     inv_inertia.resize(m.bodies.size());
     q.resize(m.bodies.size());
-    qd.resize(m.bodies.size());
     tau.resize(m.bodies.size());
     for (size_t i = 0; i < m.bodies.size(); ++i) {
       inv_inertia[i].assign(m.bodies[i].n_dofs, 0.0);
@@ -192,21 +191,22 @@ struct WorldSim::Impl {
     joint_state.resize(bodies.size());
     for (size_t i = 0; i < bodies.size(); ++i) {
       const BodyModel& b = model.bodies[i];
+      const btMultiBody& mb = *bodies[i];
       q[i].resize(b.n_pos_vars);
-      qd[i].resize(b.n_dofs);
-      const btScalar* v = bodies[i]->getVelocityVector();
-      std::copy(v + 6, v + 6 + b.n_dofs, qd[i].begin());
-      for (const JointModel& j : b.joints) q[i][j.cfg] = bodies[i]->getJointPosMultiDof(j.link - 1)[0];
-      joint_state[i] = {q[i], qd[i], inv_inertia[i]};
+      for (const JointModel& j : b.joints) q[i][j.cfg] = mb.getLink(j.link - 1).m_jointPos[0];
+      // qdot straight from Bullet's velocity vector (base twist first, then the joint dofs)
+      joint_state[i] = {q[i], std::span<const double>(mb.getVelocityVector() + 6, b.n_dofs), inv_inertia[i]};
     }
     compute_actuator_torques(model, joint_state, dt, signals, inputs, tau);
     for (size_t i = 0; i < bodies.size(); ++i) {
       const BodyModel& b = model.bodies[i];
       const sensors::BodySignals& s = b.signals;
+      btMultiBody& mb = *bodies[i];
       double total = 0.0;
       for (size_t k = 0; k < b.joints.size(); ++k) {
         const JointModel& j = b.joints[k];
-        bodies[i]->addJointTorque(j.link - 1, tau[i][k] + joint_damping_torque(j, joint_state[i], dt));
+        // what btMultiBody::addJointTorque does, inline
+        mb.getLink(j.link - 1).m_jointTorque[0] += tau[i][k] + joint_damping_torque(j, joint_state[i], dt);
         if (s.joints_torque.valid()) signals[s.joints_torque.offset + k] = tau[i][k];
         if (s.joint_torque[k].valid()) signals[s.joint_torque[k].offset] = tau[i][k];
         total += std::abs(tau[i][k]);
