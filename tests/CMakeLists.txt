@@ -6,6 +6,7 @@ sp_add_test_dir(test_network network stylephase_network stylephase_dsl)
 if(TARGET test_network AND TARGET sp_custom_oscillator)
   add_dependencies(test_network sp_custom_oscillator)   # tests/network/plugin_test.cc loads it
 endif()
+sp_add_test_dir(test_controllers_common controllers_common stylephase_controllers_common)
 sp_add_test_dir(test_pattern pattern stylephase_pattern)
 sp_add_test_dir(test_estimation estimation stylephase_estimation)
 sp_add_test_dir(test_walking walking stylephase_walking stylephase_dsl)

@@ -6,11 +6,13 @@
 #include <utility>
 #include <numbers>
 
+#include "controllers/common/node_params.h"
 #include "controllers/estimation/adaptive_oscillator.h"
 #include "controllers/estimation/cop_phase_observer.h"
 #include "controllers/estimation/heel_strike_timer.h"
-#include "controllers/estimation/node_params.h"
 #include "controllers/estimation/style_phase_em.h"
+#include "controllers/pattern/learned_model.h"
+#include "controllers/pattern/pattern_node.h"
 #include "engine/plugin/node.h"
 
 namespace sp::controllers {
@@ -21,7 +23,9 @@ using engine::InputId;
 using engine::SignalSlot;
 using engine::StepContext;
 using engine::StepStatus;
-using estimation::NodeParams;
+
+// Estimators word a bad parameter with its key first ("rate: expected a number").
+NodeParams params(const spec::Node& n, BuildContext& ctx) { return NodeParams(n, ctx, NodeParams::Wording::Keyed); }
 
 std::string at_time(const std::string& node, double t) {
   return "estimator '" + node + "' at t = " + std::to_string(t) + " s";
@@ -104,12 +108,12 @@ class StylePhaseEmNode : public engine::Node {
 };
 
 std::unique_ptr<engine::Node> make_style_phase_em(const spec::Node& n, BuildContext& ctx) {
-  NodeParams p(n, ctx);
-  auto model = p.model("model");
+  NodeParams p = params(n, ctx);
+  auto model = pattern::model_param(p, "model");
   std::string observe = p.signal("observe");
   double rate = p.number("rate", 150.0);
   estimation::EmConfig cfg;
-  if (rate <= 0) p.fail("rate", "rate must be > 0");
+  if (rate <= 0) p.error("rate", "rate must be > 0");
   // Paper form (per step at `rate`) or densities (SI, independent of the rate).
   if (auto q = p.diagonal2("Q")) {
     cfg.q_phi = (*q)[0] * rate;
@@ -180,7 +184,7 @@ class CopPhaseNode : public engine::Node {
 };
 
 std::unique_ptr<engine::Node> make_cop_phase(const spec::Node& n, BuildContext& ctx) {
-  NodeParams p(n, ctx);
+  NodeParams p = params(n, ctx);
   estimation::CopPhaseConfig cfg;
   std::string signal = p.signal("signal");
   cfg.omega = p.number("omega", cfg.omega);
@@ -230,7 +234,7 @@ class AfoNode : public engine::Node {
 };
 
 std::unique_ptr<engine::Node> make_afo(const spec::Node& n, BuildContext& ctx) {
-  NodeParams p(n, ctx);
+  NodeParams p = params(n, ctx);
   estimation::AfoConfig cfg;
   std::string signal = p.signal("signal");
   cfg.omega0 = p.number("omega", cfg.omega0);
@@ -240,13 +244,13 @@ std::unique_ptr<engine::Node> make_afo(const spec::Node& n, BuildContext& ctx) {
   cfg.eta = p.number("eta", cfg.eta);
   double delta_m = NAN;
   if (n.param("model")) {
-    auto model = p.model("model");
+    auto model = pattern::model_param(p, "model");
     std::string channel = p.string("channel");
     if (model) {
       const auto& names = model->channel_names();
       auto it = std::find(names.begin(), names.end(), channel);
       if (it == names.end())
-        p.fail("channel", "'" + channel + "' is not a channel of the model");
+        p.error("channel", "'" + channel + "' is not a channel of the model");
       else
         delta_m = estimation::model_fundamental_phase(*model, static_cast<int>(it - names.begin()));
     }
@@ -292,7 +296,7 @@ class HeelStrikeNode : public engine::Node {
 };
 
 std::unique_ptr<engine::Node> make_heel_strike(const spec::Node& n, BuildContext& ctx) {
-  NodeParams p(n, ctx);
+  NodeParams p = params(n, ctx);
   std::string signal = p.signal("event");
   double omega0 = p.number("omega", 6.0);
   if (!p.ok()) return nullptr;

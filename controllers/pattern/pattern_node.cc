@@ -45,16 +45,6 @@ class PatternNode : public engine::Node {
   std::string name_;
 };
 
-const spec::Value* signal_param(const spec::Node& n, const char* key, bool required,
-                                engine::BuildContext& ctx) {
-  const spec::Value* v = n.param(key);
-  if (!v || v->str.empty()) {
-    if (required) ctx.error(n.span, "pattern '" + n.name + "': missing parameter '" + key + "'");
-    return nullptr;
-  }
-  return v;
-}
-
 }  // namespace
 
 std::shared_ptr<const LearnedModel> model_of_scene_node(const std::string& model_node,
@@ -80,13 +70,20 @@ std::shared_ptr<const LearnedModel> model_of_scene_node(const std::string& model
   return model;
 }
 
+std::shared_ptr<const LearnedModel> model_param(controllers::NodeParams& p, const std::string& key) {
+  const std::string name = p.signal(key);
+  if (name.empty()) return nullptr;
+  auto model = model_of_scene_node(name, p.span(key), p.ctx());
+  if (!model) p.failed();
+  return model;
+}
+
 std::unique_ptr<engine::Node> make_pattern_node(const spec::Node& n, engine::BuildContext& ctx) {
-  const spec::Value* model_name = signal_param(n, "model", true, ctx);
-  const spec::Value* phase = signal_param(n, "phase", true, ctx);
-  const spec::Value* style = signal_param(n, "style", true, ctx);
-  const spec::Value* rate = signal_param(n, "rate", false, ctx);
-  if (!model_name || !phase || !style) return nullptr;
-  auto model = model_of_scene_node(model_name->str, model_name->span, ctx);
+  controllers::NodeParams p(n, ctx);
+  const std::string model_name = p.signal("model"), phase = p.signal("phase"), style = p.signal("style");
+  const std::string rate = p.string("rate");   // optional: no rate, no ydot
+  if (!p.ok()) return nullptr;
+  auto model = model_of_scene_node(model_name, p.value("model")->span, ctx);
   if (!model) return nullptr;
   const spec::Value* exact = n.param("exact");
   if (exact && exact->flag)
@@ -99,9 +96,9 @@ std::unique_ptr<engine::Node> make_pattern_node(const spec::Node& n, engine::Bui
     }
     s.phase_offset = off->expr.value;
   }
-  s.phase = ctx.input(phase->str, 1, phase->span);
-  s.style = ctx.input(style->str, model->styles(), style->span);
-  if (rate) s.rate = ctx.input(rate->str, 1, rate->span);
+  s.phase = ctx.input(phase, 1, p.value("phase")->span);
+  s.style = ctx.input(style, model->styles(), p.value("style")->span);
+  if (!rate.empty()) s.rate = ctx.input(rate, 1, p.value("rate")->span);
   s.y = ctx.output(n.name, "y", model->channels(), false, n.span);
   s.ydot = ctx.output(n.name, "ydot", model->channels(), false, n.span);
   return std::make_unique<PatternNode>(std::move(model), s, n.name);

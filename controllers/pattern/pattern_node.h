@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "controllers/common/node_params.h"
 #include "engine/plugin/node.h"
 
 namespace sp::pattern {
@@ -19,5 +20,9 @@ std::unique_ptr<engine::Node> make_pattern_node(const spec::Node& n, engine::Bui
 std::shared_ptr<const class LearnedModel> model_of_scene_node(const std::string& model_node,
                                                              const spec::Span& span,
                                                              engine::BuildContext& ctx);
+
+/// The model of the pattern_model node named by the required parameter `key` of the node `p`
+/// reads, errors at the parameter's span; null (and `p` failed) after an error.
+std::shared_ptr<const class LearnedModel> model_param(controllers::NodeParams& p, const std::string& key);
 
 }  // namespace sp::pattern

@@ -5,8 +5,8 @@
 // observed phase, phase-valued), omega, style (J).
 #include <cmath>
 
+#include "controllers/common/node_params.h"
 #include "controllers/pattern/model_file.h"
-#include "controllers/walking/node_params.h"
 #include "controllers/walking/observed_segments.h"
 #include "controllers/walking/sine_walker_node.h"
 
@@ -44,7 +44,7 @@ class ObservedMotionNode : public engine::Node {
 };
 
 // The learned model of the pattern_model node named by parameter `key`.
-std::shared_ptr<const pattern::LearnedModel> model_of_node(NodeParams& r, const std::string& key) {
+std::shared_ptr<const pattern::LearnedModel> model_of_node(controllers::NodeParams& r, const std::string& key) {
   const std::string name = r.required_text(key);
   if (name.empty()) return nullptr;
   const spec::Node* m = r.ctx().scene().find_node(name);
@@ -66,7 +66,7 @@ std::shared_ptr<const pattern::LearnedModel> model_of_node(NodeParams& r, const 
 }  // namespace
 
 std::unique_ptr<engine::Node> make_observed_motion(const spec::Node& n, engine::BuildContext& ctx) {
-  NodeParams r(n, ctx);
+  controllers::NodeParams r(n, ctx);
   auto model = model_of_node(r, "model");
   if (!model) return nullptr;
   const int J = model->styles();

@@ -3,7 +3,7 @@
 // the sinusoidal walker that starts it walking to the learned pattern generator.
 #include <string>
 
-#include "controllers/walking/node_params.h"
+#include "controllers/common/node_params.h"
 #include "controllers/walking/sine_pattern.h"
 #include "controllers/walking/sine_walker_node.h"
 
@@ -33,7 +33,7 @@ class SignalBlendNode : public engine::Node {
 }  // namespace
 
 std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::BuildContext& ctx) {
-  NodeParams r(n, ctx);
+  controllers::NodeParams r(n, ctx);
   const std::string a = r.required_text("a"), b = r.required_text("b");
   const int size = static_cast<int>(r.number("size", 0));
   Ramp g{r.number("start", 0.0), r.number("ramp", 1.0)};

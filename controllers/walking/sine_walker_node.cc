@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "controllers/walking/node_params.h"
+#include "controllers/walking/body_joints.h"
 #include "controllers/walking/sine_pattern.h"
 
 namespace sp::walking {
@@ -56,13 +56,13 @@ class SineWalkerNode : public engine::Node {
   engine::SignalSlot y_, phase_out_;
 };
 
-Ramp read_ramp(NodeParams& r, const std::string& prefix, Ramp fallback) {
+Ramp read_ramp(controllers::NodeParams& r, const std::string& prefix, Ramp fallback) {
   return {r.number(prefix + "_start", fallback.start), r.number(prefix + "_ramp", fallback.duration)};
 }
 
 }  // namespace
 
-bool read_sine_pattern(NodeParams& r, SinePatternParams* p) {
+bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p) {
   SinePatternParams d;
   p->roll_amplitude = r.number("roll_amplitude", d.roll_amplitude);
   p->lift_amplitude = r.number("lift_amplitude", d.lift_amplitude);
@@ -87,7 +87,7 @@ bool read_sine_pattern(NodeParams& r, SinePatternParams* p) {
 }
 
 std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::BuildContext& ctx) {
-  NodeParams r(n, ctx);
+  controllers::NodeParams r(n, ctx);
   BodyJoints body;
   if (!body_joints(r, "body", &body)) return nullptr;
   WalkerJoints joints;

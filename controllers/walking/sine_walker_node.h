@@ -3,14 +3,14 @@
 
 #include <memory>
 
-#include "controllers/walking/node_params.h"
+#include "controllers/common/node_params.h"
 #include "controllers/walking/sine_pattern.h"
 #include "engine/plugin/node.h"
 
 namespace sp::walking {
 
 /// Reads every sine_pattern parameter of a node (angles rad, times s); false after errors.
-bool read_sine_pattern(NodeParams& r, SinePatternParams* p);
+bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p);
 
 /// `sine_walker`: joint targets y of the sinusoidal walking pattern of a phase signal.
 std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::BuildContext& ctx);

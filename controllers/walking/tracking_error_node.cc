@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "controllers/walking/node_params.h"
+#include "controllers/common/node_params.h"
 #include "controllers/walking/sine_walker_node.h"
 
 namespace sp::walking {
@@ -32,7 +32,7 @@ class TrackingErrorNode : public engine::Node {
 }  // namespace
 
 std::unique_ptr<engine::Node> make_tracking_error(const spec::Node& n, engine::BuildContext& ctx) {
-  NodeParams r(n, ctx);
+  controllers::NodeParams r(n, ctx);
   const std::string a = r.required_text("a"), b = r.required_text("b");
   if (!r.ok()) return nullptr;
   engine::InputId ia = ctx.input(a, -1, r.span("a")), ib = ctx.input(b, -1, r.span("b"));
