@@ -29,18 +29,44 @@ void BodyKinematics::refresh(btMultiBody& mb) {
   }
   world_to_local_[0] = mb.getWorldToBaseRot();
   local_origin_[0] = mb.getBasePos();
+  // getParent, getParentToLocalRot and getRVector read these fields (out of line)
   for (int k = 0; k + 1 < n; ++k) {
-    const int parent = mb.getParent(k);
-    world_to_local_[k + 1] = mb.getParentToLocalRot(k) * world_to_local_[parent + 1];
-    local_origin_[k + 1] = local_origin_[parent + 1] + quatRotate(world_to_local_[k + 1].inverse(), mb.getRVector(k));
+    const btMultibodyLink& link = mb.getLink(k);
+    const int parent = link.m_parent;
+    world_to_local_[k + 1] = link.m_cachedRotParentToThis * world_to_local_[parent + 1];
+    local_origin_[k + 1] = local_origin_[parent + 1] + quatRotate(world_to_local_[k + 1].inverse(), link.m_cachedRVector);
   }
-  mb.compTreeLinkVelocities(omega_local_.data(), vel_local_.data());
+  link_velocities(mb, omega_local_.data(), vel_local_.data());
   for (int i = 0; i < n; ++i) {
     links_[i].com = local_origin_[i];
     if (needed(i)) finish(i);
     else if (completed_) clear(i);
   }
   completed_ = false;
+}
+
+// btMultiBody::compTreeLinkVelocities of Bullet 3.24 inline, with its operations in its
+// order (its spatialTransform and getJointVelMultiDof are out-of-line calls per link):
+// the same bits (test BodyKinematics.LinkVelocitiesAreBulletsBitForBit).
+void link_velocities(const btMultiBody& mb, btVector3* omega, btVector3* vel) {
+  const btQuaternion& base_rot = mb.getWorldToBaseRot();
+  omega[0] = quatRotate(base_rot, mb.getBaseOmega());
+  vel[0] = quatRotate(base_rot, mb.getBaseVel());
+  const btScalar* v = mb.getVelocityVector();
+  for (int i = 0; i < mb.getNumLinks(); ++i) {
+    const btMultibodyLink& link = mb.getLink(i);
+    const int parent = link.m_parent;
+    // spatialTransform(btMatrix3x3(rot parent -> link), r, omega_p, vel_p, omega_i, vel_i)
+    const btMatrix3x3 rot(link.m_cachedRotParentToThis);
+    omega[i + 1] = rot * omega[parent + 1];
+    vel[i + 1] = -link.m_cachedRVector.cross(omega[i + 1]) + rot * vel[parent + 1];
+    // plus qdot_i * s_i
+    const btScalar* joint_vel = v + 6 + link.m_dofOffset;
+    for (int dof = 0; dof < link.m_dofCount; ++dof) {
+      omega[i + 1] += joint_vel[dof] * link.getAxisTop(dof);
+      vel[i + 1] += joint_vel[dof] * link.getAxisBottom(dof);
+    }
+  }
 }
 
 void BodyKinematics::complete() {

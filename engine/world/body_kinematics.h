@@ -19,6 +19,10 @@ struct LinkState {
   btVector3 vel;       ///< COM velocity [m/s]
 };
 
+/// Every link's angular and COM velocity in its own frame, base first: what
+/// btMultiBody::compTreeLinkVelocities computes, bit for bit, without its per-link calls.
+void link_velocities(const btMultiBody& mb, btVector3* omega, btVector3* vel);
+
 class BodyKinematics {
  public:
   /// Restricts the world-frame rotation and velocities to the links marked in `needed` (per

@@ -33,7 +33,12 @@ void DirectStepper::step(const btMultiBodyDynamicsWorld& world, btMultiBody& mb,
   const btVector3 gravity = world.getGravity();
   const btContactSolverInfo& info = world.getSolverInfo();
   mb.addBaseForce(gravity * mb.getBaseMass());
-  for (int j = 0; j < mb.getNumLinks(); ++j) mb.addLinkForce(j, gravity * mb.getLinkMass(j));
+  // addLinkForce(j, gravity * getLinkMass(j)), inline (Bullet's out-of-line calls cost more
+  // than the additions)
+  for (int j = 0; j < mb.getNumLinks(); ++j) {
+    btMultibodyLink& link = mb.getLink(j);
+    link.m_appliedForce += gravity * link.m_mass;
+  }
   mb.clearConstraintForces();
   mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(dt, scratch_r_, scratch_v_, scratch_m_, false,
                                                           info.m_jointFeedbackInWorldSpace,
