@@ -32,20 +32,34 @@ spec::Scene pushed_humanoid() {
   return s;
 }
 
-// The humanoid's states along 0.5 s of a pushed stand, loaded into a separate multibody.
-TEST(BodyKinematics, LinkVelocitiesAreBulletsBitForBit) {
-  Harness h(pushed_humanoid());
-  ASSERT_TRUE(h.compile());
-  const BodyModel& b = h.model->bodies[0];
-  std::unique_ptr<btMultiBody> mb = make_multibody(b, false);
-  std::vector<double> state(h.sim->state_size());
+// A pushed humanoid stepped by the world, and a separate multibody of it that load() sets to
+// the world's current state.
+class BodyKinematicsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(h.compile());
+    mb = make_multibody(b(), false);
+    state.resize(h.sim->state_size());
+  }
+  const BodyModel& b() const { return h.model->bodies[0]; }
+  void load() {
+    h.sim->save_state(state);
+    write_multibody_state(b(), std::span<const double>(state).subspan(b().state_offset, b().state_size()), *mb);
+  }
+  Harness h{pushed_humanoid()};
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<double> state;
+};
+
+// The humanoid's states along 0.5 s of a pushed stand.
+TEST_F(BodyKinematicsTest, LinkVelocitiesAreBulletsBitForBit) {
+  const BodyModel& b = this->b();
   std::vector<btVector3> omega_ours(b.links.size()), vel_ours(b.links.size()), omega(b.links.size()),
       vel(b.links.size());
   int compared = 0;
   for (int k = 0; k < 1000; ++k) {
     ASSERT_TRUE(h.step().ok);
-    h.sim->save_state(state);
-    write_multibody_state(b, std::span<const double>(state).subspan(b.state_offset, b.state_size()), *mb);
+    load();
     mb->compTreeLinkVelocities(omega.data(), vel.data());
     link_velocities(*mb, omega_ours.data(), vel_ours.data());
     for (size_t i = 0; i < b.links.size(); ++i) {
@@ -57,15 +71,10 @@ TEST(BodyKinematics, LinkVelocitiesAreBulletsBitForBit) {
   EXPECT_EQ(compared, 1000 * static_cast<int>(b.links.size()));
 }
 
-TEST(BodyKinematics, LinksNotNeededAreNaNUntilCompleted) {
-  Harness h(pushed_humanoid());
-  ASSERT_TRUE(h.compile());
-  const BodyModel& b = h.model->bodies[0];
-  std::unique_ptr<btMultiBody> mb = make_multibody(b, false);
-  std::vector<double> state(h.sim->state_size());
+TEST_F(BodyKinematicsTest, LinksNotNeededAreNaNUntilCompleted) {
+  const BodyModel& b = this->b();
   for (int k = 0; k < 50; ++k) ASSERT_TRUE(h.step().ok);
-  h.sim->save_state(state);
-  write_multibody_state(b, std::span<const double>(state).subspan(b.state_offset, b.state_size()), *mb);
+  load();
   BodyKinematics all, some;
   std::vector<char> needed(b.links.size(), 0);
   needed[0] = needed[3] = 1;
