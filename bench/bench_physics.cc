@@ -160,12 +160,19 @@ Rate bullet_run(const Compiled& c, long steps, bool direct) {
   return r;
 }
 
+// SP_BENCH_PUBLISH=all records every body and coupling signal as well, so the world
+// publishes everything it declares (the cost of the signals no experiment reads).
 spec::Scene load(const dsl::LoadResult& r, const char* what) {
   if (!r.ok()) {
     std::fprintf(stderr, "bench_physics: cannot load %s:\n%s", what, r.rendered().c_str());
     std::exit(1);
   }
-  return *r.scene;
+  spec::Scene s = *r.scene;
+  if (std::getenv("SP_BENCH_PUBLISH") && std::string(std::getenv("SP_BENCH_PUBLISH")) == "all") {
+    for (const spec::Body& b : r.scene->bodies) s.experiment.record.push_back(b.name + ".*");
+    for (const spec::Coupling& c : r.scene->couplings) s.experiment.record.push_back(c.name + ".*");
+  }
+  return s;
 }
 
 }  // namespace
@@ -212,7 +219,9 @@ int main() {
     const int total = c.result.model->signals.total_size();
     return std::to_string(total - dropped) + " of " + std::to_string(total);
   };
-  std::printf("  signal values published (what the experiment reads): 1 humanoid %s, pair %s\n", published(c1).c_str(),
+  const bool all = std::getenv("SP_BENCH_PUBLISH") && std::string(std::getenv("SP_BENCH_PUBLISH")) == "all";
+  std::printf("  signal values published (%s): 1 humanoid %s, pair %s\n",
+              all ? "SP_BENCH_PUBLISH=all: every signal" : "what the experiment reads", published(c1).c_str(),
               published(c2).c_str());
   row("baseline: Bullet alone, 1 humanoid, no forces", base, "");
   row("Bullet alone, 1 humanoid, no forces, direct stepping", base_direct, "");
