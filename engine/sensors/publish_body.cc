@@ -89,7 +89,7 @@ void publish_contact(const BodyModel& b, const world::BodyContact& c, const btVe
     w.xy(cs.cop, link.cop());
   }
   w.vec(s.contact_force, total);
-  if (!cop_read) return;
+  if (!cop_read && !hull_read) return;
   const Point2 cop = all.cop();
   w.xy(s.cop, cop);
   if (s.cop_heading.valid()) {
@@ -109,7 +109,7 @@ void publish_contact(const BodyModel& b, const world::BodyContact& c, const btVe
     }
   }
   if (s.support_area.valid()) w.scalar(s.support_area, polygon_area(hull));
-  w.scalar(s.cop_margin, signed_distance(hull, cop));
+  if (s.cop_margin.valid()) w.scalar(s.cop_margin, signed_distance(hull, cop));
 }
 
 bool any_valid(const LinkSlots& l) { return l.position.valid() || l.quat.valid() || l.velocity.valid() || l.omega.valid(); }

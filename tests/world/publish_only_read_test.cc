@@ -86,8 +86,11 @@ TEST(PublishOnlyRead, EverySignalReadIsTheFullWorld) {
 }
 
 TEST(PublishOnlyRead, SupportSignalsAloneStillComputeTheHull) {
-  int unpublished = 0;
-  compare(pushed_humanoid(), {"robot.support.margin", "robot.support.polygon"}, 0.5, unpublished);
+  const spec::Scene s = pushed_humanoid();
+  for (const char* name : {"robot.support.polygon", "robot.support.count", "robot.support.area", "robot.support.margin"}) {
+    int unpublished = 0;
+    compare(s, {name}, 0.3, unpublished);
+  }
 }
 
 TEST(PublishOnlyRead, NothingReadPublishesNothing) {
