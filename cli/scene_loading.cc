@@ -36,6 +36,35 @@ void ensure_nodes_registered() {
 
 }  // namespace
 
+run::CompileOptions compile_options(const spec::Scene& scene) {
+  ensure_nodes_registered();
+  run::CompileOptions co;
+  co.style_dim = [&scene](const std::string& node, std::string* error) -> int {
+    const spec::Node* n = scene.find_node(node);
+    if (!n || n->kind != "pattern_model") {
+      *error = "'" + node + "' is not a pattern_model";
+      return -1;
+    }
+    const spec::Value* f = n->param("file");
+    if (!f) {
+      *error = "pattern_model '" + node + "' has no file";
+      return -1;
+    }
+    auto m = pattern::load_model_cached(f->str, error);
+    return m ? m->styles() : -1;
+  };
+  co.style_mean = [&scene](const std::string& node) -> std::vector<double> {
+    const spec::Node* n = scene.find_node(node);
+    const spec::Value* f = n ? n->param("file") : nullptr;
+    std::string error;
+    auto m = f ? pattern::load_model_cached(f->str, &error) : nullptr;
+    if (!m) return {};
+    Eigen::VectorXd w = m->mean_style();
+    return std::vector<double>(w.data(), w.data() + w.size());
+  };
+  return co;
+}
+
 LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets) {
   LoadedScene out;
   bool ok = true;
@@ -63,33 +92,8 @@ CompiledScene load_and_compile(const std::string& file, const std::vector<std::s
     out.exit_code = l.exit_code;
     return out;
   }
-  ensure_nodes_registered();
-  run::CompileOptions co;
   const spec::Scene& scene = *l.scene;
-  co.style_dim = [&scene](const std::string& node, std::string* error) -> int {
-    const spec::Node* n = scene.find_node(node);
-    if (!n || n->kind != "pattern_model") {
-      *error = "'" + node + "' is not a pattern_model";
-      return -1;
-    }
-    const spec::Value* f = n->param("file");
-    if (!f) {
-      *error = "pattern_model '" + node + "' has no file";
-      return -1;
-    }
-    auto m = pattern::load_model_cached(f->str, error);
-    return m ? m->styles() : -1;
-  };
-  co.style_mean = [&scene](const std::string& node) -> std::vector<double> {
-    const spec::Node* n = scene.find_node(node);
-    const spec::Value* f = n ? n->param("file") : nullptr;
-    std::string error;
-    auto m = f ? pattern::load_model_cached(f->str, &error) : nullptr;
-    if (!m) return {};
-    Eigen::VectorXd w = m->mean_style();
-    return std::vector<double>(w.data(), w.data() + w.size());
-  };
-  run::CompileResult c = run::compile_model(scene, co);
+  run::CompileResult c = run::compile_model(scene, compile_options(scene));
   for (const auto& e : c.errors) std::fputs(dsl::render_error(e.span, e.message, e.notes).c_str(), stderr);
   if (!c.model) {
     out.exit_code = 1;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsl/spec/scene.h"
+#include "engine/run/compile.h"
 #include "engine/run/model.h"
 #include "engine/run/run_loop.h"
 
@@ -22,6 +23,9 @@ struct CompiledScene {
   int exit_code = 0;
 };
 
+/// The run compiler's options for a checked scene: the built-in node kinds registered, pattern
+/// models' style sizes and mean styles read from their files (the scene must outlive them).
+run::CompileOptions compile_options(const spec::Scene& scene);
 /// Loads and checks FILE with --set overrides; prints diagnostics to stderr.
 LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets);
 /// Loads, checks and compiles; prints diagnostics and compile errors to stderr.

@@ -112,6 +112,10 @@ void Checker::body(const ast::Stmt& s, const Env& env) {
     bool ok = true;
     for (const auto& p : t.params) {
       bool has_default = !p.name.empty();
+      if (!has_default && (p.value->kind != ast::Expr::Kind::Path || p.value->path.size() != 1)) {
+        ok = false;   // neither `name` nor `name = default`: reported at the template
+        continue;
+      }
       std::string pn = has_default ? p.name : p.value->path[0].raw();
       QVal def;
       if (has_default) def = eval(*p.value, tenv);

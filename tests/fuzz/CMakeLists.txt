@@ -11,3 +11,16 @@ target_compile_options(fuzz_front_end PRIVATE -fsanitize=fuzzer,address,undefine
 target_link_options(fuzz_front_end PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(fuzz_front_end PRIVATE fmt::fmt OpenSSL::Crypto)
 set_target_properties(fuzz_front_end PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The stages after the front end (compile, a short run): every library of the project is in it,
+# so configure the whole build with coverage and sanitizers for it to be guided:
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DSTYLEPHASE_FUZZ=ON \
+#     -DSTYLEPHASE_TESTS=OFF -DSTYLEPHASE_BENCH=OFF \
+#     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
+#   cd scenes && ../build-fuzz/fuzz_compile -max_total_time=300 ../tests/fuzz/corpus
+add_executable(fuzz_compile ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_compile.cc ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)
+target_include_directories(fuzz_compile PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_compile_options(fuzz_compile PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+target_link_options(fuzz_compile PRIVATE -fsanitize=fuzzer,address,undefined -rdynamic)
+target_link_libraries(fuzz_compile PRIVATE stylephase_dsl stylephase_engine stylephase_controllers fmt::fmt)
+set_target_properties(fuzz_compile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
