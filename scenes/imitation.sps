@@ -8,6 +8,9 @@
 #   stylephase run scenes/imitation.sps --set k_h=0/s  --set k_w=100/s
 #   stylephase run scenes/imitation.sps --set k_h=30/s --set k_w=0/s
 #   stylephase run scenes/imitation.sps                 # (30, 40, 100): the README's main command
+# Our extension, the pattern generator's natural frequency adapted by the observation term
+# (imitation_setup.sps; it removes Eq. 6's locked offset in the faster second style):
+#   stylephase run scenes/imitation.sps --set adapt_omega=0.2/s
 param k_h = 30 /s
 param k_r = 40 /s
 param k_w = 100 /s
@@ -19,7 +22,7 @@ experiment imitation {
   step = 0.5 ms
   record_every = 10 ms
   # Fig. 9 (phases), Fig. 10 (styles), Fig. 11 (E(t)), the gait.
-  record = [pg.phase, user_motion.phase, observed.phase, cop.phase, pg_style.w, user_motion.style,
+  record = [pg.phase, pg.omega, user_motion.phase, observed.phase, cop.phase, pg_style.w, user_motion.style,
             observed.style, err.error, robot.base.pos, robot.base.height,
             # link origins for the report's 3D replay
             robot.pelvis.pos, robot.waist_yaw.pos, robot.waist_pitch.pos, robot.head.pos,

@@ -38,11 +38,28 @@ estimator user_motion = style_phase_em { model = walk; observe = observed.y
                                          Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7; error_time = 0 s }
 estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = omega_robot; cutoff = 8 Hz }
 
-oscillator pg = phase {
-  omega = omega_robot
-  initial = 0 rad
-  input user_motion.phase gain k_h = when(t > 15 s, k_h, 0 /s) offset model_phase_offset   # on after the hand-over
-  input cop.phase gain k_r = k_r offset cop_offset
+# The pattern generator's phase pg: Eq. 6, dphi/dt = omega + k_h sin(phi_h - phi - offset)
+# + k_r sin(phi_cop - phi - cop_offset), with k_h on after the hand-over (15 s). With
+# adapt_omega > 0 (our extension, not in the paper) the observation term also moves the natural
+# frequency, d omega / dt = adapt_omega * k_h sin(phi_h - phi - offset), as in an
+# adaptive-frequency oscillator: Eq. 6's locked offset against a faster or slower observed
+# style, asin((omega_h - omega - CoP term) / k_h), then decays with time constant about
+# 1 / adapt_omega. adapt_omega = 0 is Eq. 6 as printed (the paper's experiments).
+param adapt_omega = 0 /s
+oscillator_type style_phase_pg(omega0 = 1, k_h = 0, k_r = 0, adapt = 0, t_on = 0, offset = 0, cop_offset = 0) {
+  state phi = 0
+  state domega = 0          # the adapted change of the natural frequency
+  input observed            # the observation's estimated phase (model coordinates)
+  input cop                 # the CoP phase
+  d phi / dt = omega0 + domega + when(t > t_on, k_h, 0) * sin(observed - phi - offset) + k_r * sin(cop - phi - cop_offset)
+  d domega / dt = when(t > t_on, adapt * k_h, 0) * sin(observed - phi - offset)
+  output phase = phi
+  output omega = omega0 + domega
+}
+oscillator pg = style_phase_pg {
+  omega0 = omega_robot; k_h = k_h; k_r = k_r; adapt = adapt_omega; t_on = 15 s   # on after the hand-over
+  offset = model_phase_offset; cop_offset = cop_offset
+  observed = user_motion.phase; cop = cop.phase
 }
 style pg_style { model = walk; input user_motion.style gain k_w = k_w }   # Eq. 7
 

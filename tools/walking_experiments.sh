@@ -8,7 +8,9 @@
 #   which speed of the observed second style, the three settings at 17 rad/s with k_r = 80,
 #   10 initial conditions with and without the CoP coupling, a k_h sweep at 17 rad/s;
 #   the coupling sweep over k_h (scenes/coupling_sweep.sps) and the smallest k_h that falls;
-#   the imitation from 10 initial conditions.
+#   the imitation from 10 initial conditions;
+#   the extension adapt_omega = 0.2 /s (the natural frequency adapted): lock, sweep, 10 initial
+#   conditions, the ablation.
 # Usage: tools/walking_experiments.sh [stylephase binary] [output markdown]
 #   (defaults build/stylephase, docs/walking-experiments.md); runs go to $SP_RUNS (runs/walking),
 #   $SP_JOBS runs at a time (default 2). Every figure in the output comes from these runs.
@@ -50,6 +52,12 @@ for mm in 1 2 3 4 5 6 7 8 9; do
   job "abl17_kr0_drop${mm}mm" ablation_no_cop.sps --set "drop=0.00${mm}m"
   job "abl17_kr80_drop${mm}mm" ablation_no_cop.sps --set k_r=80/s --set "drop=0.00${mm}m"
 done
+# The extension: the natural frequency adapted by the observation term (adapt_omega = 0.2 /s).
+for k in 10 12.5 30 100; do job "adapt_kh$k" imitation.sps --set adapt_omega=0.2/s --set "k_h=$k/s"; done
+job adapt_30_40_0 imitation.sps --set adapt_omega=0.2/s --set k_w=0/s
+for mm in 1 2 3 4 5 6 7 8 9; do job "adapt_drop${mm}mm" imitation.sps --set adapt_omega=0.2/s --set "drop=0.00${mm}m"; done
+job adapt_abl17_kr0 ablation_no_cop.sps --set adapt_omega=0.2/s
+job adapt_abl17_kr80 ablation_no_cop.sps --set adapt_omega=0.2/s --set k_r=80/s
 # drop = 0 m is imit_30_40_100 itself
 for mm in 1 2 3 4 5 6 7 8 9; do job "imit_drop${mm}mm" imitation.sps --set "drop=0.00${mm}m"; done
 
@@ -199,6 +207,35 @@ echo "|---|---|---|---|---|"
 printf "%s" "$line"
 echo
 echo "**$falls falls in 10.**"
+echo
+echo "## Extension: the natural frequency adapted by the observation term (\`--set adapt_omega=0.2/s\`)"
+echo
+echo "Not in the paper: d omega / dt = adapt_omega * k_h sin(phi_h - phi - offset) (imitation_setup.sps). (k_h = 0 leaves omega fixed, so (0, 40, 100) is the row above.) Phase lock as above, against the true observed phase (in brackets: against the estimate)."
+echo
+echo "| {k_h, k_r, k_w} | outcome | E mean [rad] | E 25-37.5 s | lock 20-25 s | lock 30-37.5 s | lock 42.5-50 s | CoP lock | forward [m] | speed [m/s] |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+row adapt_kh30 "(30, 40, 100)"
+row adapt_30_40_0 "(30, 40, 0)"
+echo
+echo "| k_h [1/s] | outcome | E mean [rad] | lock 20-25 s | lock 30-37.5 s | lock 42.5-50 s |"
+echo "|---|---|---|---|---|---|"
+for k in 10 12.5 30 100; do
+  r=adapt_kh$k
+  echo "| $k | $(outcome "$r") | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 3 "$(metric "$r" lock_before)") | $(fmt 3 "$(metric "$r" lock_second_style)") | $(fmt 3 "$(metric "$r" lock_third_style)") |"
+done
+echo
+falls=0; worst=0
+for mm in 0 1 2 3 4 5 6 7 8 9; do
+  r=adapt_drop${mm}mm; [[ $mm == 0 ]] && r=adapt_kh30
+  [[ "$(outcome "$r")" == completed ]] || falls=$((falls + 1))
+  for key in lock_before lock_second_style lock_third_style; do
+    v=$(metric "$r" $key); [[ "$v" == "-" ]] && continue
+    worst=$(awk -v a="$worst" -v b="$v" 'BEGIN { print (b > a) ? b : a }')
+  done
+done
+echo "10 initial conditions (sole height 0-9 mm) of (30, 40, 100): **$falls falls**; the largest of the three lock figures over the 10 runs: $(fmt 3 "$worst") rad."
+echo
+echo "The ablation at 17 rad/s with the extension: k_r = 0 $(outcome adapt_abl17_kr0); k_r = 80 $(outcome adapt_abl17_kr80)."
 } >"$doc.tmp"
 mv "$doc.tmp" "$doc"
 echo "wrote $doc"

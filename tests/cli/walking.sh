@@ -2,7 +2,8 @@
 # The walking experiments through `stylephase run` (the real run loop), issue 7: the
 # sinusoidal walker walks 60 s; the model's phase origin in imitation_setup.sps is the one the
 # shipped model measures; the imitation (30, 40, 100) completes 50 s locked to the observation
-# after the last switch, and gives byte-identical output when run twice; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
+# before the first and after the last switch (with adapt_omega = 0.2 /s also in the faster
+# second style), and gives byte-identical output when run twice; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
 # ablation (observed second style at 17 rad/s, beyond what the robot walks) falls, and the same
 # run with the CoP coupling (k_r = 80) completes.
 # Usage: walking.sh <path-to-stylephase> <source-dir>
@@ -37,6 +38,13 @@ run imit imitation.sps
 [ "$(outcome imit)" = completed ] || bad "imitation (30, 40, 100): $(outcome imit)"
 is "$(metric imit lock_third_style)" "<" 0.1 || bad "phase lock after the last switch $(metric imit lock_third_style) rad >= 0.1"
 is "$(metric imit lock_before)" "<" 0.1 || bad "phase lock 20-25 s $(metric imit lock_before) rad >= 0.1"
+# The extension (natural frequency adapted by the observation term): locked below 0.1 rad from
+# 5 s after the coupling starts and after each switch, the faster second style included.
+run adapt imitation.sps --set adapt_omega=0.2/s
+[ "$(outcome adapt)" = completed ] || bad "imitation with adapt_omega: $(outcome adapt)"
+for key in lock_before lock_second_style lock_third_style; do
+  is "$(metric adapt $key)" "<" 0.1 || bad "adapt_omega = 0.2: $key $(metric adapt $key) rad >= 0.1"
+done
 
 run imit2 imitation.sps
 cmp -s "$tmp/imit/signals.csv" "$tmp/imit2/signals.csv" && cmp -s "$tmp/imit/metrics.json" "$tmp/imit2/metrics.json" ||
