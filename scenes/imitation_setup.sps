@@ -6,6 +6,7 @@
 # The robot starts with the sinusoidal walker (as scenes/walk.sps) and is handed over to the
 # pattern generator by `handover` (12-15 s), before the first switch of the observation.
 import "bodies/humanoid22.sps"
+import "style_phase_pg.sps"
 
 param cop_offset = 0 rad
 param omega_robot = 11.31 rad/s       # the pattern generator's own speed: walk.sps's measured gait (0.556 s cycle)
@@ -46,16 +47,6 @@ estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = omega_robot; 
 # style, asin((omega_h - omega - CoP term) / k_h), then decays with time constant about
 # 1 / adapt_omega. adapt_omega = 0 is Eq. 6 as printed (the paper's experiments).
 param adapt_omega = 0 /s
-oscillator_type style_phase_pg(omega0 = 1, k_h = 0, k_r = 0, adapt = 0, t_on = 0, offset = 0, cop_offset = 0) {
-  state phi = 0
-  state domega = 0          # the adapted change of the natural frequency
-  input observed            # the observation's estimated phase (model coordinates)
-  input cop                 # the CoP phase
-  d phi / dt = omega0 + domega + when(t > t_on, k_h, 0) * sin(observed - phi - offset) + k_r * sin(cop - phi - cop_offset)
-  d domega / dt = when(t > t_on, adapt * k_h, 0) * sin(observed - phi - offset)
-  output phase = phi
-  output omega = omega0 + domega
-}
 oscillator pg = style_phase_pg {
   omega0 = omega_robot; k_h = k_h; k_r = k_r; adapt = adapt_omega; t_on = 15 s   # on after the hand-over
   offset = model_phase_offset; cop_offset = cop_offset

@@ -52,7 +52,19 @@ class CustomBlock : public Block {
       return it == locals_.end() ? std::nullopt : std::optional<int>(it->second);
     };
     for (const auto& e : param_exprs_) params_.push_back(link.param(e, "parameter"));
-    for (const auto& e : input_exprs_) inputs_.push_back(link.param(e, "input"));
+    // An input bound to a signal is a Source, as the built-in kinds' inputs are: another
+    // block's state is read from the state vector (exact coupling inside the network), any
+    // other signal is held over the step. An input bound to an expression is evaluated.
+    for (const auto& e : input_exprs_) {
+      Input in;
+      if (e.op == spec::Expr::Op::Signal) {
+        in.source = link.scalar(e.name, e.span);
+        in.is_source = true;
+      } else {
+        in.value = link.param(e, "input");
+      }
+      inputs_.push_back(std::move(in));
+    }
     for (size_t i = 0; i < type_.rhs.size() && int(i) < size; ++i)
       rhs_.push_back(link.param(type_.rhs[i], "d " + type_.states[i].name + " / dt", local));
     for (int i = 0; i < size; ++i) state_out_.push_back(declare(link, *this, type_.states[i].name, 1, false));
@@ -79,6 +91,15 @@ class CustomBlock : public Block {
         double d = rhs_[i].derivative(e, l, j);
         if (d != 0.0) J.add(offset + i, offset + j, d);
       }
+    // Inputs read from another block's state: d rhs / d input goes to that state's column.
+    for (size_t k = 0; k < inputs_.size(); ++k) {
+      if (!inputs_[k].is_source || !inputs_[k].source.internal()) continue;
+      const int local = size + int(params_.size()) + int(k);
+      for (int i = 0; i < int(rhs_.size()); ++i) {
+        double d = rhs_[i].derivative(e, l, local);
+        if (d != 0.0) J.add(offset + i, inputs_[k].source.state, d);
+      }
+    }
   }
   bool stiff() const override { return true; }
   int unwrap_count() const override { return unwraps_; }
@@ -99,6 +120,7 @@ class CustomBlock : public Block {
 
  private:
   struct Output { Param value; engine::SignalSlot slot; bool phase = false; int unwrap = 0; };
+  struct Input { Source source; Param value; bool is_source = false; };
   // Fills the locals [states, params, inputs] in a per-thread buffer.
   double* locals(const RhsEnv& e) const {
     thread_local std::vector<double> buf;
@@ -106,7 +128,7 @@ class CustomBlock : public Block {
     int k = 0;
     for (int i = 0; i < size; ++i) buf[k++] = e.y[offset + i];
     for (const Param& p : params_) buf[k++] = p.value(e);
-    for (const Param& p : inputs_) buf[k++] = p.value(e);
+    for (const Input& in : inputs_) buf[k++] = in.is_source ? in.source.value(e) : in.value.value(e);
     return buf.data();
   }
   spec::CustomType type_;
@@ -114,7 +136,8 @@ class CustomBlock : public Block {
   int n_locals_ = 0, unwraps_ = 0;
   std::vector<double> initial_;
   std::vector<spec::Expr> param_exprs_, input_exprs_;
-  std::vector<Param> params_, inputs_, rhs_;
+  std::vector<Param> params_, rhs_;
+  std::vector<Input> inputs_;
   std::vector<engine::SignalSlot> state_out_;
   std::vector<Output> outputs_;
 };

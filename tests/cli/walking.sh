@@ -38,6 +38,14 @@ run imit imitation.sps
 [ "$(outcome imit)" = completed ] || bad "imitation (30, 40, 100): $(outcome imit)"
 is "$(metric imit lock_third_style)" "<" 0.1 || bad "phase lock after the last switch $(metric imit lock_third_style) rad >= 0.1"
 is "$(metric imit lock_before)" "<" 0.1 || bad "phase lock 20-25 s $(metric imit lock_before) rad >= 0.1"
+# scenes/style_phase_pg.sps (the imitation's pg): with adapt = 0 it is the built-in Eq. 6
+# oscillator; Eq. 6's locked offset is asin(delta omega / k_h); adapt > 0 removes it.
+"$exe" run tests/cli/style_phase_pg_check.sps -q --no-sweep -o "$tmp/spg" >"$tmp/spg.out" 2>&1 || bad "style_phase_pg_check: $(tail -3 "$tmp/spg.out")"
+is "$(metric spg same)" "<" 1e-9 || bad "style_phase_pg (adapt = 0) differs from the built-in phase oscillator by $(metric spg same) rad"
+is "$(metric spg offset_eq6)" ">" 0.0396760 && is "$(metric spg offset_eq6)" "<" 0.0396780 ||
+  bad "Eq. 6 locked offset $(metric spg offset_eq6) rad, expected asin(1.19 / 30) = 0.039677"
+is "$(metric spg offset_adapt)" "<" 1e-5 || bad "adapted offset $(metric spg offset_adapt) rad"
+is "$(metric spg omega_adapt)" ">" 12.4999 && is "$(metric spg omega_adapt)" "<" 12.5001 || bad "adapted omega $(metric spg omega_adapt)"
 # The extension (natural frequency adapted by the observation term): locked below 0.1 rad from
 # 5 s after the coupling starts and after each switch, the faster second style included.
 run adapt imitation.sps --set adapt_omega=0.2/s

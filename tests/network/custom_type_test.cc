@@ -84,6 +84,53 @@ TEST(CustomType, StiffVanDerPolWithBdfHasTheRelaxationPeriod) {
   EXPECT_TRUE(std::isfinite(h.sig("v1.phase")));
 }
 
+// oscillator_type follower(k = 5) { state phi = 0; input u; d phi / dt = 1 + k * sin(u - phi)
+//   output phase = phi }, its input bound to another block's phase (u = src.phase).
+spec::CustomType follower_type() {
+  spec::CustomType t;
+  t.name = "follower";
+  t.states = {{"phi", 0.0, {}}};
+  t.params = {{"k", 5.0, {}}};
+  t.inputs = {"u"};
+  t.rhs.push_back(op(Op::Add, {num(1), op(Op::Mul, {loc("k"), op(Op::Call, {op(Op::Sub, {loc("u"), loc("phi")})}, "sin")})}));
+  t.outputs["phase"] = loc("phi");
+  return t;
+}
+
+TEST(CustomType, InputFromAnotherBlockIsItsStateWithTheJacobianColumn) {
+  Harness h;
+  h.scene.network.types.push_back(follower_type());
+  h.scene.network.oscillators.push_back(phase_osc("src", 2.0, 0.5, {}));
+  spec::Oscillator f;
+  f.name = "f";
+  f.kind = "follower";
+  spec::Value u;
+  u.kind = spec::Value::Kind::Signal;
+  u.str = "src.phase";
+  f.params["u"] = u;
+  h.scene.network.oscillators.push_back(f);
+  ASSERT_TRUE(h.build()) << h.errors();
+  // Locked at 1 + 5 sin(src - phi) = 2: exact only if u is read inside the step (a value held
+  // over the 1 ms step would lag by omega dt / 2 = 1e-3 rad).
+  ASSERT_TRUE(h.run(20000, 1e-3).ok);
+  EXPECT_NEAR(std::remainder(h.sig("src.phase") - h.sig("f.phase"), 2 * M_PI), std::asin(0.2), 1e-9);
+  std::vector<double> state(h.sim->state_size());
+  h.sim->save_state(state);
+  const int n = h.model->ode_size();
+  ASSERT_EQ(n, 2);
+  std::vector<double> J(n * n, 0.0), f0(n), f1(n), y(state.begin(), state.begin() + n);
+  ASSERT_EQ(h.sim->jacobian(0.0, y.data(), J.data(), false), 0);
+  for (int j = 0; j < n; ++j) {
+    const double eps = 1e-6;
+    auto yp = y, ym = y;
+    yp[j] += eps;
+    ym[j] -= eps;
+    h.sim->rhs(0.0, yp.data(), f1.data());
+    h.sim->rhs(0.0, ym.data(), f0.data());
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(J[i + j * n], (f1[i] - f0[i]) / (2 * eps), 1e-6) << i << "," << j;
+  }
+}
+
 TEST(CustomType, PhaseOutputIsUnwrapped) {
   Harness h;
   h.scene.network.types.push_back(vdp_type());
