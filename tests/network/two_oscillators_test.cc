@@ -2,6 +2,7 @@
 // sin(Phi*) = (w1 - w2)/(K1 + K2) at the compromise frequency (K2 w1 + K1 w2)/(K1 + K2), and
 // beyond |w1 - w2| = K1 + K2 drift with beat frequency sqrt(dw^2 - (K1 + K2)^2).
 #include <cmath>
+#include <ostream>
 
 #include "tests/network/harness.h"
 
@@ -19,6 +20,8 @@ spec::Scene two(double w1, double w2, double K1, double K2, spec::Integrator int
 }
 
 struct MethodCase { Method method; double rtol; const char* name; };
+// gtest prints the parameter in test listings and failures: its name, not its bytes.
+void PrintTo(const MethodCase& c, std::ostream* os) { *os << c.name; }
 
 class TwoLock : public ::testing::TestWithParam<MethodCase> {};
 
