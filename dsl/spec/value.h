@@ -54,6 +54,21 @@ struct Value {
 
   /// The constant value of an Expr; NaN when it varies in time.
   double number() const { return expr.is_const() ? expr.value : std::numeric_limits<double>::quiet_NaN(); }
+
+  /// A constant number of dimension `d` (schema defaults).
+  static Value constant(double v, Dim d = {}) {
+    Value x;
+    x.expr = Expr::constant(v);
+    x.dim = d;
+    return x;
+  }
+  /// A Bool value (schema defaults).
+  static Value boolean(bool b) {
+    Value x;
+    x.kind = Kind::Bool;
+    x.flag = b;
+    return x;
+  }
 };
 
 }  // namespace sp::spec

@@ -12,9 +12,7 @@ ParamSchema number(const std::string& name, Dim dim, double fallback, const std:
   p.name = name;
   p.kind = Value::Kind::Expr;
   p.dim = dim;
-  p.fallback = Value{};
-  p.fallback->expr = Expr::constant(fallback);
-  p.fallback->dim = dim;
+  p.fallback = Value::constant(fallback, dim);
   p.doc = doc;
   return p;
 }

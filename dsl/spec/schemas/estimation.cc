@@ -13,7 +13,7 @@ ParamSchema num(std::string name, Dim dim, std::optional<double> fallback, std::
   p.name = std::move(name);
   p.kind = K::Expr;
   p.dim = dim;
-  if (fallback) p.fallback = Value{.kind = K::Expr, .expr = Expr::constant(*fallback), .dim = dim};
+  if (fallback) p.fallback = Value::constant(*fallback, dim);
   p.min = min;
   p.max = max;
   p.doc = std::move(doc);
@@ -26,7 +26,7 @@ ParamSchema of_kind(std::string name, K kind, bool required, std::string doc, Di
 
 ParamSchema flag(std::string name, bool fallback, std::string doc) {
   ParamSchema p = of_kind(std::move(name), K::Bool, false, std::move(doc));
-  p.fallback = Value{.kind = K::Bool, .flag = fallback};
+  p.fallback = Value::boolean(fallback);
   return p;
 }
 

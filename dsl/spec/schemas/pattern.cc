@@ -26,7 +26,7 @@ void register_pattern_schemas(SchemaRegistry& reg) {
   pg.doc = "Adaptive pattern generator y = g(phi, w) = sum_j w_j f_j(phi) (paper Eq. 2).";
   ParamSchema exact = param("exact", Value::Kind::Bool, false,
                             "evaluate the GP bases exactly instead of the fast table");
-  exact.fallback = Value{.kind = Value::Kind::Bool, .flag = false};
+  exact.fallback = Value::boolean(false);
   // The learned model's phase origin is where alignment put it, not the origin of the
   // oscillator that drives the pattern: the offset maps one onto the other.
   ParamSchema offset = param("phase_offset", Value::Kind::Expr, false,
