@@ -32,16 +32,12 @@ spec::Oscillator vdp(const std::string& name, double mu) {
   return o;
 }
 
-TEST(CustomType, JacobianFromDerivativesMatchesFiniteDifferences) {
-  Harness h;
-  h.scene.network.types.push_back(vdp_type());
-  h.scene.network.oscillators.push_back(vdp("v1", 3.0));
-  ASSERT_TRUE(h.build()) << h.errors();
-  ASSERT_TRUE(h.run(100, 1e-3).ok);
+// The network's Jacobian at the current state equals central finite differences of its rhs.
+void expect_jacobian_matches_finite_differences(Harness& h, int size) {
   std::vector<double> state(h.sim->state_size());
   h.sim->save_state(state);
   const int n = h.model->ode_size();
-  ASSERT_EQ(n, 2);
+  ASSERT_EQ(n, size);
   std::vector<double> J(n * n, 0.0), f0(n), f1(n), y(state.begin(), state.begin() + n);
   ASSERT_EQ(h.sim->jacobian(0.0, y.data(), J.data(), false), 0);
   for (int j = 0; j < n; ++j) {
@@ -53,6 +49,15 @@ TEST(CustomType, JacobianFromDerivativesMatchesFiniteDifferences) {
     h.sim->rhs(0.0, ym.data(), f0.data());
     for (int i = 0; i < n; ++i) EXPECT_NEAR(J[i + j * n], (f1[i] - f0[i]) / (2 * eps), 1e-6) << i << "," << j;
   }
+}
+
+TEST(CustomType, JacobianFromDerivativesMatchesFiniteDifferences) {
+  Harness h;
+  h.scene.network.types.push_back(vdp_type());
+  h.scene.network.oscillators.push_back(vdp("v1", 3.0));
+  ASSERT_TRUE(h.build()) << h.errors();
+  ASSERT_TRUE(h.run(100, 1e-3).ok);
+  expect_jacobian_matches_finite_differences(h, 2);
 }
 
 TEST(CustomType, StiffVanDerPolWithBdfHasTheRelaxationPeriod) {
@@ -114,21 +119,7 @@ TEST(CustomType, InputFromAnotherBlockIsItsStateWithTheJacobianColumn) {
   // over the 1 ms step would lag by omega dt / 2 = 1e-3 rad).
   ASSERT_TRUE(h.run(20000, 1e-3).ok);
   EXPECT_NEAR(std::remainder(h.sig("src.phase") - h.sig("f.phase"), 2 * M_PI), std::asin(0.2), 1e-9);
-  std::vector<double> state(h.sim->state_size());
-  h.sim->save_state(state);
-  const int n = h.model->ode_size();
-  ASSERT_EQ(n, 2);
-  std::vector<double> J(n * n, 0.0), f0(n), f1(n), y(state.begin(), state.begin() + n);
-  ASSERT_EQ(h.sim->jacobian(0.0, y.data(), J.data(), false), 0);
-  for (int j = 0; j < n; ++j) {
-    const double eps = 1e-6;
-    auto yp = y, ym = y;
-    yp[j] += eps;
-    ym[j] -= eps;
-    h.sim->rhs(0.0, yp.data(), f1.data());
-    h.sim->rhs(0.0, ym.data(), f0.data());
-    for (int i = 0; i < n; ++i) EXPECT_NEAR(J[i + j * n], (f1[i] - f0[i]) / (2 * eps), 1e-6) << i << "," << j;
-  }
+  expect_jacobian_matches_finite_differences(h, 2);
 }
 
 TEST(CustomType, PhaseOutputIsUnwrapped) {
