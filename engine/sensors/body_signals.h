@@ -17,6 +17,8 @@ namespace sp::sensors {
 /// Slots of one link's pose and velocity (link frame origin, world frame).
 struct LinkSlots {
   engine::SignalSlot position, quat, velocity, omega;
+  /// True if any of the link's signals is published (keep_read_signals).
+  bool published() const { return position.valid() || quat.valid() || velocity.valid() || omega.valid(); }
 };
 
 /// Slots of one link that carries ground-contact points (a foot).

@@ -112,8 +112,6 @@ void publish_contact(const BodyModel& b, const world::BodyContact& c, const btVe
   if (s.cop_margin.valid()) w.scalar(s.cop_margin, signed_distance(hull, cop));
 }
 
-bool any_valid(const LinkSlots& l) { return l.position.valid() || l.quat.valid() || l.velocity.valid() || l.omega.valid(); }
-
 }  // namespace
 
 void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKinematics& kin,
@@ -141,7 +139,7 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
   // The base frame: its own signals, and origin and yaw for cop_heading.
   btVector3 base_origin(0, 0, 0);
   btScalar yaw = 0, pitch = 0, roll = 0;
-  if (any_valid(s.links[0]) || s.base_position.valid() || s.base_height.valid() || s.base_quat.valid() ||
+  if (s.links[0].published() || s.base_position.valid() || s.base_height.valid() || s.base_quat.valid() ||
       s.base_rpy.valid() || s.base_velocity.valid() || s.base_omega.valid() || (contact_read && s.cop_heading.valid())) {
     const LinkState& l = kin.links()[0];
     base_origin = frame_origin(b, l, 0);
@@ -159,7 +157,7 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
     w.vec(s.base_omega, l.omega);
   }
   for (size_t i = 1; i < kin.links().size(); ++i) {
-    if (!any_valid(s.links[i])) continue;
+    if (!s.links[i].published()) continue;
     const LinkState& l = kin.links()[i];
     const btVector3 origin = frame_origin(b, l, static_cast<int>(i));
     w.vec(s.links[i].position, origin);

@@ -87,10 +87,8 @@ struct WorldSim::Impl {
       needed[i].assign(b.links.size(), 0);
       needed[i][0] = 1;
       for (const ContactLink& c : b.contact_links) needed[i][c.link] = 1;
-      for (size_t l = 0; l < b.links.size(); ++l) {
-        const sensors::LinkSlots& s = b.signals.links[l];
-        if (s.position.valid() || s.quat.valid() || s.velocity.valid() || s.omega.valid()) needed[i][l] = 1;
-      }
+      for (size_t l = 0; l < b.links.size(); ++l)
+        if (b.signals.links[l].published()) needed[i][l] = 1;
     }
     for (const CouplingModel& c : model.couplings) {
       needed[c.body_a][c.link_a] = 1;
