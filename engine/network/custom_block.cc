@@ -55,8 +55,10 @@ class CustomBlock : public Block {
     // An input bound to a signal is a Source, as the built-in kinds' inputs are: another
     // block's state is read from the state vector (exact coupling inside the network), any
     // other signal is held over the step. An input bound to an expression is evaluated.
-    for (const auto& e : input_exprs_) {
+    for (size_t k = 0; k < input_exprs_.size(); ++k) {
+      const spec::Expr& e = input_exprs_[k];
       Input in;
+      in.local = locals_.at(type_.inputs[k]);
       if (e.op == spec::Expr::Op::Signal) {
         in.source = link.scalar(e.name, e.span);
         in.is_source = true;
@@ -92,12 +94,11 @@ class CustomBlock : public Block {
         if (d != 0.0) J.add(offset + i, offset + j, d);
       }
     // Inputs read from another block's state: d rhs / d input goes to that state's column.
-    for (size_t k = 0; k < inputs_.size(); ++k) {
-      if (!inputs_[k].is_source || !inputs_[k].source.internal()) continue;
-      const int local = size + int(params_.size()) + int(k);
+    for (const Input& in : inputs_) {
+      if (!in.is_source || !in.source.internal()) continue;
       for (int i = 0; i < int(rhs_.size()); ++i) {
-        double d = rhs_[i].derivative(e, l, local);
-        if (d != 0.0) J.add(offset + i, inputs_[k].source.state, d);
+        double d = rhs_[i].derivative(e, l, in.local);
+        if (d != 0.0) J.add(offset + i, in.source.state, d);
       }
     }
   }
@@ -120,7 +121,7 @@ class CustomBlock : public Block {
 
  private:
   struct Output { Param value; engine::SignalSlot slot; bool phase = false; int unwrap = 0; };
-  struct Input { Source source; Param value; bool is_source = false; };
+  struct Input { Source source; Param value; bool is_source = false; int local = 0; };   // local: its index in the locals
   // Fills the locals [states, params, inputs] in a per-thread buffer.
   double* locals(const RhsEnv& e) const {
     thread_local std::vector<double> buf;
