@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 
 #include "controllers/estimation/leave_out_table.h"
 
@@ -62,7 +63,7 @@ std::string tuning_section(const TableOptions& opt, const std::vector<FoldTuning
     for (size_t g = 0; g < t.grid.size(); ++g)
       if (t.grid[g].error_time == 0.0 && (white < 0 || t.score[g] < t.score[white])) white = static_cast<int>(g);
     md += "| " + std::to_string(t.fold + 1) + " | " + join(t.half[0]) + " / " + join(t.half[1]) + " | " +
-          fmt("%.1f deg, ", t.error_sd * 180.0 / 3.14159265358979) + fmt("%.3f s", t.error_time) + " | " +
+          fmt("%.1f deg, ", t.error_sd * 180.0 / std::numbers::pi) + fmt("%.3f s", t.error_time) + " | " +
           setting_text(t.grid[t.chosen]) + " | " + fmt("%.3f", t.score[t.chosen]) + " | " +
           (white >= 0 ? setting_text(t.grid[white]) + " | " + fmt("%.3f", t.score[white]) : std::string("- | -")) +
           " |\n";
