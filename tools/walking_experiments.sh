@@ -78,6 +78,9 @@ metric() {  # metric RUN KEY -> value, or "-" (null: not reached before a fall)
   v=$(sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$runs/$1/metrics.json")
   [[ -z "$v" || "$v" == null ]] && echo "-" || echo "$v"
 }
+# The runs of 10 initial conditions (sole height 0-9 mm): the one at 0 mm ($2, the scene as
+# run elsewhere in the list), then $1 followed by 1mm ... 9mm.
+drop_runs() { echo "$2"; for mm in 1 2 3 4 5 6 7 8 9; do echo "$1${mm}mm"; done; }
 outcome() { sed -n 's/^ *"outcome_text": *"\(.*\)",\{0,1\}$/\1/p' "$runs/$1/manifest.json" | sed 's/ (robot.base.height < 0.5 m)//'; }
 fmt() { [[ "$2" == "-" ]] && echo "-" || awk -v x="$2" "BEGIN { printf \"%.${1}f\", x }"; }
 
@@ -164,12 +167,11 @@ for r in abl_w17_kr0:"(30, 0, 100)" abl_w17_kr40:"(30, 40, 100)" abl_w17_kr80:"(
 done
 echo
 for kr in 0 80; do
-  falls=0; done_=0
-  for mm in 0 1 2 3 4 5 6 7 8 9; do
-    r=abl17_kr${kr}_drop${mm}mm; [[ $mm == 0 ]] && r=abl_w17_kr$kr
-    [[ "$(outcome "$r")" == completed ]] && done_=$((done_ + 1)) || falls=$((falls + 1))
+  falls=0
+  for r in $(drop_runs "abl17_kr${kr}_drop" "abl_w17_kr$kr"); do
+    [[ "$(outcome "$r")" == completed ]] || falls=$((falls + 1))
   done
-  echo "10 initial conditions (sole height 0-9 mm), k_r = $kr: **$falls falls**, $done_ completed."
+  echo "10 initial conditions (sole height 0-9 mm), k_r = $kr: **$falls falls**, $((10 - falls)) completed."
   echo
 done
 echo "k_h sweep at 17 rad/s with k_r = 80, k_w = 100:"
@@ -196,11 +198,10 @@ echo "Smallest k_h of the sweep that falls: **${first_fall:-none} /s** (paper: 2
 echo
 echo "## Imitation (30, 40, 100) from 10 initial conditions"
 echo
-falls=0; line=""
-for mm in 0 1 2 3 4 5 6 7 8 9; do
-  r=imit_drop${mm}mm; [[ $mm == 0 ]] && r=imit_30_40_100
+falls=0; line=""; mm=0
+for r in $(drop_runs imit_drop imit_30_40_100); do
   o=$(outcome "$r"); [[ "$o" == completed ]] || falls=$((falls + 1))
-  line+="| ${mm} mm | $o | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 2 "$(metric "$r" forward)") | $(fmt 3 "$(metric "$r" speed)") |"$'\n'
+  line+="| $((mm++)) mm | $o | $(fmt 4 "$(metric "$r" E_mean)") | $(fmt 2 "$(metric "$r" forward)") | $(fmt 3 "$(metric "$r" speed)") |"$'\n'
 done
 echo "| initial sole height | outcome | E mean [rad] | forward [m] | speed [m/s] |"
 echo "|---|---|---|---|---|"
@@ -225,8 +226,7 @@ for k in 10 12.5 30 100; do
 done
 echo
 falls=0; worst=0
-for mm in 0 1 2 3 4 5 6 7 8 9; do
-  r=adapt_drop${mm}mm; [[ $mm == 0 ]] && r=adapt_kh30
+for r in $(drop_runs adapt_drop adapt_kh30); do
   [[ "$(outcome "$r")" == completed ]] || falls=$((falls + 1))
   for key in lock_before lock_second_style lock_third_style; do
     v=$(metric "$r" $key); [[ "$v" == "-" ]] && continue
