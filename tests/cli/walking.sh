@@ -40,7 +40,7 @@ is "$(metric imit lock_third_style)" "<" 0.1 || bad "phase lock after the last s
 is "$(metric imit lock_before)" "<" 0.1 || bad "phase lock 20-25 s $(metric imit lock_before) rad >= 0.1"
 # scenes/style_phase_pg.sps (the imitation's pg): with adapt = 0 it is the built-in Eq. 6
 # oscillator; Eq. 6's locked offset is asin(delta omega / k_h); adapt > 0 removes it.
-"$exe" run tests/cli/style_phase_pg_check.sps -q --no-sweep -o "$tmp/spg" >"$tmp/spg.out" 2>&1 || bad "style_phase_pg_check: $(tail -3 "$tmp/spg.out")"
+run spg ../tests/cli/style_phase_pg_check.sps
 is "$(metric spg same)" "<" 1e-9 || bad "style_phase_pg (adapt = 0) differs from the built-in phase oscillator by $(metric spg same) rad"
 is "$(metric spg offset_eq6)" ">" 0.0396760 && is "$(metric spg offset_eq6)" "<" 0.0396780 ||
   bad "Eq. 6 locked offset $(metric spg offset_eq6) rad, expected asin(1.19 / 30) = 0.039677"
