@@ -74,7 +74,9 @@ void sine_pattern(const SinePatternParams& p, const WalkerJoints& j, double phi,
   // Stepping: the left leg lifts while the body is over the right foot, and vice versa.
   const double step_phase = phi + p.lift_offset;
   const double lift = p.lift_amplitude * p.step.at(t);
-  const double h_l = std::max(0.0, std::sin(step_phase)), h_r = std::max(0.0, -std::sin(step_phase));
+  const double c = p.lift_threshold;
+  const double h_l = std::max(0.0, (std::sin(step_phase) - c) / (1.0 - c));
+  const double h_r = std::max(0.0, (-std::sin(step_phase) - c) / (1.0 - c));
   add(W::HipPitchL, -lift * h_l);
   add(W::KneeL, 2.0 * lift * h_l);
   add(W::AnklePitchL, -lift * h_l);

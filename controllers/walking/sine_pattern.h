@@ -43,6 +43,10 @@ struct SinePatternParams {
   double shoulder_pitch_bias = 0.0;
   double shoulder_roll_bias = 0.0;   ///< arm abduction (positive on both sides)
   double elbow_bias = 0.0;           ///< elbow angle in joint coordinates
+  /// Lift profile: a leg lifts while s = +-sin(phi + lift_offset) exceeds this threshold c,
+  /// h = max(0, (s - c) / (1 - c)); 0 is the plain half-wave, larger values give a double-
+  /// support phase and a shorter single support (slow gaits).
+  double lift_threshold = 0.0;
   Ramp posture{0.0, 1.0};            ///< from the initial pose to the biased stance
   Ramp sway{5.0, 3.0};
   Ramp step{10.0, 3.0};

@@ -120,6 +120,20 @@ TEST(SinePattern, SwaysWithSinPhiAndLiftsOneLegPerHalfWave) {
   EXPECT_NEAR(f.at(W::KneeR), p.knee_bias + 2 * p.lift_amplitude, 1e-12);
 }
 
+TEST(SinePattern, LiftThresholdShortensTheLiftAndKeepsItsPeak) {
+  Fixture f;
+  SinePatternParams p = walking_params();
+  p.lift_threshold = 0.5;
+  const double t = 40.0;
+  sine_pattern(p, f.j, M_PI / 2, t, f.initial, f.y);   // the peak: the full lift
+  EXPECT_NEAR(f.at(W::KneeL), p.knee_bias + 2 * p.lift_amplitude, 1e-12);
+  sine_pattern(p, f.j, M_PI / 6, t, f.initial, f.y);   // sin = 0.5: at the threshold, not lifted
+  EXPECT_NEAR(f.at(W::KneeL), p.knee_bias, 1e-12);
+  sine_pattern(p, f.j, M_PI / 3, t, f.initial, f.y);   // sin = 0.866: (0.866 - 0.5) / 0.5 of the lift
+  EXPECT_NEAR(f.at(W::KneeL), p.knee_bias + 2 * p.lift_amplitude * (std::sin(M_PI / 3) - 0.5) / 0.5, 1e-12);
+  EXPECT_NEAR(f.at(W::KneeR), p.knee_bias, 1e-12);      // both feet down between the lifts
+}
+
 TEST(SinePattern, SwingsTheLiftedLegForwardAndTheArmsAgainstTheLegs) {
   Fixture f;
   SinePatternParams p = walking_params();

@@ -53,6 +53,13 @@ NodeSchema sine_walker_schema() {
       number("shoulder_pitch_bias", dims::none, 0.0, "shoulder pitch"),
       number("shoulder_roll_bias", dims::none, 0.0, "arm abduction (positive)"),
       number("elbow_bias", dims::none, 0.0, "elbow angle"),
+      number("lift_threshold", dims::none, 0.0, "a leg lifts while +-sin(phi + lift_offset) exceeds it (0: the whole half-wave)"),
+      name_param("base_rpy", Value::Kind::Signal, false, "balance feedback: the body's base.rpy"),
+      name_param("base_angvel", Value::Kind::Signal, false, "balance feedback: the body's base.angvel"),
+      number("balance_roll", dims::none, 0.0, "ankle roll target per rad of base roll [rad/rad]"),
+      number("balance_roll_rate", dims::time, 0.0, "ankle roll target per rad/s of base roll rate [s]"),
+      number("balance_pitch", dims::none, 0.0, "ankle pitch target per rad of base pitch [rad/rad]"),
+      number("balance_pitch_rate", dims::time, 0.0, "ankle pitch target per rad/s of base pitch rate [s]"),
   };
   for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
                                    std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
