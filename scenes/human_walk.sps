@@ -3,14 +3,17 @@
 # Kp = 2000 N m/rad, Kd = 10 N m s/rad (NOTES.md item 8; "low": --set kp=800N*m/rad --set
 # kd=5N*m*s/rad), on the paper's ground at 0.5 ms. The walker's own oscillator is coupled to
 # the user's CoP phase (k_r), as the paper's user "coordinates with the CoP trajectory" when
-# walking without the exoskeleton. Defaults: the normal style at omega_h = 4.2 rad/s.
-# Every gait parameter is a `param`; docs/walking-human.md lists the shipped styles.
+# walking without the exoskeleton; balance feedback of the pelvis roll and pitch on the ankles
+# (the ankle strategy) keeps the slow gait's single support up. Defaults: the normal style at
+# omega_h = 4.2 rad/s (measured gait 4.24 rad/s, 1.48 s cycle, about 4 m in 60 s).
+# Every gait parameter is a `param`; scenes/training/human_styles.txt lists the shipped styles,
+# docs/walking.md ("The simulated user") the levers, docs/walking-human.md the measurements.
 #   stylephase run scenes/human_walk.sps
 import "bodies/humanoid22.sps"
 
-param omega_h = 4.2 rad/s               # walker's natural frequency (the user's speed)
-param k_r = 8 /s                        # CoP phase coupling of the walker's oscillator
-param cop_offset = -1.547 rad           # locked phase difference cop.phase - walker.phase
+param omega_h = 4.2 rad/s               # walker's natural frequency (the user's speed omega_h)
+param k_r = 4 /s                        # CoP phase coupling of the walker's oscillator
+param cop_offset = -1.547 rad           # locked cop.phase - walker.phase (measured with k_r = 0: atan2 of lock_sin, lock_cos)
 param kp = 2000 N*m/rad                 # the user's PD servo ("high" gains)
 param kd = 10 N*m*s/rad
 param roll = 4.934 deg                  # lateral sway amplitude
@@ -78,6 +81,7 @@ experiment walk60 {
   metric lock = mean(abs(wrap(cop.phase - walker.phase - cop_offset))) from 30 s
   metric rmse = rms(track.error * sqrt(22)) from 30 s
   metric torque = mean(user.torque_total) from 30 s
+  metric x30 = final(user.base.pos[0]) to 30 s
   metric phase30 = final(walker.phase) to 30 s
   metric phase60 = final(walker.phase)
   metric height = min(user.base.height) from 20 s
