@@ -35,6 +35,8 @@ param b_roll = 2.4876                   # ankle-strategy balance feedback (sine_
 param b_roll_rate = 0.14302 s
 param b_pitch = 1.3405
 param b_pitch_rate = 0 s
+param step_ramp = 3 s                   # the stepping ramps in from 10 s over step_ramp
+param walk_ramp = 3 s                   # the stride ramps in from 20 s over walk_ramp
 param phase0 = 0 rad                    # controller phase at t = 0 (initial condition)
 param drop = 0 m                        # initial height of the soles above the ground (initial condition)
 
@@ -63,8 +65,8 @@ controller walker = sine_walker {
   balance_pitch = b_pitch;  balance_pitch_rate = b_pitch_rate
   posture_start = 0 s;  posture_ramp = 1 s
   sway_start = 5 s;  sway_ramp = 3 s
-  step_start = 10 s; step_ramp = 3 s
-  walk_start = 20 s; walk_ramp = 3 s
+  step_start = 10 s; step_ramp = step_ramp
+  walk_start = 20 s; walk_ramp = walk_ramp
 }
 controller user_pd = pd { body = user; joints = all; target = walker.y; kp = kp; kd = kd }
 controller track = tracking_error { a = user.joints.angle; b = walker.y }

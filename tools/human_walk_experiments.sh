@@ -6,10 +6,13 @@
 #     from 10 initial conditions (sole height 0-9 mm), with the user's "high" gains
 #     (Kp 2000 N m/rad, Kd 10 N m s/rad) and "low" gains (Kp 800, Kd 5);
 #     the other training walks (variations inside each family) once, high gains;
-#   the lever scans: outcome against cycle time for the levers that made the slow gait walk.
+#   the lever scans: outcome against cycle time for the levers that made the slow gait walk;
+#   the pattern model of the 26 walks (Sec. 4.2): `stylephase learn` on the steady part
+#   (t >= 30 s) of each walk's joint targets walker.y, 98 % of the energy: J and energy shares.
 # Usage: tools/human_walk_experiments.sh [stylephase binary] [output markdown]
 #   (defaults build/stylephase, docs/walking-human.md); runs go to $SP_RUNS (runs/human_walk),
-#   $SP_JOBS runs at a time (default 2). Every figure in the output comes from these runs.
+#   $SP_JOBS runs at a time (default 2), SP_REUSE=1 keeps runs already done. Every figure in
+#   the output comes from these runs.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$root/build/stylephase}
@@ -69,6 +72,8 @@ done
 run_one() {
   local name=$1
   shift 1
+  # SP_REUSE=1: keep a run that already completed its manifest (re-make the tables only)
+  [[ "${SP_REUSE:-0}" == 1 && -f "$runs/$name/manifest.json" ]] && return 0
   rm -rf "$runs/$name"
   "$bin" run "$scene" -q --no-sweep -o "$runs/$name" "$@" >"$runs/$name.log" 2>&1 || true
   [[ -f "$runs/$name/manifest.json" ]] || { echo "human_walk_experiments: $name wrote no manifest:" >&2; cat "$runs/$name.log" >&2; return 1; }
@@ -77,9 +82,22 @@ export -f run_one
 export bin scene runs
 xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ <"$list"
 
+# --- the pattern model of the 26 training walks ---------------------------------------------------
+columns=$(seq -s, -f "walker.y[%g]" 0 21)
+train=()
+while read -r name rest; do
+  [[ -z "$name" || "$name" == \#* ]] && continue
+  d=$runs/${name}_high_d0
+  grep -q '"outcome": *"completed"' "$d/manifest.json" || continue
+  awk -F, 'NR == 1 || $1 >= 30' "$d/signals.csv" >"$runs/train_$name.csv"
+  train+=("$runs/train_$name.csv")
+done <"$styles"
+"$bin" learn "${train[@]}" -o "$runs/human26.model" --energy 0.98 --units rad --columns "$columns" >"$runs/learn.log" 2>&1 ||
+  { echo "human_walk_experiments: learn failed:" >&2; cat "$runs/learn.log" >&2; exit 1; }
+
 # --- the tables ---------------------------------------------------------------------------------
 python3 - "$runs" "$styles" "$doc" "$("$bin" --version | head -1)" "$scan_omegas" "${levers[@]}" <<'PY'
-import json, math, os, sys, datetime
+import json, math, os, re, sys, datetime
 runs, styles, doc, version, omegas = sys.argv[1:6]
 levers = [l.split(':', 1) for l in sys.argv[6:]]
 omegas = omegas.split()
@@ -118,7 +136,9 @@ for line in open(styles):
     line = line.split('#', 1)[0].split()
     if line:
         entries.append((line[0], line[1:]))
-main = [n for n, _ in entries if n.split('_')[0] in ('normal', 'running', 'striding') and n.count('_') == 1]
+model_text = open(os.path.join(runs, 'human26.model')).read()  # two header lines, then the JSON payload
+model = json.loads(model_text[model_text.index('{'):])
+main = [n for n, _ in entries if re.fullmatch(r'(normal|running|striding)_[0-9.]+', n)]  # as the run list above
 out = []
 p = out.append
 p('# The simulated user walking alone (issue 12): measured tables')
@@ -131,6 +151,16 @@ p('Figures: forward = final base x [m]; speed = base x advance over 30-60 s / 30
   '[rad/s] (with the CoP coupling the gait is entrained near the natural omega_h); RMSE = rms over 30-60 s and the 22 joints of joint angle - '
   'target [rad]; |u| = mean over 30-60 s of the sum of |joint torque| [N m]; lock = mean |wrap(CoP phase - walker phase - cop_offset)| '
   'over 30-60 s [rad]. Ranges over the completed runs in brackets.')
+p('')
+p('## Pattern model of the 26 training walks (Sec. 4.2)')
+p('')
+energy = model.get('energy', [])
+p('`stylephase learn` on the steady part (t >= 30 s) of the joint targets `walker.y` of the %d completed training walks, 98 %% of the energy: '
+  '**J = %s** (goal >= 4, the paper 6), energy kept %.3f %%.' % (len(entries), model.get('styles'), 100 * model.get('energy_kept', 0)))
+p('')
+p('| component | ' + ' | '.join(str(i + 1) for i in range(min(8, len(energy)))) + ' |')
+p('|---|' + '---|' * min(8, len(energy)))
+p('| energy share [%] | ' + ' | '.join('%.3f' % (100 * e) for e in energy[:8]) + ' |')
 p('')
 p('## Family x speed, 10 initial conditions (sole height 0-9 mm)')
 p('')
@@ -175,7 +205,7 @@ p('')
 p('## Lever scans: outcome against cycle time (high gains, drop 0 mm)')
 p('')
 p('Each row takes one lever away from the normal gait (the scene\'s defaults) and runs it at natural frequencies omega_h; '
-  'a cell is "forward [m]" for a completed 60 s walk or "fell t" (time of the fall [s]). `walk_sps` is the robot\'s gait of '
+  'a cell is "forward [m] @ measured gait [rad/s]" for a completed 60 s walk (with k_r > 0 the gait is entrained away from omega_h) or "fell t" (time of the fall [s]). `walk_sps` is the robot\'s gait of '
   '`scenes/walk.sps` (roll 3, lift 4, stride 2, spread 4, lean 1.5 deg, lift_offset pi, k_r 40 /s, no balance feedback) on the user\'s servo.')
 p('')
 p('| lever | overrides | ' + ' | '.join('%s (%.2f s)' % (w, 2 * math.pi / float(w)) for w in omegas) + ' |')
@@ -184,7 +214,7 @@ for name, sets in levers:
     cells = []
     for w in omegas:
         r = load('scan_%s_w%s' % (name, w))
-        cells.append('%.2f' % r['forward'] if r['done'] else 'fell %.1f' % r['stopped'])
+        cells.append('%.2f @ %.2f' % (r['forward'], r['omega']) if r['done'] else 'fell %.1f' % r['stopped'])
     p('| %s | %s | %s |' % (name, sets.strip() or '(defaults)', ' | '.join(cells)))
 p('')
 open(doc, 'w').write('\n'.join(out))
