@@ -4,3 +4,7 @@ foreach(b ${bench_srcs})
   get_filename_component(n ${b} NAME_WE)
   sp_add_bench(${n} ${b} stylephase_dsl stylephase_engine stylephase_controllers)
 endforeach()
+if(TARGET bench_sweep)
+  add_dependencies(bench_sweep stylephase)   # it times the program itself
+  target_compile_definitions(bench_sweep PRIVATE SP_STYLEPHASE_EXE="$<TARGET_FILE:stylephase>")
+endif()

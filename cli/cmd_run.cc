@@ -1,179 +1,155 @@
-// stylephase run FILE [-o DIR] [--set NAME=VALUE]... [--plugin LIB]...
-// Checks the scene, compiles it, runs it and writes the run directory. With sweeps in the
-// experiment, every point runs into DIR/<point>/ and DIR/sweep.json lists them; a point
-// whose complete manifest already exists is skipped, so a crashed sweep resumes.
+// stylephase run FILE [-o DIR] [--set NAME=VALUE]... [--sweep NAME=V1,V2,...]... [-j N]
+// Checks the scene, compiles it, runs it and writes the run directory. With sweeps (the
+// experiment's `sweep` lines or --sweep), every point runs into DIR/<point>/ and DIR/sweep.json
+// and DIR/sweep.csv list them; cli/sweep.cc runs the points (docs/batch.md).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/scene_loading.h"
-#include "engine/io/atomic_file.h"
-#include "engine/run/run_dir.h"
-#include "stylephase_version.h"
+#include "cli/sweep.h"
 
 namespace sp::cli {
 namespace {
 
 struct RunOptions {
-  std::string file;
+  SweepArgs sweep;
   std::string out;
-  std::vector<std::string> sets;
-  std::vector<std::string> plugins;
   bool no_sweep = false;
   bool quiet = false;
-  long point = -1;          ///< --point K: run only sweep point K (0-based), e.g. a Slurm array task
+  long point = -1;          ///< --point K: run only sweep point K (0-based)
   bool list_points = false; ///< --list-points: print the sweep points and exit
+  int jobs = 1;             ///< -j N: points at once
+  bool force = false;       ///< --force: rerun points whose results would be reused
+  bool array_task = false;  ///< --array-task: the points of Slurm array task $SLURM_ARRAY_TASK_ID
+  long per_task = 1;        ///< --per-task P: points per array task
+  bool collect = false;     ///< --collect: run nothing, write sweep.json/csv of what is there
 };
 
-run::RunInfo run_info(const RunOptions& o, const std::vector<std::string>& sets) {
-  run::RunInfo info;
-  info.versions = {{"stylephase", STYLEPHASE_VERSION},
-                   {"bullet", STYLEPHASE_BULLET_VERSION},
-                   {"sundials", STYLEPHASE_SUNDIALS_VERSION},
-                   {"cgal", STYLEPHASE_CGAL_VERSION},
-                   {"eigen", STYLEPHASE_EIGEN_VERSION}};
-  info.command_line = {"stylephase", "run", o.file};
-  for (const auto& s : sets) info.command_line.push_back("--set=" + s);
-  return info;
+int usage_error(const std::string& msg) {
+  std::fprintf(stderr, "stylephase run: error: %s\n", msg.c_str());
+  return 2;
 }
 
-// One run of one (scene, overrides) into dir. Returns the exit status.
-int run_point(const RunOptions& o, const std::vector<std::string>& sets, const std::string& dir,
-              nlohmann::ordered_json* summary) {
-  auto loaded = load_and_compile(o.file, sets);
-  if (!loaded.model) return loaded.exit_code;
-  const run::Model& model = *loaded.model;
-  run::State state = run::make_state(model);
-  io::Recorder rec = run::make_recorder(model);
-  run::RunResult result = run::run(model, state, rec);
-  run::RunInfo info = run_info(o, sets);
-  std::string err;
-  if (!run::write_run_dir(dir, model, rec, result, info, &err)) {
-    std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
-    return 1;
+int summarize(const RunOptions& o, const Grid& grid, const ExecResult& r, bool wrote) {
+  size_t n[5] = {0, 0, 0, 0, 0};
+  std::string missing;
+  for (const auto& rec : r.records)
+    for (size_t k = 0; k < 5; ++k)
+      if (rec.outcome == batch::kOutcomes[k]) {
+        ++n[k];
+        if (k >= 3) missing += (missing.empty() ? "" : ",") + std::to_string(rec.point);
+      }
+  if (!o.quiet || !missing.empty()) {
+    std::printf("%s: %zu points: %zu completed, %zu fell, %zu diverged, %zu failed, %zu missing%s\n",
+                o.out.c_str(), r.records.size(), n[0], n[1], n[2], n[3], n[4],
+                wrote ? "; wrote sweep.json and sweep.csv" : "");
+    if (!missing.empty())
+      std::printf("%s: not done: point%s %s; `stylephase status %s` lists them; the same command runs them again\n",
+                  o.out.c_str(), missing.find(',') == std::string::npos ? "" : "s", missing.c_str(), o.out.c_str());
   }
-  const double sim = state.t;
-  if (!o.quiet)
-    std::printf("%s: %s; %.3f s simulated in %.3f s (%.1fx real time); wrote %s\n", o.file.c_str(),
-                result.outcome.describe().c_str(), sim, result.wall_time,
-                result.wall_time > 0 ? sim / result.wall_time : 0.0, dir.c_str());
-  if (summary) {
-    (*summary)["outcome"] = result.outcome.describe();
-    (*summary)["complete"] = result.outcome.complete();
-    nlohmann::ordered_json m = nlohmann::ordered_json::object();
-    for (const auto& x : result.metrics) m[x.name] = x.defined ? nlohmann::ordered_json(x.value) : nlohmann::ordered_json(nullptr);
-    (*summary)["metrics"] = m;
-  }
-  if (!result.outcome.complete()) {
-    print_run_failure(result.outcome);
-    return 1;
-  }
-  return 0;
+  (void)grid;
+  return r.exit_code();
 }
 
-bool point_done(const std::string& dir) {
-  std::string content, err;
-  if (!io::read_file(dir + "/manifest.json", &content, &err)) return false;
-  auto j = nlohmann::json::parse(content, nullptr, false);
-  return !j.is_discarded() && j.value("complete", false);
-}
-
-int run_command(const RunOptions& o) {
-  if (!load_plugins(o.plugins)) return 2;
-  // The sweep grid comes from the scene itself (checked like the file).
-  auto first = load_scene_only(o.file, o.sets);
-  if (!first.scene) return first.exit_code;
-  const std::string dir = o.out.empty() ? "runs/" + std::filesystem::path(o.file).stem().string() : o.out;
-  const auto& sweeps = first.scene->experiment.sweeps;
-  if ((o.point >= 0 || o.list_points) && (sweeps.empty() || o.no_sweep)) {
-    std::fprintf(stderr, "stylephase run: error: %s: %s\n", o.list_points ? "--list-points" : "--point",
-                 o.no_sweep ? "cannot be used with --no-sweep" : ("the experiment of " + o.file + " has no sweep").c_str());
-    return 2;
+int run_command(RunOptions o) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach logs as they happen
+  if (!load_plugins(o.sweep.plugins)) return 2;
+  if (o.out.empty()) o.out = "runs/" + std::filesystem::path(o.sweep.file).stem().string();
+  if (o.jobs < 1) return usage_error("-j expects a number of processes >= 1");
+  if (o.no_sweep) {
+    if (o.point >= 0 || o.list_points || o.array_task || o.collect || !o.sweep.sweeps.empty())
+      return usage_error("--no-sweep cannot be used with --point, --list-points, --array-task, --collect or --sweep");
+    auto first = load_scene_only(o.sweep.file, o.sweep.sets);
+    if (!first.scene) return first.exit_code;
+    if (!check_writable(o.out, "run")) return 1;
+    return run_into(o.sweep.file, o.sweep.sets, o.out, o.quiet, nullptr);
   }
-  if (sweeps.empty() || o.no_sweep) return run_point(o, o.sets, dir, nullptr);
-
-  // Cartesian product of the sweep values, in the order written (the last varies fastest).
-  struct Point { std::string name, safe; std::vector<std::string> sets; };
-  std::vector<Point> grid;
-  std::vector<size_t> idx(sweeps.size(), 0);
-  for (;;) {
-    Point pt{"", "", o.sets};
-    for (size_t i = 0; i < sweeps.size(); ++i) {
-      pt.sets.push_back(sweeps[i].param + "=" + sweeps[i].values[idx[i]]);
-      pt.name += (i ? "," : "") + sweeps[i].param + "=" + sweeps[i].values[idx[i]];
-    }
-    pt.safe = pt.name;
-    for (char& c : pt.safe)
-      if (c == '/' || c == ' ' || c == '*') c = '_';
-    grid.push_back(std::move(pt));
-    size_t k = sweeps.size();
-    while (k > 0 && ++idx[k - 1] == sweeps[k - 1].values.size()) idx[--k] = 0;
-    if (k == 0) break;
+  int code = 0;
+  auto grid = build_grid(o.sweep, &code);
+  if (!grid) return code;
+  const long n = long(grid->points.size());
+  if (n == 0) {
+    if (o.point >= 0 || o.list_points || o.array_task || o.collect)
+      return usage_error(std::string(o.list_points ? "--list-points" : o.point >= 0 ? "--point" : o.collect ? "--collect" : "--array-task") +
+                         ": the experiment of " + o.sweep.file + " has no sweep");
+    if (!check_writable(o.out, "run")) return 1;
+    return run_into(o.sweep.file, o.sweep.sets, o.out, o.quiet, nullptr);
   }
   if (o.list_points) {
-    for (size_t i = 0; i < grid.size(); ++i) std::printf("%zu\t%s\t%s/%s\n", i, grid[i].name.c_str(), dir.c_str(), grid[i].safe.c_str());
+    for (const auto& p : grid->points) std::printf("%ld\t%s\t%s/%s\n", p.index, p.name.c_str(), o.out.c_str(), p.dir.c_str());
     return 0;
   }
-  std::string err;
-  if (!io::make_dirs(dir, &err)) {
-    std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
-    return 1;
+  if (int(o.point >= 0) + int(o.array_task) + int(o.collect) > 1)
+    return usage_error("use one of --point, --array-task and --collect");
+  std::vector<long> which;
+  if (o.point >= 0) {
+    if (o.point >= n)
+      return usage_error("--point " + std::to_string(o.point) + ": the sweep of " + o.sweep.file + " has " +
+                         std::to_string(n) + " points (0 to " + std::to_string(n - 1) + ")");
+    which.push_back(o.point);
+  } else if (o.array_task) {
+    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+    char* end = nullptr;
+    long task = id ? std::strtol(id, &end, 10) : -1;
+    if (!id || *end || task < 0) return usage_error("--array-task: SLURM_ARRAY_TASK_ID is not set to a task number");
+    if (o.per_task < 1) return usage_error("--per-task expects a number >= 1");
+    const long tasks = (n + o.per_task - 1) / o.per_task;
+    if (task >= tasks)
+      return usage_error("--array-task: task " + std::to_string(task) + " has no points (" + std::to_string(n) +
+                         " points, " + std::to_string(o.per_task) + " per task: tasks 0 to " + std::to_string(tasks - 1) + ")");
+    for (long k = task * o.per_task; k < std::min(n, (task + 1) * o.per_task); ++k) which.push_back(k);
+  } else {
+    for (long k = 0; k < n; ++k) which.push_back(k);
   }
-  if (o.point >= 0) {  // one point of the grid (a Slurm array task): no sweep.json, others may run
-    if (static_cast<size_t>(o.point) >= grid.size()) {
-      std::fprintf(stderr, "stylephase run: error: --point %ld: the sweep of %s has %zu points (0 to %zu)\n", o.point,
-                   o.file.c_str(), grid.size(), grid.size() - 1);
-      return 2;
-    }
-    const Point& pt = grid[static_cast<size_t>(o.point)];
-    if (point_done(dir + "/" + pt.safe)) {
-      if (!o.quiet) std::printf("%s: point %ld (%s) already complete\n", o.file.c_str(), o.point, pt.name.c_str());
-      return 0;
-    }
-    return run_point(o, pt.sets, dir + "/" + pt.safe, nullptr);
+  if (!check_writable(o.out, "run")) return 1;
+  const bool whole = o.point < 0 && !o.array_task;
+  if (whole && !write_batch_json(o.out, o.sweep, o.per_task)) return 1;
+  ExecOptions eo;
+  eo.out = o.out;
+  eo.jobs = o.jobs;
+  eo.force = o.force;
+  eo.quiet = o.quiet;
+  eo.collect_only = o.collect;
+  ExecResult r = execute(o.sweep, *grid, which, eo);
+  bool wrote = false;
+  if (whole) {
+    if (!write_sweep_records(o.out, *grid, r.records)) return 1;
+    wrote = true;
   }
-  nlohmann::ordered_json points = nlohmann::ordered_json::array();
-  int status = 0;
-  for (const Point& pt : grid) {
-    const std::string pdir = dir + "/" + pt.safe;
-    nlohmann::ordered_json p{{"point", pt.name}, {"dir", pt.safe}};
-    if (point_done(pdir)) {
-      p["skipped"] = "already complete";
-      // Metrics of a point run earlier (or by another process) are read back from its run directory.
-      std::string content, e2;
-      if (io::read_file(pdir + "/metrics.json", &content, &e2)) {
-        auto m = nlohmann::ordered_json::parse(content, nullptr, false);
-        if (!m.is_discarded()) p["metrics"] = m;
-      }
-    } else {
-      int s = run_point(o, pt.sets, pdir, &p);
-      status = std::max(status, s);
-    }
-    points.push_back(p);
-  }
-  if (!io::write_file_atomic(dir + "/sweep.json", points.dump(2) + "\n", &err)) {
-    std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
-    return 1;
-  }
-  return status;
+  return summarize(o, *grid, r, wrote);
 }
 
 }  // namespace
 
+void add_sweep_options(CLI::App* sub, SweepArgs* a) {
+  sub->add_option("file", a->file, "scene file (.sps)")->required();
+  sub->add_option("--set", a->sets, "override NAME=VALUE, checked like the scene file")->allow_extra_args(false);
+  sub->add_option("--sweep", a->sweeps,
+                  "sweep NAME=V1,V2,... (a unit after the last value applies to all: k_h=10,30,100/s); "
+                  "replaces the scene's sweep of NAME")
+      ->allow_extra_args(false);
+  sub->add_option("--plugin", a->plugins, "load an oscillator plugin (shared library)")->allow_extra_args(false);
+}
+
 void add_run_command(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand("run", "Check, compile and run a scene; write its run directory");
   auto opts = std::make_shared<RunOptions>();
-  sub->add_option("file", opts->file, "scene file (.sps)")->required();
+  add_sweep_options(sub, &opts->sweep);
   sub->add_option("-o,--out", opts->out, "run directory (default runs/<scene name>)");
-  sub->add_option("--set", opts->sets, "override NAME=VALUE, checked like the scene file")->allow_extra_args(false);
-  sub->add_option("--plugin", opts->plugins, "load an oscillator plugin (shared library)")->allow_extra_args(false);
   sub->add_flag("--no-sweep", opts->no_sweep, "ignore the experiment's sweeps: one run");
   sub->add_flag("-q,--quiet", opts->quiet, "print errors only");
+  sub->add_option("-j,--jobs", opts->jobs, "run this many sweep points at once (processes)");
+  sub->add_flag("--force", opts->force, "rerun sweep points even when a result with the same inputs exists");
   sub->add_option("--point", opts->point,
-                  "run only sweep point K (0-based, see --list-points), skipped if complete; for job arrays: "
-                  "--point $SLURM_ARRAY_TASK_ID, then one run without --point writes sweep.json")
+                  "run only sweep point K (0-based, see --list-points); reused if done with the same inputs")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--array-task", opts->array_task,
+                "run the points of Slurm array task $SLURM_ARRAY_TASK_ID (--per-task points each)");
+  sub->add_option("--per-task", opts->per_task, "points per array task (with --array-task)")->check(CLI::PositiveNumber);
+  sub->add_flag("--collect", opts->collect,
+                "run nothing: write sweep.json and sweep.csv from the points done (the rest: missing)");
   sub->add_flag("--list-points", opts->list_points, "print the sweep's points (index, name, directory) and exit");
   sub->callback([opts, exit_code] { *exit_code = run_command(*opts); });
 }

@@ -11,6 +11,16 @@
 namespace sp::cli {
 namespace {
 
+void ensure_nodes_registered() {
+  static bool done = [] {
+    controllers::register_builtin_nodes(engine::node_registry());
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
 std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets, bool* ok) {
   std::vector<std::pair<std::string, std::string>> out;
   *ok = true;
@@ -25,16 +35,6 @@ std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<st
   }
   return out;
 }
-
-void ensure_nodes_registered() {
-  static bool done = [] {
-    controllers::register_builtin_nodes(engine::node_registry());
-    return true;
-  }();
-  (void)done;
-}
-
-}  // namespace
 
 run::CompileOptions compile_options(const spec::Scene& scene) {
   ensure_nodes_registered();
@@ -85,16 +85,21 @@ LoadedScene load_scene_only(const std::string& file, const std::vector<std::stri
   return out;
 }
 
-CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets) {
+CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets, std::string* errors) {
   CompiledScene out;
   LoadedScene l = load_scene_only(file, sets);
   if (!l.scene) {
     out.exit_code = l.exit_code;
+    if (errors) *errors += "the scene does not load with these values (see the log)";
     return out;
   }
   const spec::Scene& scene = *l.scene;
   run::CompileResult c = run::compile_model(scene, compile_options(scene));
-  for (const auto& e : c.errors) std::fputs(dsl::render_error(e.span, e.message, e.notes).c_str(), stderr);
+  for (const auto& e : c.errors) {
+    const std::string text = dsl::render_error(e.span, e.message, e.notes);
+    std::fputs(text.c_str(), stderr);
+    if (errors) *errors += text;
+  }
   if (!c.model) {
     out.exit_code = 1;
     return out;

@@ -28,8 +28,12 @@ struct CompiledScene {
 run::CompileOptions compile_options(const spec::Scene& scene);
 /// Loads and checks FILE with --set overrides; prints diagnostics to stderr.
 LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets);
-/// Loads, checks and compiles; prints diagnostics and compile errors to stderr.
-CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets);
+/// Loads, checks and compiles; prints diagnostics and compile errors to stderr (and appends
+/// them to *errors when given).
+CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets,
+                               std::string* errors = nullptr);
+/// --set NAME=VALUE texts as pairs; prints an error and sets *ok = false for a malformed one.
+std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets, bool* ok);
 /// Loads oscillator plugins; prints a clear error and returns false on failure.
 bool load_plugins(const std::vector<std::string>& paths);
 /// Prints a diverged / error outcome to stderr, at its scene location when known.

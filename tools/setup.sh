@@ -14,6 +14,9 @@ PACKAGES=(
   # libraries (not pulled in with --no-install-recommends) mujoco is silently not found
   # and the MuJoCo cross-check test skips.
   libgl-dev libopengl-dev
+  # A real single-node Slurm for the job-array test (tests/cli/slurm_array.sh starts and stops
+  # munged, slurmctld and slurmd itself).
+  slurm-wlm munge
 )
 
 need=()
@@ -24,8 +27,17 @@ if ((${#need[@]})); then
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   export DEBIAN_FRONTEND=noninteractive
+  # Packages with daemons (slurm-wlm, munge) must not start them while installing: a
+  # policy-rc.d that says "no" for the duration of the install (kept if one was there).
+  own_policy=""
+  if [ ! -e /usr/sbin/policy-rc.d ]; then
+    printf '#!/bin/sh\nexit 101\n' | $SUDO tee /usr/sbin/policy-rc.d > /dev/null
+    $SUDO chmod +x /usr/sbin/policy-rc.d
+    own_policy=1
+  fi
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+  [ -z "$own_policy" ] || $SUDO rm -f /usr/sbin/policy-rc.d
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0

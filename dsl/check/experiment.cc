@@ -148,6 +148,7 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
         }
         sc.values.push_back(v);
         sw.values.push_back(span_text(item->span) + (unit.empty() ? "" : " " + unit));
+        sw.value_spans.push_back(item->span);
       }
       if (!ok) return true;
       for (const auto& prev : x.sweeps)

@@ -85,7 +85,9 @@ QVal Checker::settable(const std::string& path, const ast::Expr* file_value, con
       QVal none;
       return none;
     }
-    return eval(*it->second.expr, globals_);
+    QVal v = eval(*it->second.expr, globals_);
+    if (v.is_const_num()) scene_.override_numbers[path] = {v.num(), v.dim};
+    return v;
   }
   if (!file_value) return QVal{};
   return eval(*file_value, env);

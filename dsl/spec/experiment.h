@@ -20,6 +20,7 @@ struct Metric {
 struct Sweep {
   std::string param;              ///< a name that `--set` accepts
   std::vector<std::string> values;  ///< as text, checked like `--set` values
+  std::vector<Span> value_spans;    ///< where each value is written
   Span span;
 };
 

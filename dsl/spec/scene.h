@@ -29,6 +29,8 @@ struct Scene {
   Experiment experiment;
   std::map<std::string, std::string> parameters;  ///< resolved top-level parameters (for the manifest)
   std::map<std::string, std::string> overrides;   ///< `--set` values as given
+  /// The `--set` values that are plain numbers, in SI units with their dimension (for sweep records).
+  std::map<std::string, std::pair<double, Dim>> override_numbers;
 
   const Body* find_body(const std::string& n) const {
     for (const auto& b : bodies)

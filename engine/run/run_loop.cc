@@ -1,5 +1,6 @@
 #include "engine/run/run_loop.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,9 @@
 
 namespace sp::run {
 namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "request_stop() is called from signal handlers");
 
 // Online reducer of one metric over its time window.
 struct MetricAccumulator {
@@ -43,6 +47,9 @@ std::string format_time(double t) {
 }
 
 }  // namespace
+
+void request_stop() { g_stop.store(true, std::memory_order_relaxed); }
+bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
 
 std::string Outcome::describe() const {
   switch (kind) {
@@ -107,6 +114,10 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     const double t = state.step * dt;   // no accumulated round-off in t
     state.t = t;
     ctx.t = t;
+    if (stop_requested()) {
+      result.outcome = {Outcome::Kind::Error, t, "interrupted (stop requested, e.g. SIGTERM)", {}};
+      break;
+    }
     // 1. sensors read the physics state; the network's outputs at t are already published.
     world.publish_sensors(t, sig);
     // 2. estimators update from sensors and recorded data.

@@ -34,6 +34,11 @@ struct RunResult {
 /// `state` is advanced in place; `recorder` receives the recorded rows.
 RunResult run(const Model& model, State& state, io::Recorder& recorder);
 
+/// Asks every run of this process to end at its next step with Kind::Error "interrupted"
+/// (a signal handler may call it: one lock-free atomic store). Used for SIGTERM.
+void request_stop();
+bool stop_requested();
+
 /// The recorder's columns for a model.
 io::Recorder make_recorder(const Model& model);
 

@@ -68,7 +68,7 @@ check "sweep exits 0" "[ $rc -eq 0 ]"
 check "sweep writes sweep.json" "[ -s '$tmp/sw/sweep.json' ]"
 check "sweep runs 3 points" "[ \$(ls -d '$tmp'/sw/*/ | wc -l) -eq 3 ]"
 "$sp" run "$tmp/s.sps" -o "$tmp/sw" > "$tmp/sw2.txt" 2>&1
-check "re-running a finished sweep skips every point" "[ \$(grep -c 'already complete' '$tmp/sw/sweep.json') -eq 3 ]"
+check "re-running a finished sweep skips every point" "grep -q '3 reused' '$tmp/sw2.txt'"
 check "a skipped point keeps its metrics in sweep.json" "grep -q '\"peak\"' '$tmp/sw/sweep.json'"
 
 # Job arrays: --list-points names the grid; --point K runs one point (no sweep.json); a last run
@@ -80,8 +80,9 @@ check "--point 2 runs one point only" "[ $rc -eq 0 ] && [ \$(ls -d '$tmp'/arr/*/
 check "--point 2 is the third value" "grep -q 'amp=15' '$tmp/arr/'*/manifest.json"
 "$sp" run "$tmp/s.sps" -o "$tmp/arr" --point 3 -q 2> "$tmp/p3.txt"; rc=$?
 check "--point out of range exits 2 naming the size" "[ $rc -eq 2 ] && grep -q 'has 3 points' '$tmp/p3.txt'"
-"$sp" run "$tmp/s.sps" -o "$tmp/arr" -q; rc=$?
-check "collecting run skips the array's point" "[ $rc -eq 0 ] && [ \$(grep -c 'already complete' '$tmp/arr/sweep.json') -eq 1 ] && [ \$(ls -d '$tmp'/arr/*/ | wc -l) -eq 3 ]"
+"$sp" run "$tmp/s.sps" -o "$tmp/arr" > "$tmp/arr.txt"; rc=$?
+check "the full run says it reused one point" "grep -q '1 reused' '$tmp/arr.txt'"
+check "a last full run reuses the array's point" "[ $rc -eq 0 ] && [ \$(grep -c '\"outcome\": \"completed\"' '$tmp/arr/sweep.json') -eq 3 ] && [ \$(ls -d '$tmp'/arr/*/ | wc -l) -eq 3 ]"
 "$sp" run "$tmp/p.sps" -o "$tmp/np" --point 0 -q 2> "$tmp/np.txt"; rc=$?
 check "--point without a sweep exits 2" "[ $rc -eq 2 ] && grep -q 'has no sweep' '$tmp/np.txt'"
 

@@ -1,0 +1,729 @@
+#include "cli/sweep.h"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+
+#include "cli/scene_loading.h"
+#include "dsl/load.h"
+#include "dsl/units/units.h"
+#include "engine/batch/claim.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/sha256.h"
+#include "engine/run/run_dir.h"
+#include "stylephase_version.h"
+
+namespace sp::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+// ---------------------------------------------------------------- the grid
+
+struct Axis {
+  std::string name;
+  std::vector<std::string> values;
+  std::vector<spec::Span> spans;  ///< where each value is written (scene sweeps only)
+  bool from_cli = false;
+};
+
+// Splits at commas outside brackets and parentheses.
+std::vector<std::string> split_top(const std::string& s) {
+  std::vector<std::string> out(1);
+  int depth = 0;
+  for (char c : s) {
+    if (c == '[' || c == '(') ++depth;
+    if (c == ']' || c == ')') --depth;
+    if (c == ',' && depth == 0) {
+      out.emplace_back();
+      continue;
+    }
+    out.back() += c;
+  }
+  for (auto& x : out) {
+    x.erase(0, x.find_first_not_of(" \t"));
+    x.erase(x.find_last_not_of(" \t") + 1);
+  }
+  return out;
+}
+
+// --sweep NAME=V1,V2,...: a unit written after the last value only (`k_h=10,30,100/s`)
+// applies to every plain number before it, as in the scene's `sweep k_h in [10, 30, 100] /s`.
+bool parse_cli_sweep(const std::string& arg, Axis* axis) {
+  auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size()) {
+    std::fprintf(stderr, "stylephase: error: --sweep expects NAME=V1,V2,..., got '%s'\n", arg.c_str());
+    return false;
+  }
+  axis->name = arg.substr(0, eq);
+  axis->from_cli = true;
+  axis->values = split_top(arg.substr(eq + 1));
+  for (const auto& v : axis->values)
+    if (v.empty()) {
+      std::fprintf(stderr, "stylephase: error: --sweep %s: an empty value in '%s'\n", axis->name.c_str(), arg.c_str());
+      return false;
+    }
+  static const std::regex plain(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
+  static const std::regex with_unit(R"(^([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z/*^].*)$)");
+  std::smatch m;
+  const std::string last = axis->values.back();
+  bool others_plain = std::all_of(axis->values.begin(), axis->values.end() - 1,
+                                  [](const std::string& v) { return std::regex_match(v, plain); });
+  if (axis->values.size() > 1 && others_plain && std::regex_match(last, m, with_unit)) {
+    const std::string unit = m[2].str();
+    for (auto& v : axis->values) {
+      std::smatch n;
+      if (std::regex_match(v, n, with_unit)) v = n[1].str();
+      v += " " + unit;
+    }
+  }
+  return true;
+}
+
+std::string safe_dir_name(std::string s) {
+  for (char& c : s)
+    if (c == '/' || c == ' ' || c == '*') c = '_';
+  return s;
+}
+
+// Renders a point's check errors at the sweep value that caused them.
+// The same error at several points is printed once (at its first point).
+std::string point_diagnostics(const dsl::LoadResult& r, const std::vector<Axis>& axes, const std::vector<size_t>& idx,
+                              const std::string& point_text, std::set<std::string>* seen) {
+  std::string out;
+  for (dsl::Diagnostic d : r.diagnostics.list()) {
+    const std::string& f = d.span.file;
+    const Axis* axis = nullptr;
+    size_t ai = 0;
+    if (f.rfind("<--set ", 0) == 0 && f.size() > 8)
+      for (size_t i = 0; i < axes.size(); ++i)
+        if (axes[i].name == f.substr(7, f.size() - 8)) axis = &axes[(ai = i)];
+    if (axis && !axis->from_cli) {
+      d.span = axis->spans[idx[ai]];
+      const std::string from = "--set " + axis->name;
+      if (d.message.rfind(from, 0) == 0) d.message = "sweep value for '" + axis->name + "'" + d.message.substr(from.size());
+      d.notes.push_back("in sweep point " + point_text);
+    } else if (axis) {
+      d.notes.push_back("the value comes from --sweep " + axis->name + " (sweep point " + point_text + ")");
+    } else {
+      d.notes.push_back("while checking sweep point " + point_text);
+    }
+    dsl::Diagnostic key = d;
+    key.notes.pop_back();
+    if (!seen->insert(dsl::render_diagnostic(key)).second) continue;
+    out += dsl::render_diagnostic(d);
+  }
+  return out;
+}
+
+std::string inputs_key(const spec::Scene& scene, const std::vector<std::string>& sets,
+                       const std::vector<std::string>& plugins) {
+  json files = json::array();
+  for (const auto& f : scene.files) files.push_back({f.path, f.sha256.empty() ? io::sha256_file(f.path) : f.sha256});
+  json plug = json::array();
+  for (const auto& p : plugins) plug.push_back({p, io::sha256_file(p)});
+  json j = {{"format", "stylephase-point/1"}, {"build", build_id()}, {"scene_files", files}, {"overrides", sets},
+            {"plugins", plug}};
+  return io::sha256_hex(j.dump());
+}
+
+// ---------------------------------------------------------------- signals
+
+volatile sig_atomic_t g_signal = 0;
+void on_parent_signal(int s) { g_signal = s; }
+void on_child_signal(int s) {
+  g_signal = s;
+  run::request_stop();
+}
+
+struct SignalScope {
+  struct sigaction old[3];
+  static constexpr int sigs[3] = {SIGTERM, SIGINT, SIGHUP};
+  explicit SignalScope(void (*fn)(int)) {
+    struct sigaction sa {};
+    sa.sa_handler = fn;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 3; ++i) sigaction(sigs[i], &sa, &old[i]);
+  }
+  ~SignalScope() {
+    for (int i = 0; i < 3; ++i) sigaction(sigs[i], &old[i], nullptr);
+  }
+};
+
+// ---------------------------------------------------------------- progress
+
+std::string duration_text(double s) {
+  char b[32];
+  if (s < 60) std::snprintf(b, sizeof b, "%.1f s", s);
+  else if (s < 3600) std::snprintf(b, sizeof b, "%dm%02ds", int(s) / 60, int(s) % 60);
+  else std::snprintf(b, sizeof b, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
+  return b;
+}
+
+// Per-point lines on stdout (line-buffered, so logs of killed tasks keep them) and, on a
+// terminal, a progress bar on stderr redrawn in place.
+class Progress {
+ public:
+  Progress(size_t total, int jobs, bool quiet) : total_(total), jobs_(jobs), quiet_(quiet), tty_(!quiet && isatty(2)) {}
+  void line(const std::string& s) {
+    if (quiet_) return;
+    clear_bar();
+    std::fprintf(stdout, "%s\n", s.c_str());
+    std::fflush(stdout);
+    draw(true);
+  }
+  /// A point ended: `outcome` as in its record; wall < 0 for a point not run here.
+  void finished(const std::string& outcome, double wall) {
+    ++done_;
+    if (outcome == "failed" || outcome == "diverged") ++failed_;
+    if (wall >= 0) walls_.push_back(wall);
+  }
+  void set_running(size_t n) { running_ = n; }
+  std::string counts() const {
+    std::string s = std::to_string(done_) + "/" + std::to_string(total_) + " done, " + std::to_string(failed_) +
+                    " failed";
+    if (double e = eta(); e >= 0) s += ", ETA " + duration_text(e);
+    return s;
+  }
+  void draw(bool force = false) {
+    if (!tty_) return;
+    auto now = Clock::now();
+    if (!force && now - last_draw_ < std::chrono::milliseconds(250)) return;
+    last_draw_ = now;
+    const int width = 30;
+    int filled = total_ ? int(width * done_ / total_) : width;
+    std::string bar(size_t(filled), '#');
+    bar += std::string(size_t(width - filled), '.');
+    std::fprintf(stderr, "\r\033[K[%s] %s, %zu running", bar.c_str(), counts().c_str(), running_);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void clear_bar() {
+    if (tty_ && drawn_) std::fputs("\r\033[K", stderr);
+    drawn_ = false;
+  }
+  ~Progress() { clear_bar(); }
+
+ private:
+  double eta() const {
+    if (walls_.empty()) return -1;
+    double mean = 0;
+    for (double w : walls_) mean += w;
+    mean /= double(walls_.size());
+    return mean * double(total_ - done_) / double(std::max(1, jobs_));
+  }
+  size_t total_, done_ = 0, failed_ = 0, running_ = 0;
+  int jobs_;
+  bool quiet_, tty_, drawn_ = false;
+  std::vector<double> walls_;
+  Clock::time_point last_draw_{};
+};
+
+// ---------------------------------------------------------------- point records
+
+batch::PointRecord blank_record(const GridPoint& p) {
+  batch::PointRecord r;
+  r.point = p.index;
+  r.dir = p.dir;
+  r.params = p.params;
+  r.inputs_sha256 = p.key;
+  return r;
+}
+
+// The record found in the point's directory (without looking at claims).
+PointState state_from_files(const std::string& out, const GridPoint& p) {
+  PointState st{blank_record(p), "missing", ""};
+  st.record.error = "not run";
+  const std::string pdir = out + "/" + p.dir;
+  batch::PointRecord rec;
+  std::string err;
+  if (batch::read_point_json(pdir + "/point.json", &rec, &err)) {
+    if (rec.inputs_sha256 != p.key) {
+      st.state = "stale";
+      st.record.error = "run earlier with other inputs (scene, imports, overrides, plugins or build changed)";
+      return st;
+    }
+    rec.params = p.params;  // as the grid spells them
+    rec.point = p.index;
+    rec.dir = p.dir;
+    st.record = rec;
+    st.state = rec.final() ? "done" : rec.outcome == "failed" ? "failed" : "missing";
+    return st;
+  }
+  if (std::filesystem::exists(pdir + "/manifest.json")) st.record.error = "an earlier run left no point record";
+  return st;
+}
+
+std::string describe_record(const batch::PointRecord& r) {
+  std::string s = r.outcome;
+  if (r.error && r.outcome != "completed" && r.outcome != "fell") s += " (" + *r.error + ")";
+  return s;
+}
+
+void trim_error(batch::PointRecord& r) {
+  if (!r.error) return;
+  std::string& e = *r.error;
+  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
+}
+
+// A point's process: the run, its record, a clean end on SIGTERM (and when the parent dies).
+[[noreturn]] void child_main(const SweepArgs& args, const GridPoint& p, const std::string& pdir, pid_t parent,
+                             const std::vector<int>& other_fds) {
+  SignalScope sig(on_child_signal);
+  if (g_signal) run::request_stop();  // a signal that came between fork() and here
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(128 + SIGTERM);
+  for (int fd : other_fds) ::close(fd);
+  batch::PointRecord rec = blank_record(p);
+  int rc = run_into(args.file, p.sets, pdir, true, &rec);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  ::_exit(rc);
+}
+
+std::string exit_text(int status) {
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                                  strsignal(WTERMSIG(status)) + ")";
+  return "exited with status " + std::to_string(WEXITSTATUS(status));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- public
+
+std::vector<std::string> SweepArgs::argv() const {
+  std::vector<std::string> v;
+  for (const auto& x : sets) v.push_back("--set=" + x);
+  for (const auto& x : sweeps) v.push_back("--sweep=" + x);
+  for (const auto& x : plugins) v.push_back("--plugin=" + x);
+  return v;
+}
+
+const std::string& build_id() {
+  static const std::string id = std::string("stylephase ") + STYLEPHASE_VERSION + " exe " +
+                                io::sha256_file("/proc/self/exe");
+  return id;
+}
+
+bool check_writable(const std::string& dir, const char* command) {
+  std::string err;
+  const std::string probe = dir + "/.stylephase-write-test";
+  if (!io::make_dirs(dir, &err) || !io::write_file_atomic(probe, "", &err)) {
+    std::fprintf(stderr, "stylephase %s: error: cannot write the output directory: %s\n", command, err.c_str());
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::remove(probe, ec);
+  return true;
+}
+
+std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
+  auto base = load_scene_only(a.file, a.sets);
+  if (!base.scene) {
+    *exit_code = base.exit_code;
+    return std::nullopt;
+  }
+  const spec::Scene& scene = *base.scene;
+  std::vector<Axis> axes;
+  for (const auto& sw : scene.experiment.sweeps) axes.push_back({sw.param, sw.values, sw.value_spans, false});
+  for (const auto& s : a.sweeps) {
+    Axis ax;
+    if (!parse_cli_sweep(s, &ax)) {
+      *exit_code = 2;
+      return std::nullopt;
+    }
+    auto it = std::find_if(axes.begin(), axes.end(), [&](const Axis& x) { return x.name == ax.name; });
+    if (it == axes.end()) axes.push_back(std::move(ax));
+    else if (it->from_cli) {
+      std::fprintf(stderr, "stylephase: error: --sweep %s is given twice\n", ax.name.c_str());
+      *exit_code = 2;
+      return std::nullopt;
+    } else *it = std::move(ax);
+  }
+  for (const auto& s : a.sets) {
+    const std::string name = s.substr(0, s.find('='));
+    for (const auto& ax : axes)
+      if (ax.name == name) {
+        std::fprintf(stderr, "stylephase: error: --set %s: '%s' is swept (%s); give it one way only\n", s.c_str(),
+                     name.c_str(), ax.from_cli ? "by --sweep" : "by the scene's `sweep` line");
+        *exit_code = 2;
+        return std::nullopt;
+      }
+  }
+  Grid g;
+  g.header.scene = a.file;
+  g.header.scene_sha256 = scene.files.empty() ? io::sha256_file(a.file) : scene.files[0].sha256;
+  if (g.header.scene_sha256.empty()) g.header.scene_sha256 = io::sha256_file(a.file);
+  for (const auto& ax : axes) g.header.swept.push_back(ax.name);
+  for (const auto& m : scene.experiment.metrics) g.header.metrics.push_back(m.name);
+  g.header.units.assign(axes.size(), "");
+  if (axes.empty()) return g;
+
+  // Cartesian product, in the order written (the last varies fastest); each point checked.
+  std::vector<size_t> idx(axes.size(), 0);
+  long failing = 0, count = 0;
+  std::set<std::string> seen;
+  for (;;) {
+    GridPoint pt;
+    pt.index = count++;
+    pt.sets = a.sets;
+    for (size_t i = 0; i < axes.size(); ++i) {
+      const std::string& v = axes[i].values[idx[i]];
+      pt.sets.push_back(axes[i].name + "=" + v);
+      pt.name += (i ? "," : "") + axes[i].name + "=" + v;
+    }
+    pt.dir = safe_dir_name(pt.name);
+    bool ok = true;
+    dsl::LoadOptions lo;
+    lo.overrides = parse_sets(pt.sets, &ok);
+    if (!ok) {
+      *exit_code = 2;
+      return std::nullopt;
+    }
+    dsl::LoadResult r = dsl::load_scene(a.file, lo);
+    if (!r.ok()) {
+      ++failing;
+      std::fputs(point_diagnostics(r, axes, idx, std::to_string(pt.index) + " (" + pt.name + ")", &seen).c_str(), stderr);
+    } else {
+      for (size_t i = 0; i < axes.size(); ++i) {
+        batch::SweptValue v{axes[i].name, axes[i].values[idx[i]], std::nullopt, ""};
+        auto it = r.scene->override_numbers.find(axes[i].name);
+        if (it != r.scene->override_numbers.end()) {
+          v.si = it->second.first;
+          v.unit = it->second.second == spec::Dim{} ? "1" : dsl::dim_text(it->second.second);
+          if (g.header.units[i].empty()) g.header.units[i] = v.unit;
+        }
+        pt.params.push_back(std::move(v));
+      }
+      pt.key = inputs_key(*r.scene, pt.sets, a.plugins);
+    }
+    g.points.push_back(std::move(pt));
+    size_t k = axes.size();
+    while (k > 0 && ++idx[k - 1] == axes[k - 1].values.size()) idx[--k] = 0;
+    if (k == 0) break;
+  }
+  if (failing) {
+    std::fprintf(stderr, "stylephase: error: %ld of %zu sweep points of %s do not check; nothing was run\n", failing,
+                 g.points.size(), a.file.c_str());
+    *exit_code = 1;
+    return std::nullopt;
+  }
+  return g;
+}
+
+int run_into(const std::string& file, const std::vector<std::string>& sets, const std::string& dir, bool quiet,
+             batch::PointRecord* record) {
+  const auto t0 = Clock::now();
+  std::string errors;
+  auto finish = [&](int rc) {
+    if (!record) return rc;
+    trim_error(*record);
+    record->wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    struct rusage ru {};
+    ::getrusage(RUSAGE_SELF, &ru);
+    record->max_rss_mb = double(ru.ru_maxrss) / 1024.0;
+    std::string err;
+    if (!io::write_file_atomic(dir + "/point.json", batch::point_json(*record), &err)) {
+      std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
+      return std::max(rc, 1);
+    }
+    return rc;
+  };
+  auto loaded = load_and_compile(file, sets, &errors);
+  if (!loaded.model) {
+    if (record) {
+      record->outcome = "failed";
+      record->error = errors;
+    }
+    return finish(loaded.exit_code ? loaded.exit_code : 1);
+  }
+  const run::Model& model = *loaded.model;
+  run::State state = run::make_state(model);
+  io::Recorder rec = run::make_recorder(model);
+  run::RunResult result = run::run(model, state, rec);
+  run::RunInfo info;
+  info.versions = {{"stylephase", STYLEPHASE_VERSION},
+                   {"bullet", STYLEPHASE_BULLET_VERSION},
+                   {"sundials", STYLEPHASE_SUNDIALS_VERSION},
+                   {"cgal", STYLEPHASE_CGAL_VERSION},
+                   {"eigen", STYLEPHASE_EIGEN_VERSION}};
+  info.command_line = {"stylephase", "run", file};
+  for (const auto& s : sets) info.command_line.push_back("--set=" + s);
+  std::string err;
+  if (!run::write_run_dir(dir, model, rec, result, info, &err)) {
+    std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
+    if (record) {
+      record->outcome = "failed";
+      record->error = err;
+    }
+    return finish(1);
+  }
+  const bool interrupted = run::stop_requested() && result.outcome.kind == run::Outcome::Kind::Error;
+  if (!quiet) {
+    const double sim = state.t;
+    std::printf("%s: %s; %.3f s simulated in %.3f s (%.1fx real time); wrote %s\n", file.c_str(),
+                result.outcome.describe().c_str(), sim, result.wall_time,
+                result.wall_time > 0 ? sim / result.wall_time : 0.0, dir.c_str());
+  }
+  if (record) {
+    using K = run::Outcome::Kind;
+    const K k = result.outcome.kind;
+    record->outcome = interrupted ? "missing"
+                      : k == K::Completed ? "completed"
+                      : k == K::Fell      ? "fell"
+                      : k == K::Diverged  ? "diverged"
+                                          : "failed";
+    record->complete = result.outcome.complete();
+    if (interrupted) {
+      char b[96];
+      std::snprintf(b, sizeof b, "interrupted at %.3f s by signal %d", state.t, int(g_signal ? g_signal : SIGTERM));
+      record->error = b;
+    } else if (!result.outcome.complete()) {
+      record->error = result.outcome.describe();
+    }
+    for (const auto& m : result.metrics)
+      record->metrics.emplace_back(m.name, m.defined && std::isfinite(m.value) ? std::optional<double>(m.value)
+                                                                               : std::nullopt);
+  }
+  if (interrupted) return finish(128 + int(g_signal ? g_signal : SIGTERM));
+  if (!result.outcome.complete()) print_run_failure(result.outcome);
+  return finish(result.outcome.complete() ? 0 : 1);
+}
+
+PointState point_state(const std::string& out, const GridPoint& p) {
+  PointState st = state_from_files(out, p);
+  std::string holder;
+  if (batch::claimed_by_other(out + "/" + p.dir + "/.claim", &holder)) {
+    st.state = "running";
+    st.holder = holder;
+    st.record = blank_record(p);
+    st.record.error = "running in " + holder;
+  }
+  return st;
+}
+
+int ExecResult::exit_code() const {
+  if (signal) return 128 + signal;
+  for (const auto& r : records)
+    if (r.outcome != "completed" && r.outcome != "fell") return 1;
+  return 0;
+}
+
+ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<long>& which, const ExecOptions& o) {
+  ExecResult res;
+  res.records.resize(which.size());
+  std::deque<size_t> pending;
+  size_t reused = 0;
+  for (size_t i = 0; i < which.size(); ++i) {
+    const GridPoint& p = grid.points[size_t(which[i])];
+    PointState st = o.collect_only ? point_state(o.out, p) : state_from_files(o.out, p);
+    res.records[i] = st.record;
+    if (o.collect_only) continue;
+    if (!o.force && st.state == "done") {
+      ++reused;
+      continue;
+    }
+    pending.push_back(i);
+  }
+  if (o.collect_only) return res;
+
+  Progress progress(which.size(), o.jobs, o.quiet);
+  for (size_t i = 0; i < reused; ++i) progress.finished("completed", -1);
+  progress.line(args.file + ": " + std::to_string(which.size()) + (which.size() == 1 ? " point" : " points") + " in " +
+                o.out + ": " + std::to_string(reused) + " reused (same inputs), " + std::to_string(pending.size()) +
+                " to run" + (pending.empty() ? "" : " with -j " + std::to_string(o.jobs)));
+
+  struct Active {
+    pid_t pid;
+    size_t i;
+    batch::Claim claim;
+    Clock::time_point start;
+  };
+  std::vector<Active> active;
+  struct Waiting {
+    size_t i;
+    Clock::time_point next_try;
+  };
+  std::vector<Waiting> waiting;
+  const SignalScope sig(on_parent_signal);
+  g_signal = 0;
+  const pid_t self = ::getpid();
+  const auto t0 = Clock::now();
+
+  auto point_label = [&](size_t i) {
+    const GridPoint& p = grid.points[size_t(which[i])];
+    return "point " + std::to_string(p.index) + " (" + p.name + ")";
+  };
+  // Claims point i and starts its process; false when it is not started (done elsewhere,
+  // claimed by another process, or an error).
+  auto start = [&](size_t i, bool was_waiting) -> bool {
+    const GridPoint& p = grid.points[size_t(which[i])];
+    const std::string pdir = o.out + "/" + p.dir;
+    std::string err, holder;
+    batch::Claim claim;
+    if (!io::make_dirs(pdir, &err) || !claim.take(pdir + "/.claim", batch::claimant_text(), &holder, &err)) {
+      if (!holder.empty()) {
+        if (!was_waiting) progress.line(point_label(i) + " is being run by " + holder + "; waiting for it");
+        waiting.push_back({i, Clock::now() + std::chrono::milliseconds(300)});
+        return false;
+      }
+      res.records[i].outcome = "failed";
+      res.records[i].error = err;
+      std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
+      progress.finished("failed", -1);
+      return false;
+    }
+    // Another process may have finished it meanwhile (then it is not run again, even with --force).
+    PointState st = state_from_files(o.out, p);
+    if (st.state == "done" && (!o.force || was_waiting)) {
+      res.records[i] = st.record;
+      progress.finished(st.record.outcome, -1);
+      progress.line(point_label(i) + ": " + describe_record(st.record) + " (run by another process)");
+      return false;
+    }
+    std::error_code ec;
+    std::filesystem::remove(pdir + "/point.json", ec);
+    std::filesystem::remove(pdir + "/manifest.json", ec);
+    std::vector<int> other_fds;
+    for (const auto& a : active) other_fds.push_back(a.claim.fd());
+    std::fflush(stdout);
+    std::fflush(stderr);
+    pid_t pid = ::fork();
+    if (pid < 0) {
+      res.records[i].outcome = "failed";
+      res.records[i].error = std::string("cannot start a process: ") + std::strerror(errno);
+      progress.finished("failed", -1);
+      return false;
+    }
+    if (pid == 0) child_main(args, p, pdir, self, other_fds);
+    active.push_back({pid, i, std::move(claim), Clock::now()});
+    if (o.jobs == 1 || which.size() == 1) progress.line(point_label(i) + ": started");
+    return true;
+  };
+  auto finish = [&](Active& a, int status, const struct rusage& ru) {
+    const GridPoint& p = grid.points[size_t(which[a.i])];
+    PointState st = state_from_files(o.out, p);
+    batch::PointRecord r = st.record;
+    const double wall = std::chrono::duration<double>(Clock::now() - a.start).count();
+    if (st.state == "missing" && r.error && *r.error == "not run") {
+      r.outcome = "failed";
+      r.error = "the point's process " + exit_text(status) + " without a record";
+      r.wall_s = wall;
+      r.max_rss_mb = double(ru.ru_maxrss) / 1024.0;
+    }
+    res.records[a.i] = r;
+    a.claim.release();
+    progress.finished(r.outcome, wall);
+    char b[64];
+    std::snprintf(b, sizeof b, " in %.2f s, %.0f MB", r.wall_s, r.max_rss_mb);
+    progress.line("[" + progress.counts() + "] " + point_label(a.i) + ": " + describe_record(r) + b);
+  };
+
+  while (!g_signal) {
+    while (int(active.size()) < o.jobs && !g_signal) {
+      bool started = false;
+      auto now = Clock::now();
+      auto w = std::find_if(waiting.begin(), waiting.end(), [&](const Waiting& x) { return x.next_try <= now; });
+      if (w != waiting.end()) {
+        size_t i = w->i;
+        waiting.erase(w);
+        started = start(i, true);
+      } else if (!pending.empty()) {
+        size_t i = pending.front();
+        pending.pop_front();
+        started = start(i, false);
+      } else {
+        break;
+      }
+      (void)started;
+    }
+    if (active.empty() && pending.empty() && waiting.empty()) break;
+    int status = 0;
+    struct rusage ru {};
+    pid_t pid;
+    while ((pid = ::wait4(-1, &status, WNOHANG, &ru)) > 0) {
+      auto it = std::find_if(active.begin(), active.end(), [&](const Active& a) { return a.pid == pid; });
+      if (it == active.end()) continue;
+      finish(*it, status, ru);
+      active.erase(it);
+    }
+    progress.set_running(active.size());
+    progress.draw();
+    struct timespec ts {0, 20 * 1000 * 1000};
+    ::nanosleep(&ts, nullptr);
+  }
+  if (g_signal) {
+    res.signal = g_signal;
+    progress.line(std::string("stylephase: ") + strsignal(g_signal) + ": stopping " + std::to_string(active.size()) +
+                  " running point(s); they are marked incomplete and run again next time");
+    for (auto& a : active) ::kill(a.pid, SIGTERM);
+    for (auto& a : active) {
+      int status = 0;
+      struct rusage ru {};
+      while (::wait4(a.pid, &status, 0, &ru) < 0 && errno == EINTR) {
+      }
+      finish(a, status, ru);
+    }
+    active.clear();
+    for (size_t i : pending) res.records[i].error = "not run (the sweep was interrupted)";
+    for (const auto& w : waiting) res.records[w.i].error = "not run (the sweep was interrupted)";
+  }
+  (void)t0;
+  return res;
+}
+
+bool write_sweep_records(const std::string& out, const Grid& grid, const std::vector<batch::PointRecord>& records) {
+  std::string err;
+  if (!io::write_file_atomic(out + "/sweep.csv", batch::sweep_csv(grid.header, records), &err) ||
+      !io::write_file_atomic(out + "/sweep.json", batch::sweep_json(grid.header, records), &err)) {
+    std::fprintf(stderr, "stylephase: error: %s\n", err.c_str());
+    return false;
+  }
+  return true;
+}
+
+bool write_batch_json(const std::string& out, const SweepArgs& a, long per_task) {
+  json j = {{"format", "stylephase-batch/1"}, {"scene", a.file}, {"sets", a.sets}, {"sweeps", a.sweeps},
+            {"plugins", a.plugins}, {"per_task", per_task}};
+  std::string err;
+  if (!io::write_file_atomic(out + "/batch.json", j.dump(2) + "\n", &err)) {
+    std::fprintf(stderr, "stylephase: error: %s\n", err.c_str());
+    return false;
+  }
+  return true;
+}
+
+bool read_batch_json(const std::string& out, SweepArgs* a, long* per_task, std::string* error) {
+  std::string text;
+  if (!io::read_file(out + "/batch.json", &text, error)) return false;
+  json j = json::parse(text, nullptr, false);
+  try {
+    if (j.is_discarded()) throw std::runtime_error("not JSON");
+    a->file = j.at("scene").get<std::string>();
+    a->sets = j.at("sets").get<std::vector<std::string>>();
+    a->sweeps = j.at("sweeps").get<std::vector<std::string>>();
+    a->plugins = j.at("plugins").get<std::vector<std::string>>();
+    *per_task = j.value("per_task", 1L);
+  } catch (const std::exception& e) {
+    *error = out + "/batch.json: not a batch record (" + e.what() + ")";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace sp::cli
