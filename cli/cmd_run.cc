@@ -68,7 +68,10 @@ int run_command(RunOptions o) {
   }
   int code = 0;
   auto grid = build_grid(o.sweep, &code);
-  if (!grid) return code;
+  if (!grid) {
+    if (code == 1) std::fprintf(stderr, "stylephase run: nothing was run\n");
+    return code;
+  }
   const long n = long(grid->points.size());
   if (n == 0) {
     if (o.point >= 0 || o.list_points || o.array_task || o.collect)

@@ -418,7 +418,7 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
     if (k == 0) break;
   }
   if (failing) {
-    std::fprintf(stderr, "stylephase: error: %ld of %zu sweep points of %s do not check; nothing was run\n", failing,
+    std::fprintf(stderr, "stylephase: error: %ld of %zu sweep points of %s do not check\n", failing,
                  g.points.size(), a.file.c_str());
     *exit_code = 1;
     return std::nullopt;
