@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/scene_loading.h"
@@ -58,10 +59,12 @@ bool time_per_point(const SubmitOptions& o, const Grid& g, double* seconds, doub
   auto loaded = load_scene_only(o.sweep.file, g.points[0].sets);
   if (!loaded.scene) return false;
   const double duration = loaded.scene->experiment.duration;
-  const double probe = std::min(duration, std::max(0.5, 200 * loaded.scene->experiment.step));
+  const double probe = std::min(duration, std::max(1.0, 1000 * loaded.scene->experiment.step));
   char setv[64];
   std::snprintf(setv, sizeof setv, "experiment.duration=%.9g s", probe);
-  std::vector<std::string> sets = g.points[0].sets;
+  std::vector<std::string> sets;
+  for (const auto& s : g.points[0].sets)
+    if (s.rfind("experiment.duration=", 0) != 0) sets.push_back(s);
   sets.push_back(setv);
   const std::string tmp = o.out + "/slurm/probe";
   batch::PointRecord rec;
@@ -74,12 +77,16 @@ bool time_per_point(const SubmitOptions& o, const Grid& g, double* seconds, doub
   int status = 0;
   while (pid > 0 && waitpid(pid, &status, 0) < 0) {
   }
-  std::string err;
-  bool ok = pid > 0 && batch::read_point_json(tmp + "/point.json", &rec, &err);
+  std::string err, manifest;
+  bool ok = pid > 0 && batch::read_point_json(tmp + "/point.json", &rec, &err) &&
+            io::read_file(tmp + "/manifest.json", &manifest, &err);
   std::error_code ec;
   std::filesystem::remove_all(tmp, ec);
   if (!ok) return false;
-  *seconds = rec.wall_s * duration / probe;
+  // Set-up (load, compile, write) once, the run loop's time scaled to the whole duration.
+  auto m = nlohmann::json::parse(manifest, nullptr, false);
+  const double loop = m.is_object() ? m.value("wall_time_s", rec.wall_s) : rec.wall_s;
+  *seconds = std::max(0.0, rec.wall_s - loop) + loop * duration / probe;
   *mb = rec.max_rss_mb;
   char b[128];
   std::snprintf(b, sizeof b, "probe: %.3g s of point 0 took %.3g s", probe, rec.wall_s);

@@ -21,3 +21,5 @@ foreach(t ${cli_tests})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:stylephase> ${PROJECT_SOURCE_DIR})
 endforeach()
+# Exit 77: Slurm is not installed (outside CI only; under CI=true the test fails instead).
+set_tests_properties(cli.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
