@@ -1,7 +1,7 @@
 // Speed-up of `stylephase run -j N` over `-j 1` on the same sweep, measured in this process:
 // the two are run alternately (fresh output directory, --force) and the medians compared.
 //   bench_sweep [--jobs N] [--reps R] [SCENE [RUN ARGS...]]
-// Default: tests/cli/batch_pendulum.sps with 8 points of 6 s simulated each. For the Fig. 17
+// Default: tests/cli/batch_pendulum.sps with 8 points of 100 s simulated each (about 0.5 s of wall time). For the Fig. 17
 // grid: bench_sweep --jobs 2 scenes/<grid>.sps
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     else rest.push_back(a);
   }
   if (rest.empty())
-    rest = {std::string(SP_SOURCE_DIR) + "/tests/cli/batch_pendulum.sps", "--set=experiment.duration=6 s",
+    rest = {std::string(SP_SOURCE_DIR) + "/tests/cli/batch_pendulum.sps", "--set=experiment.duration=100 s",
             "--sweep=amp=2,4,6,8,10,11,9,7deg"};
   const std::string out = (std::filesystem::temp_directory_path() / ("bench_sweep." + std::to_string(getpid()))).string();
   auto args_for = [&](int j) {

@@ -51,6 +51,9 @@ print("schema ok")
 PY
 check "sweep.json schema: every point with params (SI value, text), outcome, complete, error, metrics" "grep -q 'schema ok' schema.txt"
 
+sed -n '/^point,amp \[1\]/,/^```/p' "$src/docs/batch.md" | grep -v '^```' > doc.csv
+check "docs/batch.md's sweep.csv example is this run's" "cmp -s doc.csv ser/sweep.csv"
+
 "$sp" run p.sps -o par -j 2 -q; rc=$?
 check "-j 2 gives byte-identical sweep.json, sweep.csv and point files" "[ $rc -eq 0 ] && same_records par ser"
 
