@@ -1,31 +1,10 @@
-# The shared set-up of the imitation experiments of Sec. 4.3 (imitation.sps,
-# ablation_no_cop.sps, coupling_sweep.sps): robot, ground, observed walker, estimators,
-# adaptive pattern generator, PD servo, error E(t). The importing scene declares the gains
-# k_h, k_r, k_w and the observed second style's speed omega_fast (as `param`) before importing
-# this file and adds the experiment.
-# The robot starts with the sinusoidal walker (as scenes/walk.sps) and is handed over to the
-# pattern generator by `handover` (12-15 s), before the first switch of the observation.
-import "bodies/humanoid22.sps"
-import "style_phase_pg.sps"
-
-param cop_offset = 0 rad
-param omega_robot = 11.31 rad/s       # the pattern generator's own speed: walk.sps's measured gait (0.556 s cycle)
-param omega_slow = 11.0 rad/s         # its third style (from 37.5 s)
-# The learned model's phase origin relative to the walker's oscillator phase (alignment puts
-# phase 0 where the first training sequence starts): model phase = pg.phase + this.
-# Measured by scenes/measure_phase_offset.sps (atan2 of its off_sin, off_cos metrics).
-param model_phase_offset = -0.771 rad
-
-world { gravity = [0, 0, -9.81] m/s^2 }
-ground {
-  model = spring_damper
-  kp_z = 30000 N/m;  kd_z = 1000 N*s/m
-  kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
-}
-param drop = 0 m                       # initial height of the soles above the ground (initial condition)
-body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
-
-model walk = pattern_model { file = "models/walk26.model" }
+# The shared set-up of the in-model imitation experiments of Sec. 4.3 (imitation.sps,
+# ablation_no_cop.sps, coupling_sweep.sps): the observed walker is the learned model's own
+# output (observed_motion, three training styles), its phase and style estimated online;
+# the robot side (robot, ground, pattern generator, PD servo) is imitation_robot.sps. The
+# importing scene declares the gains k_h, k_r, k_w and the observed second style's speed
+# omega_fast (as `param`) before importing this file and adds the experiment.
+import "imitation_robot.sps"
 
 # The observed walker (Fig. 7a): three training styles, the second one faster.
 estimator observed = observed_motion {
@@ -37,35 +16,4 @@ estimator observed = observed_motion {
 }
 estimator user_motion = style_phase_em { model = walk; observe = observed.y
                                          Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7; error_time = 0 s }
-estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = omega_robot; cutoff = 8 Hz }
-
-# The pattern generator's phase pg: Eq. 6, dphi/dt = omega + k_h sin(phi_h - phi - offset)
-# + k_r sin(phi_cop - phi - cop_offset), with k_h on after the hand-over (15 s). With
-# adapt_omega > 0 (our extension, not in the paper) the observation term also moves the natural
-# frequency, d omega / dt = adapt_omega * k_h sin(phi_h - phi - offset), as in an
-# adaptive-frequency oscillator: Eq. 6's locked offset against a faster or slower observed
-# style, asin((omega_h - omega - CoP term) / k_h), then decays with time constant about
-# 1 / adapt_omega. adapt_omega = 0 is Eq. 6 as printed (the paper's experiments).
-param adapt_omega = 0 /s
-oscillator pg = style_phase_pg {
-  omega0 = omega_robot; k_h = k_h; k_r = k_r; adapt = adapt_omega; t_on = 15 s   # on after the hand-over
-  offset = model_phase_offset; cop_offset = cop_offset
-  observed = user_motion.phase; cop = cop.phase
-}
-style pg_style { model = walk; input user_motion.style gain k_w = k_w }   # Eq. 7
-
-controller pg_out = pattern { model = walk; phase = pg.phase; style = pg_style.w
-                              phase_offset = model_phase_offset }
-controller starter = sine_walker {
-  body = robot; phase = pg.phase
-  # the working gait of walk.sps, ramped in faster: sway from 1 s, steps from 4 s, stride from 8 s
-  roll_amplitude = 3 deg; lift_amplitude = 4 deg; step_amplitude = 2 deg; lift_offset = 3.14159 rad
-  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 1.5 deg
-  hip_roll_bias = 4 deg
-  sway_start = 1 s; step_start = 4 s; walk_start = 8 s
-}
-controller handover = signal_blend { a = starter.y; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
-controller robot_pd = pd { body = robot; joints = all; target = handover.y
-                           kp = 2000 N*m/rad; kd = 100 N*m*s/rad }
 controller err = tracking_error { a = pg_out.y; b = observed.y }
-
