@@ -22,6 +22,10 @@ std::unique_ptr<engine::Node> make_observed_motion(const spec::Node& n, engine::
 /// `tracking_error`: E(t) = |a - b| / D of two joint vectors (Fig. 11).
 std::unique_ptr<engine::Node> make_tracking_error(const spec::Node& n, engine::BuildContext& ctx);
 
+/// `recorded_pattern`: the joint pattern of a recorded walk at a phase signal (the simulated
+/// user's intended motion, Sec. 4.4).
+std::unique_ptr<engine::Node> make_recorded_pattern(const spec::Node& n, engine::BuildContext& ctx);
+
 /// `signal_blend`: y = (1 - g(t)) a + g(t) b, g a smooth ramp (hand-over between references).
 std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::BuildContext& ctx);
 

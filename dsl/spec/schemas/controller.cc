@@ -101,6 +101,25 @@ NodeSchema tracking_error_schema() {
   return s;
 }
 
+NodeSchema recorded_pattern_schema() {
+  NodeSchema s;
+  s.kind = "recorded_pattern";
+  s.category = Node::Category::Controller;
+  s.doc = "The joint pattern of a recorded walk (a CSV: time, phase, joint columns) at a phase signal";
+  s.params = {name_param("file", Value::Kind::String, true, "the recording (e.g. a run's signals.csv), relative to the scene"),
+              name_param("phase", Value::Kind::Signal, true, "the phase to replay it at (e.g. a phase oscillator)"),
+              number("phase_offset", dims::none, 0.0, "added to the phase before the look-up [rad]"),
+              name_param("time_column", Value::Kind::String, false, "time column (default t)"),
+              name_param("phase_column", Value::Kind::String, false, "phase column (default walker.phase)"),
+              name_param("columns", Value::Kind::String, false, "joint columns prefix: prefix[0], prefix[1], ... (default walker.y)"),
+              number("from", dims::time, 0.0, "first sample used (the steady part)"),
+              number("to", dims::time, 1e300, "last sample used"),
+              number("bins", dims::none, 100.0, "phase bins of the cycle")};
+  s.outputs = {{"y", -1, "the recorded joint values at the phase [rad]"},
+               {"phase", 1, "the phase looked up (input + phase_offset) [rad]"}};
+  return s;
+}
+
 NodeSchema signal_blend_schema() {
   NodeSchema s;
   s.kind = "signal_blend";
@@ -122,6 +141,7 @@ void register_controller_schemas(SchemaRegistry& reg) {
   reg.add(observed_motion_schema());
   reg.add(tracking_error_schema());
   reg.add(signal_blend_schema());
+  reg.add(recorded_pattern_schema());
 }
 
 }  // namespace sp::spec

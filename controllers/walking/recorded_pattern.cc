@@ -1,0 +1,96 @@
+#include "controllers/walking/recorded_pattern.h"
+
+#include <cmath>
+#include <algorithm>
+#include <numbers>
+
+namespace sp::walking {
+
+bool CyclePattern::from_recording(const pattern::CsvTable& table, const RecordingSelection& sel,
+                                  CyclePattern* out, std::string* error) {
+  const std::string& file = table.path;
+  const int it = table.find(sel.time_column), ip = table.find(sel.phase_column);
+  if (it < 0 || ip < 0) {
+    *error = file + ": no column '" + (it < 0 ? sel.time_column : sel.phase_column) + "'";
+    return false;
+  }
+  std::vector<int> cols;
+  for (int j = 0;; ++j) {
+    const int c = table.find(sel.prefix + "[" + std::to_string(j) + "]");
+    if (c < 0) break;
+    cols.push_back(c);
+  }
+  if (cols.empty()) {
+    *error = file + ": no joint columns '" + sel.prefix + "[0]', '" + sel.prefix + "[1]', ...";
+    return false;
+  }
+  if (sel.bins < 8) {
+    *error = file + ": at least 8 phase bins are needed";
+    return false;
+  }
+  const double two_pi = 2 * std::numbers::pi;
+  const int nb = sel.bins, nj = static_cast<int>(cols.size());
+  std::vector<std::vector<double>> sum(nb, std::vector<double>(nj, 0.0));
+  std::vector<int> count(nb, 0);
+  double first_phase = NAN, last_phase = NAN;
+  for (int r = 0; r < table.rows(); ++r) {
+    const double t = table.columns[it][r];
+    if (!(t >= sel.from && t <= sel.to)) continue;
+    const double phi = table.columns[ip][r];
+    if (!std::isfinite(phi)) {
+      *error = file + ":" + std::to_string(table.lines[r]) + ": phase '" + sel.phase_column + "' is not finite";
+      return false;
+    }
+    if (std::isnan(first_phase)) first_phase = phi;
+    last_phase = phi;
+    double u = std::fmod(phi, two_pi);
+    if (u < 0) u += two_pi;
+    const int k = std::min(nb - 1, static_cast<int>(u / two_pi * nb));
+    for (int j = 0; j < nj; ++j) {
+      const double v = table.columns[cols[j]][r];
+      if (!std::isfinite(v)) {
+        *error = file + ":" + std::to_string(table.lines[r]) + ": '" + table.names[cols[j]] + "' is not finite";
+        return false;
+      }
+      sum[k][j] += v;
+    }
+    ++count[k];
+  }
+  for (int k = 0; k < nb; ++k) {
+    if (count[k] == 0) {
+      *error = file + ": no sample with phase in bin " + std::to_string(k) + " of " + std::to_string(nb) +
+               " between t = " + std::to_string(sel.from) + " s and the end: the recording must cover whole "
+               "cycles (record longer or more often, or use fewer bins)";
+      return false;
+    }
+    for (double& v : sum[k]) v /= count[k];
+  }
+  out->joints_ = nj;
+  out->values_ = std::move(sum);
+  // The phase column may be wrapped (the recorder wraps phases): count cycles by the bins'
+  // coverage when it is, by the unwrapped span when it is not.
+  const double span = last_phase - first_phase;
+  out->cycles_ = span > two_pi ? static_cast<int>(span / two_pi) : 1;
+  return true;
+}
+
+void CyclePattern::eval(double phi, double* y) const {
+  const int nb = bins();
+  const double two_pi = 2 * std::numbers::pi;
+  double u = std::fmod(phi, two_pi);
+  if (u < 0) u += two_pi;
+  // Bin k's value sits at phase 2 pi (k + 0.5) / nb.
+  const double x = u / two_pi * nb - 0.5;
+  const double fl = std::floor(x);
+  const double s = x - fl;
+  const int k1 = ((static_cast<int>(fl) % nb) + nb) % nb;
+  const int k0 = (k1 + nb - 1) % nb, k2 = (k1 + 1) % nb, k3 = (k1 + 2) % nb;
+  const double s2 = s * s, s3 = s2 * s;
+  // Catmull-Rom weights.
+  const double w0 = -0.5 * s3 + s2 - 0.5 * s, w1 = 1.5 * s3 - 2.5 * s2 + 1.0;
+  const double w2 = -1.5 * s3 + 2.0 * s2 + 0.5 * s, w3 = 0.5 * s3 - 0.5 * s2;
+  const std::vector<double>&a = values_[k0], &b = values_[k1], &c = values_[k2], &d = values_[k3];
+  for (int j = 0; j < joints_; ++j) y[j] = w0 * a[j] + w1 * b[j] + w2 * c[j] + w3 * d[j];
+}
+
+}  // namespace sp::walking
