@@ -32,6 +32,7 @@ bool CyclePattern::from_recording(const pattern::CsvTable& table, const Recordin
   const int nb = sel.bins, nj = static_cast<int>(cols.size());
   std::vector<std::vector<double>> sum(nb, std::vector<double>(nj, 0.0));
   std::vector<int> count(nb, 0);
+  std::vector<double> phase_sum(nb, 0.0);   // of each sample's phase within the cycle
   double first_phase = NAN, last_phase = NAN;
   for (int r = 0; r < table.rows(); ++r) {
     const double t = table.columns[it][r];
@@ -54,6 +55,7 @@ bool CyclePattern::from_recording(const pattern::CsvTable& table, const Recordin
       }
       sum[k][j] += v;
     }
+    phase_sum[k] += u;
     ++count[k];
   }
   for (int k = 0; k < nb; ++k) {
@@ -65,6 +67,19 @@ bool CyclePattern::from_recording(const pattern::CsvTable& table, const Recordin
     }
     for (double& v : sum[k]) v /= count[k];
   }
+  // A bin's mean sits at its samples' mean phase, not at its centre (a few samples per bin
+  // and cycle): move it to the centre along the slope between the neighbouring bins' means.
+  std::vector<double> at(nb);
+  for (int k = 0; k < nb; ++k) at[k] = phase_sum[k] / count[k];
+  std::vector<std::vector<double>> centred = sum;
+  for (int k = 0; k < nb; ++k) {
+    const int a = (k + nb - 1) % nb, b = (k + 1) % nb;
+    double span = at[b] - at[a];
+    if (span <= 0) span += two_pi;   // across the cycle's end
+    const double shift = two_pi * (k + 0.5) / nb - at[k];
+    for (int j = 0; j < nj; ++j) centred[k][j] += shift * (sum[b][j] - sum[a][j]) / span;
+  }
+  sum = std::move(centred);
   out->joints_ = nj;
   out->values_ = std::move(sum);
   // The phase column may be wrapped (the recorder wraps phases): count cycles by the bins'
