@@ -9,6 +9,8 @@
 # k_h, k_r, k_w and omega_fast.
 import "imitation_robot.sps"
 
+model walk = pattern_model { file = "models/walk26.model" }
+
 param blend = 0.5 s                    # smooth switch between two recordings
 # What was recorded: the test walks' joint targets "walker.y" (recorded as the training data
 # were, docs/results-walking.md) or their measured angles "robot.joints.angle" (with the PD
@@ -17,13 +19,11 @@ param recorded_columns = "walker.y"
 oscillator human_phase = phase {
   omega = schedule step { 0 s: omega_robot, 25 s: omega_fast, 37.5 s: omega_slow }
 }
-for (name, file) in [(test_a, "recordings/test_a.csv"), (test_b, "recordings/test_b.csv"),
-                     (test_c, "recordings/test_c.csv")] {
-  controller {name} = recorded_pattern { file = file; phase = human_phase.phase
-                                         columns = recorded_columns; from = 30 s }
+controller observed = recorded_pattern {
+  recordings = "recordings/test_a.csv, recordings/test_b.csv, recordings/test_c.csv"
+  phase = human_phase.phase; columns = recorded_columns; from = 30 s
+  sequence = [0, 1, 2]; switch_at = [25, 37.5] s; blend = blend
 }
-controller observed_ab = signal_blend { a = test_a.y; b = test_b.y; size = 22; start = 25 s; ramp = blend }
-controller observed = signal_blend { a = observed_ab.y; b = test_c.y; size = 22; start = 37.5 s; ramp = blend }
 
 estimator user_motion = style_phase_em { model = walk; observe = observed.y
                                          Q = diag(0.001, 0.01); R = 0.2; lambda = 0.7; error_time = 0 s }

@@ -1,9 +1,9 @@
 # The robot side of the imitation experiments of Sec. 4.3, shared by every observation:
 # robot, ground, pattern model, CoP phase, the adaptive pattern generator (phase pg, style
 # pg_style, pattern pg_out), the sinusoidal starter, the hand-over and the PD servo. The
-# importing file declares the gains k_h, k_r, k_w (and omega_fast) as `param`, and an
-# estimator named `user_motion` (outputs phase and style, in the model's coordinates) that
-# observes the walker being imitated:
+# importing file declares the gains k_h, k_r, k_w (and omega_fast) as `param`, the pattern
+# model `walk` (the pattern generator's joint targets), and an estimator named `user_motion`
+# (outputs phase and style, in the model's coordinates) that observes the walker being imitated:
 #   imitation_setup.sps           the in-model observation (the learned model's own output)
 #   imitation_recorded_setup.sps  recorded test walks replayed on a fixed-base human (Fig. 2b)
 #   imitation_human_setup.sps     a human walking beside the robot, its angles measured
@@ -26,8 +26,6 @@ ground {
 }
 param drop = 0 m                       # initial height of the soles above the ground (initial condition)
 body robot = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
-
-model walk = pattern_model { file = "models/walk26.model" }
 
 estimator cop = cop_phase { signal = robot.cop_heading[1]; omega = omega_robot; cutoff = 8 Hz }
 

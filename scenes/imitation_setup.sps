@@ -6,6 +6,8 @@
 # omega_fast (as `param`) before importing this file and adds the experiment.
 import "imitation_robot.sps"
 
+model walk = pattern_model { file = "models/walk26.model" }
+
 # The observed walker (Fig. 7a): three training styles, the second one faster.
 estimator observed = observed_motion {
   model = walk

@@ -3,7 +3,11 @@
 #   26 walks of scenes/walk.sps, one per line of scenes/training/styles.txt (--set overrides of
 #   amplitudes and biases), each 60 s; the steady part (t >= 30 s) of every walk's joint
 #   angles goes to runs/training/sNN.csv; `stylephase learn` keeps 98 % of the energy and
-#   writes scenes/models/walk26.model (printing J and the energy table).
+#   writes scenes/models/walk26.model (printing J and the energy table); a second model,
+#   scenes/models/walk26_stacked.model, is learned from the same walks on the targets AND the
+#   measured joint angles stacked (44 channels, one style space and phase origin): estimators
+#   that observe measured angles use its `channels = "robot.joints.angle"` view, the pattern
+#   generator its `channels = "walker.y"` view (docs/learning.md, "Channel subsets").
 # Usage: tools/make_training_data.sh [stylephase binary]   (default build/stylephase)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,6 +16,7 @@ cd "$root"   # relative paths: the model's provenance names runs/training/sNN.cs
 out=${SP_TRAINING_DIR:-runs/training}
 styles=$root/scenes/training/styles.txt
 model=${SP_TRAINING_MODEL:-$root/scenes/models/walk26.model}
+stacked=${SP_TRAINING_STACKED_MODEL:-$root/scenes/models/walk26_stacked.model}
 steady_from=30
 mkdir -p "$out" "$(dirname "$model")"
 
@@ -41,3 +46,5 @@ if [[ $n -ne 26 ]]; then
   exit 1
 fi
 "$bin" learn "$out"/s[0-9][0-9].csv -o "$model" --energy 0.98 --units rad --columns "$columns"
+"$bin" learn "$out"/s[0-9][0-9].csv -o "$stacked" --energy 0.98 --units rad \
+  --columns "$(seq -s, -f 'walker.y[%g]' 0 21),$(seq -s, -f 'robot.joints.angle[%g]' 0 21)"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "controllers/pattern/channel_subset.h"
 #include "controllers/pattern/model_file.h"
 
 namespace sp::pattern {
@@ -66,7 +67,19 @@ std::shared_ptr<const LearnedModel> model_of_scene_node(const std::string& model
   const std::string path = std::filesystem::exists(f->str, ec) ? f->str : ctx.resolve_path(f->str, f->span);
   std::string err;
   auto model = load_model_cached(path, &err);
-  if (!model) ctx.error(f->span, "model '" + model_node + "': " + err);
+  if (!model) {
+    ctx.error(f->span, "model '" + model_node + "': " + err);
+    return nullptr;
+  }
+  // `channels`: a view of some of the file's channels (controllers/pattern/channel_subset.h).
+  if (const spec::Value* c = m->param("channels"); c && !c->str.empty()) {
+    LearnedModel sub;
+    if (!channel_subset(*model, c->str, &sub, &err)) {
+      ctx.error(c->span, "model '" + model_node + "': " + err);
+      return nullptr;
+    }
+    return std::make_shared<const LearnedModel>(std::move(sub));
+  }
   return model;
 }
 

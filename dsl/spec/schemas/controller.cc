@@ -105,10 +105,13 @@ NodeSchema recorded_pattern_schema() {
   NodeSchema s;
   s.kind = "recorded_pattern";
   s.category = Node::Category::Controller;
-  s.doc = "The joint pattern of a recorded walk (a CSV: time, phase, joint columns) at a phase signal";
-  s.params = {name_param("file", Value::Kind::String, true, "the recording (e.g. a run's signals.csv), relative to the scene"),
-              name_param("phase", Value::Kind::Signal, true, "the phase to replay it at (e.g. a phase oscillator)"),
+  s.doc = "Recorded walks (CSV: time, phase, joint columns) replayed at a phase signal, a sequence of them switched at given times";
+  s.params = {name_param("recordings", Value::Kind::String, true, "comma-separated CSV files (e.g. runs' signals.csv), relative to the scene file"),
+              name_param("phase", Value::Kind::Signal, true, "the phase to replay them at (e.g. a phase oscillator)"),
               number("phase_offset", dims::none, 0.0, "added to the phase before the look-up [rad]"),
+              vector_param("sequence", dims::none, "indices into recordings, one per segment (default [0])"),
+              vector_param("switch_at", dims::time, "start of every segment after the first [s]"),
+              number("blend", dims::time, 1.0, "half-cosine blend from one segment to the next"),
               name_param("time_column", Value::Kind::String, false, "time column (default t)"),
               name_param("phase_column", Value::Kind::String, false, "phase column (default walker.phase)"),
               name_param("columns", Value::Kind::String, false, "joint columns prefix: prefix[0], prefix[1], ... (default walker.y)"),
@@ -116,7 +119,8 @@ NodeSchema recorded_pattern_schema() {
               number("to", dims::time, 1e300, "last sample used"),
               number("bins", dims::none, 100.0, "phase bins of the cycle")};
   s.outputs = {{"y", -1, "the recorded joint values at the phase [rad]"},
-               {"phase", 1, "the phase looked up (input + phase_offset) [rad]"}};
+               {"phase", 1, "the phase looked up (input + phase_offset) [rad]"},
+               {"segment", 1, "the segment being replayed (fractional while blending)"}};
   return s;
 }
 

@@ -17,7 +17,9 @@ void register_pattern_schemas(SchemaRegistry& reg) {
   model.category = Node::Category::Model;
   model.doc = "A learned style-phase observation model (a file written by `stylephase learn`).";
   model.params = {param("file", Value::Kind::String, true,
-                        "model file, relative to the scene file that names it")};
+                        "model file, relative to the scene file that names it"),
+                  param("channels", Value::Kind::String, false,
+                        "only the channels named so (prefix of 'prefix[i]'), e.g. the measured angles of a model learned on targets and angles")};
   reg.add(std::move(model));
 
   NodeSchema pg;

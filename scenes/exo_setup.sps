@@ -1,0 +1,73 @@
+# The user-exoskeleton system of Sec. 4.1 and 4.4 (Figs. 3, 5; issue 13): the simulated user
+# (user_setup.sps) wears a full-body exoskeleton robot `exo` of the same kinematics (22 DOF,
+# 1.58 m, 60 kg, Fig. 3). The assistance reaches the user only through 11 cuffs (Eq. 19):
+# pelvis, thighs, shanks, upper arms and forearms Kp_cs = 150 N/m, Kd_cs = 5 N s/m, feet
+# 3000 N/m and 100 N s/m. Both bodies stand on the paper's ground with their own soles: the
+# exoskeleton's foot plates and the user's soles start at the same place (the user's foot in
+# the exoskeleton's shoe), each with its 8 corner contacts, so the ground reaction splits
+# between them by the springs' compression (there is no contact between the two bodies but
+# the cuffs).
+# The exoskeleton's controller (Fig. 5): the style-phase EM estimator reads the user's
+# MEASURED joint angles (Q = diag(0.001, 0.01), R = 0.2 I, lambda = 0.9) and predicts the
+# user's phase dt_pred ahead (Eq. 12); the CoP phase of the exoskeleton's own feet; the
+# adaptive pattern generator, Eq. 6 with k_h on the predicted user phase and k_r on the CoP
+# phase, and Eq. 7's style adaptation K_w; the exoskeleton's PD servo Kp = 3000, Kd = 100
+# tracks the pattern. The estimator observes through the measured-angle channels of the
+# stacked model and the pattern generator outputs its target channels (one style space and
+# phase origin, docs/learning.md). Like the user, the exoskeleton starts with the sinusoidal
+# walker on its pattern generator's phase and is handed over to the pattern at 12-15 s; k_h
+# and K_w act from 15 s.
+# The importing scene declares the user's gait (user_gaits.sps or its own), model_file,
+# model_phase_offset, and may --set the gains below.
+import "user_setup.sps"
+import "style_phase_pg.sps"
+
+param k_h = 20 /s
+param k_r = 40 /s
+param k_w = 0.5 /s
+param dt_pred = 100 ms
+param exo_kp = 3000 N*m/rad
+param exo_kd = 100 N*m*s/rad
+param cuff = 1                         # scales every cuff's stiffness and damping (0: no assistance)
+param cuff_kp = 150 N/m
+param cuff_kd = 5 N*s/m
+param foot_kp = 3000 N/m
+param foot_kd = 100 N*s/m
+
+body exo = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
+
+coupling cuff_pelvis { a = exo.pelvis @ [0, 0, 0] m; b = user.pelvis @ [0, 0, 0] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+for s in [l, r] {
+  coupling cuff_{s}_thigh { a = exo.{s}_hip_pitch @ [0, 0, -0.19] m; b = user.{s}_hip_pitch @ [0, 0, -0.19] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+  coupling cuff_{s}_shank { a = exo.{s}_knee @ [0, 0, -0.19] m; b = user.{s}_knee @ [0, 0, -0.19] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+  coupling cuff_{s}_foot { a = exo.{s}_foot @ [0.07, 0, 0] m; b = user.{s}_foot @ [0.07, 0, 0] m; kp = cuff * foot_kp; kd = cuff * foot_kd }
+  coupling cuff_{s}_upper_arm { a = exo.{s}_shoulder_yaw @ [0, 0, -0.14] m; b = user.{s}_shoulder_yaw @ [0, 0, -0.14] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+  coupling cuff_{s}_forearm { a = exo.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+}
+
+model user_model = pattern_model { file = model_file; channels = "robot.joints.angle" }   # what is measured
+model exo_model = pattern_model { file = model_file; channels = "walker.y" }              # what is commanded
+
+estimator user_est = style_phase_em { model = user_model; observe = user.joints.angle
+                                      Q = diag(0.001, 0.01); R = 0.2; lambda = 0.9; error_time = 0 s
+                                      prediction = dt_pred }
+estimator exo_cop = cop_phase { signal = exo.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
+
+oscillator pg = style_phase_pg {
+  omega0 = omega_h; k_h = k_h; k_r = k_r; t_on = 15 s
+  offset = model_phase_offset; cop_offset = 0
+  observed = user_est.phase_pred; cop = exo_cop.phase
+}
+style pg_style { model = exo_model; input user_est.style gain k_w = when(t > 15 s, k_w, 0 /s) }
+controller pg_out = pattern { model = exo_model; phase = pg.phase; style = pg_style.w; phase_offset = model_phase_offset }
+controller exo_starter = sine_walker {
+  body = exo; phase = pg.phase
+  roll_amplitude = starter_roll; lift_amplitude = starter_lift; step_amplitude = starter_stride
+  lift_offset = starter_lift_offset
+  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 1.5 deg
+  hip_roll_bias = 4 deg
+  sway_start = 1 s; step_start = 4 s; walk_start = 8 s
+}
+controller exo_handover = signal_blend { a = exo_starter.y; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
+controller exo_pd = pd { body = exo; joints = all; target = exo_handover.y; kp = exo_kp; kd = exo_kd }
+controller user_track = tracking_error { a = user_intent.y; b = user.joints.angle }

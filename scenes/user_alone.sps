@@ -1,0 +1,26 @@
+# The simulated user walking alone (issue 12, Sec. 4.4; user_setup.sps): the intention replays
+# recorded walks at omega_h and the user tracks it with its PD servo, its phase coupled to its
+# CoP phase. High gains (Kp 2000, Kd 10) by default; the paper's low-gain user:
+#   stylephase run scenes/user_alone.sps --set user_kp=800N*m/rad --set user_kd=5N*m*s/rad
+# The metrics are the denominators of Fig. 17's torque ratio (mean total |u|) and the
+# tracking quality of Fig. 15.
+import "user_gaits.sps"
+import "user_setup.sps"
+
+controller user_track = tracking_error { a = user_intent.y; b = user.joints.angle }
+
+experiment user_alone {
+  duration = 60 s
+  step = 0.5 ms
+  record_every = 10 ms
+  record = [user.base.pos, user.base.height, user_phase.phase, user_cop.phase, user.cop, user_intent.y,
+            user.joints.angle, user.joints.torque, user.torque_total, user_track.error]
+  fall when user.base.height < 0.5 m
+  metric forward = final(user.base.pos[0])
+  metric lateral = final(user.base.pos[1])
+  metric speed = mean(user.base.linvel[0]) from 20 s
+  # joint tracking: rms over joints (E(t) x sqrt(D) is the joint-vector norm; E is |a - b| / D)
+  metric tracking_rmse = rms(user_track.error * 22 / sqrt(22)) from 20 s
+  metric torque_mean = mean(user.torque_total) from 20 s
+  metric cop_lock = mean(abs(wrap(user_cop.phase - user_phase.phase - user_cop_offset))) from 20 s
+}

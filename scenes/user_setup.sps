@@ -1,0 +1,47 @@
+# The simulated user of Sec. 4.4 (issue 12): a 22-DOF human body (the humanoid22 segment model, 1.58 m and 60 kg "like the robot", Fig. 3)
+# that walks by tracking its *intended* joint pattern with its own PD servo. The intention is
+# taken from recorded walks (scenes/recordings/, tools/record_walks.sh), not from the learned
+# model: a `recorded_pattern` node replays a sequence of recordings (user_sequence, switched at
+# user_switch_at and blended over user_blend) at the phase of `user_phase`, an oscillator at the
+# user's speed omega_h coupled to the user's own CoP phase ("without the exoskeleton robot,
+# coordination with the CoP trajectory is implemented for the user model to stabilize
+# walking"). The user starts from standing with the sinusoidal walker on the same phase and
+# is handed over to the recordings at 12-15 s (as the imitation's robot is).
+# The importing scene declares omega_h, user_recordings, user_sequence, user_switch_at and the
+# walker gait of the starter (the gait the recordings were made with), then adds the rest.
+import "bodies/humanoid22.sps"
+
+param user_kp = 2000 N*m/rad           # "high" gains (NOTES.md item 8); "low": 800 and 5
+param user_kd = 10 N*m*s/rad
+param user_k_r = 40 /s                 # the user's phase coupled to its CoP phase
+param user_cop_offset = 0 rad
+param user_blend = 1 s
+param drop = 0 m                       # initial height of the soles above the ground (initial condition)
+
+world { gravity = [0, 0, -9.81] m/s^2 }
+ground {
+  model = spring_damper
+  kp_z = 30000 N/m;  kd_z = 1000 N*s/m
+  kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
+}
+body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
+
+estimator user_cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
+oscillator user_phase = phase {
+  omega = omega_h
+  input user_cop.phase gain k_r_user = user_k_r offset user_cop_offset
+}
+controller user_intent_rec = recorded_pattern {
+  recordings = user_recordings; phase = user_phase.phase; from = 30 s
+  sequence = user_sequence; switch_at = user_switch_at; blend = user_blend
+}
+controller user_starter = sine_walker {
+  body = user; phase = user_phase.phase
+  roll_amplitude = starter_roll; lift_amplitude = starter_lift; step_amplitude = starter_stride
+  lift_offset = starter_lift_offset
+  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 1.5 deg
+  hip_roll_bias = 4 deg
+  sway_start = 1 s; step_start = 4 s; walk_start = 8 s
+}
+controller user_intent = signal_blend { a = user_starter.y; b = user_intent_rec.y; size = 22; start = 12 s; ramp = 3 s }
+controller user_pd = pd { body = user; joints = all; target = user_intent.y; kp = user_kp; kd = user_kd }
