@@ -4,3 +4,5 @@ foreach(b ${bench_srcs})
   get_filename_component(n ${b} NAME_WE)
   sp_add_bench(${n} ${b} stylephase_dsl stylephase_engine stylephase_controllers)
 endforeach()
+# The closed-loop bench loads scenes as the CLI does (cli/scene_loading.cc).
+target_sources(bench_assist PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)

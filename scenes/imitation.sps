@@ -46,6 +46,9 @@ experiment imitation {
   metric lock_est_second_style = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 30 s to 37.5 s
   metric lock_est_third_style = mean(abs(wrap(pg.phase + model_phase_offset - user_motion.phase))) from 42.5 s
   metric cop_lock = mean(abs(wrap(cop.phase - pg.phase - cop_offset))) from 20 s
+  # The estimator against the observed walker's true phase (model coordinates), as
+  # imitation_recorded.sps and imitation_human.sps measure it.
+  metric est_phase_rmse = rms(wrap(user_motion.phase - observed.phase)) from 5 s
   metric forward = final(robot.base.pos[0])
   metric speed = mean(robot.base.linvel[0]) from 20 s
 }
