@@ -127,8 +127,8 @@ echo
 echo "## Phase origin of the model"
 echo
 c=$(metric phase_offset off_cos); s=$(metric phase_offset off_sin)
-used=$(sed -n 's/^param model_phase_offset = \([-0-9.]*\) rad.*/\1/p' "$root/scenes/imitation_setup.sps")
-echo "measured atan2(off_sin, off_cos) = $(awk -v s="$s" -v c="$c" 'BEGIN{printf "%.3f rad (consistency %.3f)", atan2(s, c), sqrt(s*s + c*c)}'); imitation_setup.sps uses $used rad."
+used=$(sed -n 's/^param model_phase_offset = \([-0-9.]*\) rad.*/\1/p' "$root/scenes/imitation_robot.sps")
+echo "measured atan2(off_sin, off_cos) = $(awk -v s="$s" -v c="$c" 'BEGIN{printf "%.3f rad (consistency %.3f)", atan2(s, c), sqrt(s*s + c*c)}'); imitation_robot.sps uses $used rad."
 echo
 echo "## Imitation (scenes/imitation.sps, 50 s; observed speeds 11.31 / 12.5 / 11.0 rad/s)"
 echo
@@ -211,7 +211,7 @@ echo "**$falls falls in 10.**"
 echo
 echo "## Extension: the natural frequency adapted by the observation term (\`--set adapt_omega=0.2/s\`)"
 echo
-echo "Not in the paper: d omega / dt = adapt_omega * k_h sin(phi_h - phi - offset) (imitation_setup.sps). (k_h = 0 leaves omega fixed, so (0, 40, 100) is the row above.) Phase lock as above, against the true observed phase (in brackets: against the estimate)."
+echo "Not in the paper: d omega / dt = adapt_omega * k_h sin(phi_h - phi - offset) (imitation_robot.sps). (k_h = 0 leaves omega fixed, so (0, 40, 100) is the row above.) Phase lock as above, against the true observed phase (in brackets: against the estimate)."
 echo
 echo "| {k_h, k_r, k_w} | outcome | E mean [rad] | E 25-37.5 s | lock 20-25 s | lock 30-37.5 s | lock 42.5-50 s | CoP lock | forward [m] | speed [m/s] |"
 echo "|---|---|---|---|---|---|---|---|---|---|"

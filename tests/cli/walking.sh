@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The walking experiments through `stylephase run` (the real run loop), issue 7: the
-# sinusoidal walker walks 60 s; the model's phase origin in imitation_setup.sps is the one the
+# sinusoidal walker walks 60 s; the model's phase origin in imitation_robot.sps is the one the
 # shipped model measures; the imitation (30, 40, 100) completes 50 s locked to the observation
 # before the first and after the last switch (with adapt_omega = 0.2 /s also in the faster
 # second style), and gives byte-identical output when run twice; E falls from k_h = 10 to 100; without the CoP coupling (k_r = 0) the
@@ -29,10 +29,10 @@ is "$(metric walk forward)" ">" 3.0 || bad "walk.sps forward $(metric walk forwa
 lat=$(metric walk lateral); is "${lat#-}" "<" 1.0 || bad "walk.sps lateral drift $lat m"
 
 run offset measure_phase_offset.sps
-used=$(sed -n 's/^param model_phase_offset = \([-0-9.]*\) rad.*/\1/p' scenes/imitation_setup.sps)
+used=$(sed -n 's/^param model_phase_offset = \([-0-9.]*\) rad.*/\1/p' scenes/imitation_robot.sps)
 got=$(awk -v s="$(metric offset off_sin)" -v c="$(metric offset off_cos)" 'BEGIN { printf "%.4f", atan2(s, c) }')
 d=$(awk -v a="$got" -v b="$used" 'BEGIN { d = a - b; print (d < 0 ? -d : d) }')
-is "$d" "<" 0.05 || bad "model phase offset measured $got rad, imitation_setup.sps uses $used rad"
+is "$d" "<" 0.05 || bad "model phase offset measured $got rad, imitation_robot.sps uses $used rad"
 
 run imit imitation.sps
 [ "$(outcome imit)" = completed ] || bad "imitation (30, 40, 100): $(outcome imit)"
