@@ -28,7 +28,7 @@ struct SubmitOptions {
   std::string out;
   bool slurm = false;
   long per_task = 0;       ///< 0: chosen from the time per point
-  double task_seconds = 60;  ///< target work per task when choosing per_task
+  double task_seconds = 10;  ///< target work per task: ~10x the scheduler's start-up of a task
   bool force = false;
   bool dry_run = false;
   std::vector<std::string> sbatch_args;
@@ -210,7 +210,7 @@ void add_submit_command(CLI::App& app, int* exit_code) {
   sub->add_flag("--slurm", o->slurm, "submit to Slurm with sbatch (required)");
   sub->add_option("--per-task", o->per_task, "sweep points per array task (default: about --task-seconds of work)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--task-seconds", o->task_seconds, "work per array task when choosing --per-task (default 60)")
+  sub->add_option("--task-seconds", o->task_seconds, "work per array task when choosing --per-task (default 10: about 10x a task's start-up)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--force", o->force, "rerun every point, even those done with the same inputs");
   sub->add_flag("--dry-run", o->dry_run, "write the scripts and print the sbatch commands; submit nothing");
