@@ -355,16 +355,29 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
       return std::nullopt;
     } else *it = std::move(ax);
   }
+  // --set of a name the scene sweeps fixes it: that sweep is dropped (with --sweep as well: an error).
   for (const auto& s : a.sets) {
     const std::string name = s.substr(0, s.find('='));
-    for (const auto& ax : axes)
-      if (ax.name == name) {
-        std::fprintf(stderr, "stylephase: error: --set %s: '%s' is swept (%s); give it one way only\n", s.c_str(),
-                     name.c_str(), ax.from_cli ? "by --sweep" : "by the scene's `sweep` line");
-        *exit_code = 2;
-        return std::nullopt;
-      }
+    auto it = std::find_if(axes.begin(), axes.end(), [&](const Axis& x) { return x.name == name; });
+    if (it == axes.end()) continue;
+    if (it->from_cli) {
+      std::fprintf(stderr, "stylephase: error: --set %s and --sweep %s: give '%s' one way only\n", s.c_str(),
+                   name.c_str(), name.c_str());
+      *exit_code = 2;
+      return std::nullopt;
+    }
+    axes.erase(it);
   }
+  for (const auto& ax : axes)
+    for (size_t i = 0; i < ax.values.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (ax.values[i] == ax.values[j]) {
+          const std::string text = "the sweep of '" + ax.name + "' lists " + ax.values[i] + " twice";
+          if (ax.from_cli) std::fprintf(stderr, "stylephase: error: --sweep: %s\n", text.c_str());
+          else std::fputs(dsl::render_error(ax.spans[i], text).c_str(), stderr);
+          *exit_code = ax.from_cli ? 2 : 1;
+          return std::nullopt;
+        }
   Grid g;
   g.header.scene = a.file;
   g.header.scene_sha256 = scene.files.empty() ? io::sha256_file(a.file) : scene.files[0].sha256;

@@ -87,8 +87,12 @@ sed -i 's/duration = 1.5 s/duration = 2 s/' p.sps
 check "another --set: no point is reused" "grep -q '0 reused' stale.txt"
 
 # ---- checks before running
-"$sp" run p.sps -o bad --set amp=3deg > bad.txt 2>&1; rc=$?
-check "--set of a swept name is a usage error" "[ $rc -eq 2 ] && grep -q \"'amp' is swept\" bad.txt"
+"$sp" run p.sps -o one --set amp=3deg > one.txt 2>&1; rc=$?
+check "--set of a name the scene sweeps fixes it: one run" "[ $rc -eq 0 ] && [ -s one/manifest.json ] && [ ! -e one/sweep.json ]"
+"$sp" run p.sps -o bad --set amp=3deg --sweep amp=1,2deg > bad.txt 2>&1; rc=$?
+check "--set and --sweep of one name is a usage error" "[ $rc -eq 2 ] && grep -q \"give 'amp' one way only\" bad.txt"
+"$sp" run p.sps -o bad --sweep amp=1,2,1deg > bad.txt 2>&1; rc=$?
+check "a value listed twice is an error (two points, one directory)" "[ $rc -eq 2 ] && grep -q 'lists 1 deg twice' bad.txt"
 sed 's/sweep amp in \[5, 10, 15\] deg/sweep experiment.step in [0.5 ms, 0 ms]/' p.sps > z.sps
 "$sp" check z.sps > bad.txt 2>&1; rc=$?
 check "check checks every sweep point and blames the sweep value in the scene" \

@@ -82,7 +82,7 @@ echo "ok   Slurm started (munged, slurmctld, slurmd: PIDs ${daemons[*]})"
 
 cd "$tmp/work"
 cp "$src/tests/cli/batch_pendulum.sps" p.sps
-args=(--set "experiment.duration=100 s" --sweep "amp=2,4,6,8,10,11deg")   # 6 points of about 0.5-1 s
+args=(--set "experiment.duration=300 s" --sweep "amp=2,4,6,8deg")   # 4 points of about 2 s
 wait_jobs() {  # until squeue lists none of the jobs $1 (comma-separated), at most 120 s
   for _ in $(seq 600); do
     [ -z "$(squeue -h -j "$1" 2> /dev/null)" ] && return 0
@@ -98,12 +98,12 @@ same_as() {  # sweep records and every metrics.json of arr equal those of $1
 }
 
 "$sp" run p.sps -o ser "${args[@]}" -q
-check "serial reference run" "[ -s ser/sweep.json ] && [ \$(ls -d ser/*/ | wc -l) -eq 6 ]"
+check "serial reference run" "[ -s ser/sweep.json ] && [ \$(ls -d ser/*/ | wc -l) -eq 4 ]"
 
 # ---- the array, with task 1 cancelled while its first point runs
 "$sp" submit p.sps -o arr --slurm --per-task 2 "${args[@]}" > sub1.txt 2>&1; rc=$?
 cat sub1.txt
-check "submit: 3 tasks of 2 points and a collecting job" "[ $rc -eq 0 ] && grep -q 'tasks 0-2, 2 points each' sub1.txt"
+check "submit: 2 tasks of 2 points and a collecting job" "[ $rc -eq 0 ] && grep -q 'tasks 0-1, 2 points each' sub1.txt"
 A=$(job_of array_job); C=$(job_of collect_job)
 check "the array script runs --array-task, the collecting job --collect after afterany" \
   "grep -q -- '--array-task --per-task 2' arr/slurm/array.sh && grep -q -- '--collect' arr/slurm/collect.sh && squeue -h -j $C -o %E | grep -q afterany:${A}"
@@ -125,20 +125,20 @@ check "the resubmission submits task 1 only" "[ $rc -eq 0 ] && grep -q '(tasks 1
 A2=$(job_of array_job); C2=$(job_of collect_job)
 wait_jobs "$A2,$C2" || die "the resubmitted task did not end within 120 s"
 check "nothing lost, nothing run twice: each point completed exactly once over all task logs" \
-  "[ \"\$(completions)\" = '0 1 2 3 4 5 ' ]"
+  "[ \"\$(completions)\" = '0 1 2 3 ' ]"
 check "the array's sweep.json, sweep.csv and every metrics.json equal the serial run's" "same_as ser"
 "$sp" status arr > st2.txt; rc=$?
-check "status: 6 done, nothing to resubmit" "[ $rc -eq 0 ] && grep -qx 'tasks to resubmit: none' st2.txt"
+check "status: 4 done, nothing to resubmit" "[ $rc -eq 0 ] && grep -qx 'tasks to resubmit: none' st2.txt"
 
 # ---- a scene edit: no point may be reused
 sed -i 's/metric low = min(pendulum.arm.angle)/metric low = min(pendulum.arm.angle) from 0.5 s/' p.sps
 "$sp" run p.sps -o ser2 "${args[@]}" -q
 "$sp" submit p.sps -o arr --slurm --per-task 2 "${args[@]}" > sub3.txt 2>&1; rc=$?
-check "after the edit every task is submitted again" "[ $rc -eq 0 ] && grep -q '(tasks 0-2, 2 points each)' sub3.txt"
+check "after the edit every task is submitted again" "[ $rc -eq 0 ] && grep -q '(tasks 0-1, 2 points each)' sub3.txt"
 A3=$(job_of array_job); C3=$(job_of collect_job)
 wait_jobs "$A3,$C3" || die "the third array did not end within 120 s"
 check "no stale point reused: every task ran its points" \
-  "[ \$(cat arr/slurm/task-${A3}_*.log | grep -c '0 reused (same inputs), 2 to run') -eq 3 ]"
+  "[ \$(cat arr/slurm/task-${A3}_*.log | grep -c '0 reused (same inputs), 2 to run') -eq 2 ]"
 check "the records equal a serial run of the edited scene" "same_as ser2 && ! cmp -s ser/sweep.json ser2/sweep.json"
 
 [ $fail -eq 0 ] && echo "all slurm checks passed"
