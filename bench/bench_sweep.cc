@@ -3,12 +3,14 @@
 //   bench_sweep [--jobs N] [--reps R] [SCENE [RUN ARGS...]]
 // Default: tests/cli/batch_pendulum.sps with 8 points of 100 s simulated each (about 0.5 s of wall time). For the Fig. 17
 // grid: bench_sweep --jobs 2 scenes/<grid>.sps
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -16,7 +18,8 @@
 
 namespace {
 
-double run_once(const std::vector<std::string>& args) {
+// Wall time of one run; *cpu: user + system time of it and its point processes.
+double run_once(const std::vector<std::string>& args, double* cpu) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -28,7 +31,9 @@ double run_once(const std::vector<std::string>& args) {
     _exit(127);
   }
   int status = 0;
-  waitpid(pid, &status, 0);
+  struct rusage ru {};
+  wait4(pid, &status, 0, &ru);
+  *cpu = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 1)) {
     std::fprintf(stderr, "bench_sweep: the run failed (status %d)\n", status);
@@ -62,16 +67,23 @@ int main(int argc, char** argv) {
     a.insert(a.end(), rest.begin() + 1, rest.end());
     return a;
   };
-  std::vector<double> t1, tn;
+  std::vector<double> t1, tn, c1, cn;
   for (int r = 0; r < reps; ++r) {
+    double c = 0;
     std::filesystem::remove_all(out);
-    t1.push_back(run_once(args_for(1)));
+    t1.push_back(run_once(args_for(1), &c));
+    c1.push_back(c);
     std::filesystem::remove_all(out);
-    tn.push_back(run_once(args_for(jobs)));
+    tn.push_back(run_once(args_for(jobs), &c));
+    cn.push_back(c);
   }
   std::filesystem::remove_all(out);
   const double a = median(t1), b = median(tn);
-  std::printf("sweep %s: -j 1 %.2f s, -j %d %.2f s (medians of %d); speed-up %.2fx on %ld cores\n", rest[0].c_str(), a,
-              jobs, b, reps, a / b, sysconf(_SC_NPROCESSORS_ONLN));
+  double load[3] = {0, 0, 0};
+  getloadavg(load, 3);
+  std::printf("sweep %s: -j 1 %.2f s, -j %d %.2f s wall (medians of %d); speed-up %.2fx on %ld cores (load average "
+              "%.1f)\n", rest[0].c_str(), a, jobs, b, reps, a / b, sysconf(_SC_NPROCESSORS_ONLN), load[0]);
+  std::printf("  CPU time (user + system, all processes): -j 1 %.2f s, -j %d %.2f s: ratio %.2f\n", median(c1), jobs,
+              median(cn), median(cn) / median(c1));
   return 0;
 }
