@@ -70,4 +70,4 @@ controller exo_starter = sine_walker {
 }
 controller exo_handover = signal_blend { a = exo_starter.y; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
 controller exo_pd = pd { body = exo; joints = all; target = exo_handover.y; kp = exo_kp; kd = exo_kd }
-controller user_track = tracking_error { a = user_intent.y; b = user.joints.angle }
+controller user_track = tracking_error { a = user_balance.y; b = user.joints.angle }

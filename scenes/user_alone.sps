@@ -7,7 +7,7 @@
 import "user_gaits.sps"
 import "user_setup.sps"
 
-controller user_track = tracking_error { a = user_intent.y; b = user.joints.angle }
+controller user_track = tracking_error { a = user_balance.y; b = user.joints.angle }
 
 experiment user_alone {
   duration = 60 s
@@ -22,5 +22,5 @@ experiment user_alone {
   # joint tracking: rms over joints (E(t) x sqrt(D) is the joint-vector norm; E is |a - b| / D)
   metric tracking_rmse = rms(user_track.error * 22 / sqrt(22)) from 20 s
   metric torque_mean = mean(user.torque_total) from 20 s
-  metric cop_lock = mean(abs(wrap(user_cop.phase - user_phase.phase - user_cop_offset))) from 20 s
+  metric cop_lock = mean(abs(wrap(user_cop.phase - user_phase.phase - cop_offset))) from 20 s
 }

@@ -7,14 +7,14 @@
 # coordination with the CoP trajectory is implemented for the user model to stabilize
 # walking"). The user starts from standing with the sinusoidal walker on the same phase and
 # is handed over to the recordings at 12-15 s (as the imitation's robot is).
-# The importing scene declares omega_h, user_recordings, user_sequence, user_switch_at and the
-# walker gait of the starter (the gait the recordings were made with), then adds the rest.
+# The importing scene declares the gait (user_gaits.sps: omega_h, the CoP coupling k_r and
+# cop_offset, the sinusoidal walker's and balance parameters of the gait the recordings were
+# made with, as scenes/human_walk.sps names them) and user_recordings, user_sequence,
+# user_switch_at, then adds the rest.
 import "bodies/humanoid22.sps"
 
 param user_kp = 2000 N*m/rad           # "high" gains (NOTES.md item 8); "low": 800 and 5
 param user_kd = 10 N*m*s/rad
-param user_k_r = 40 /s                 # the user's phase coupled to its CoP phase
-param user_cop_offset = 0 rad
 param user_blend = 1 s
 param drop = 0 m                       # initial height of the soles above the ground (initial condition)
 
@@ -29,19 +29,26 @@ body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374
 estimator user_cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
 oscillator user_phase = phase {
   omega = omega_h
-  input user_cop.phase gain k_r_user = user_k_r offset user_cop_offset
+  input user_cop.phase gain k_r_user = k_r offset cop_offset
 }
 controller user_intent_rec = recorded_pattern {
-  recordings = user_recordings; phase = user_phase.phase; from = 30 s
+  recordings = user_recordings; phase = user_phase.phase; columns = "walker.pattern"; from = 30 s
   sequence = user_sequence; switch_at = user_switch_at; blend = user_blend
 }
 controller user_starter = sine_walker {
   body = user; phase = user_phase.phase
-  roll_amplitude = starter_roll; lift_amplitude = starter_lift; step_amplitude = starter_stride
-  lift_offset = starter_lift_offset
-  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 1.5 deg
-  hip_roll_bias = 4 deg
+  roll_amplitude = roll;  lift_amplitude = lift;  step_amplitude = stride;  arm_swing = arms
+  hip_pitch_bias = hip_bias;  knee_bias = knee_bias;  ankle_pitch_bias = ankle_bias;  lean = lean
+  torso_pitch_bias = torso
+  elbow_bias = elbow;  shoulder_roll_bias = shoulder_roll;  hip_roll_bias = spread
+  lift_offset = lift_offset;  stride_offset = stride_offset;  lift_threshold = lift_th
   sway_start = 1 s; step_start = 4 s; walk_start = 8 s
 }
-controller user_intent = signal_blend { a = user_starter.y; b = user_intent_rec.y; size = 22; start = 12 s; ramp = 3 s }
-controller user_pd = pd { body = user; joints = all; target = user_intent.y; kp = user_kp; kd = user_kd }
+controller user_intent = signal_blend { a = user_starter.pattern; b = user_intent_rec.y; size = 22; start = 12 s; ramp = 3 s }
+# The user balances as the walker that made the recordings did (ankle strategy, balance.h).
+controller user_balance = ankle_balance {
+  body = user; target = user_intent.y; base_rpy = user.base.rpy; base_angvel = user.base.angvel
+  balance_roll = b_roll;  balance_roll_rate = b_roll_rate;  balance_pitch = b_pitch;  balance_pitch_rate = b_pitch_rate
+  start = 1 s; ramp = 3 s
+}
+controller user_pd = pd { body = user; joints = all; target = user_balance.y; kp = user_kp; kd = user_kd }

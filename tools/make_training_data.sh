@@ -14,9 +14,15 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$root/build/stylephase}
 cd "$root"   # relative paths: the model's provenance names runs/training/sNN.csv, not this machine's path
 out=${SP_TRAINING_DIR:-runs/training}
-styles=$root/scenes/training/styles.txt
+# The robot's walks by default; the simulated user's (issue 12) with
+#   SP_TRAINING_SCENE=human_walk.sps SP_TRAINING_STYLES=scenes/training/human_styles.txt
+#   SP_TRAINING_SIGNAL=walker.pattern SP_TRAINING_ANGLES=user.joints.angle
+#   SP_TRAINING_MODEL=... SP_TRAINING_STACKED_MODEL=...
+scene=${SP_TRAINING_SCENE:-walk.sps}
+styles=$root/${SP_TRAINING_STYLES:-scenes/training/styles.txt}
 model=${SP_TRAINING_MODEL:-$root/scenes/models/walk26.model}
 stacked=${SP_TRAINING_STACKED_MODEL:-$root/scenes/models/walk26_stacked.model}
+angles=${SP_TRAINING_ANGLES:-robot.joints.angle}
 steady_from=30
 mkdir -p "$out" "$(dirname "$model")"
 
@@ -32,7 +38,7 @@ while read -r line; do
   name=$(printf 's%02d' "$n")
   sets=()
   for kv in $line; do sets+=(--set "$kv"); done
-  "$bin" run "$root/scenes/walk.sps" -q --no-sweep -o "$out/$name" "${sets[@]}"
+  "$bin" run "$root/scenes/$scene" -q --no-sweep -o "$out/$name" "${sets[@]}"
   if ! grep -q '"outcome": *"completed"' "$out/$name/manifest.json"; then
     echo "make_training_data: walk $name ($line) did not complete:" >&2
     grep '"outcome_text"' "$out/$name/manifest.json" >&2
@@ -41,10 +47,10 @@ while read -r line; do
   awk -F, -v from="$steady_from" 'NR == 1 || $1 >= from' "$out/$name/signals.csv" > "$out/$name.csv"
   echo "$name: $line"
 done < "$styles"
-if [[ $n -ne 26 ]]; then
-  echo "make_training_data: expected 26 styles in $styles, found $n" >&2
+if [[ $n -ne ${SP_TRAINING_COUNT:-26} ]]; then
+  echo "make_training_data: expected ${SP_TRAINING_COUNT:-26} styles in $styles, found $n" >&2
   exit 1
 fi
 "$bin" learn "$out"/s[0-9][0-9].csv -o "$model" --energy 0.98 --units rad --columns "$columns"
 "$bin" learn "$out"/s[0-9][0-9].csv -o "$stacked" --energy 0.98 --units rad \
-  --columns "$(seq -s, -f 'walker.y[%g]' 0 21),$(seq -s, -f 'robot.joints.angle[%g]' 0 21)"
+  --columns "$columns,$(seq -s, -f "$angles[%g]" 0 21)"

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Records walks for replay by `recorded_pattern` nodes: runs each line of LIST ("NAME SCENE
 # [k=v ...]": a scene under scenes/ and its --set overrides) and keeps, from its signals.csv,
-# the columns t, the walker's phase, its joint targets and the measured joint angles over
-# [FROM, TO] s of the steady walk, as scenes/recordings/NAME.csv (9 significant digits: 1e-9 rad). A walk that falls is an error: only complete walks are kept.
+# the columns t, the walker's phase, its joint targets (walker.pattern, the targets without
+# balance feedback, when recorded; else walker.y) and the measured joint angles over [FROM, TO] s
+# of the steady walk, as scenes/recordings/NAME.csv (9 significant digits: 1e-9 rad). A walk
+# that falls is an error: only complete walks are kept.
 # Usage: tools/record_walks.sh LIST [FROM TO] [stylephase binary]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -29,8 +31,10 @@ src, dst, t0, t1, how = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.
 with open(src) as f:
     r = csv.reader(f)
     head = next(r)
+    # the pattern without feedback when the walker publishes it (then y = pattern + feedback is left out)
+    targets = 'walker.pattern[' if any(n.startswith('walker.pattern[') for n in head) else 'walker.y['
     keep = [i for i, n in enumerate(head)
-            if n == 't' or n.endswith('walker.phase') or n.startswith('walker.y[') or '.joints.angle[' in n]
+            if n == 't' or n == 'walker.phase' or n.startswith(targets) or '.joints.angle[' in n]
     with open(dst, 'w') as g:
         g.write('# recorded by tools/record_walks.sh: ' + how + '\n')
         g.write(','.join(head[i] for i in keep) + '\n')

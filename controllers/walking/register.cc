@@ -10,6 +10,7 @@ void register_walking_nodes(engine::NodeRegistry& reg) {
   reg.add("tracking_error", walking::make_tracking_error);
   reg.add("signal_blend", walking::make_signal_blend);
   reg.add("recorded_pattern", walking::make_recorded_pattern);
+  reg.add("ankle_balance", walking::make_ankle_balance);
 }
 
 }  // namespace sp::controllers

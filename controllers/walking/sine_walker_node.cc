@@ -2,8 +2,10 @@
 // phase signal it reads, as joint targets `y` for a `pd` node of the same body.
 #include "controllers/walking/sine_walker_node.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "controllers/walking/balance.h"
 #include "controllers/walking/body_joints.h"
 #include "controllers/walking/sine_pattern.h"
 
@@ -19,28 +21,26 @@ struct PhaseSource {
   double omega = 2 * M_PI, k_r = 0.0, offset = 0.0, initial = 0.0;
 };
 
-// Balance feedback (the "ankle strategy"): both ankles' roll and pitch targets move with the
-// base's roll and pitch and their rates, so the CoP moves under the foot against a lean.
-// On the paper's spring ground a 8.7 cm wide foot is statically unstable in roll under the
-// whole body (docs/walking.md, "Slow walking"); a slow gait's long single support needs it.
+// Balance feedback (controllers/walking/balance.h): on when base_rpy or base_angvel is given.
 struct Balance {
   engine::InputId rpy = -1, angvel = -1;    ///< base.rpy (roll, pitch, yaw), base.angvel
-  double roll = 0.0, roll_rate = 0.0;       ///< [rad/rad], [rad s/rad]
-  double pitch = 0.0, pitch_rate = 0.0;
+  BalanceGains gains;
   bool active() const { return rpy >= 0 || angvel >= 0; }
 };
 
 class SineWalkerNode : public engine::Node {
  public:
   SineWalkerNode(SinePatternParams p, WalkerJoints j, std::vector<double> initial, PhaseSource src,
-                 Balance bal, engine::SignalSlot y, engine::SignalSlot phase_out)
-      : p_(p), joints_(j), initial_(std::move(initial)), src_(src), bal_(bal), y_(y), phase_out_(phase_out) {}
+                 Balance bal, engine::SignalSlot y, engine::SignalSlot pattern, engine::SignalSlot phase_out)
+      : p_(p), joints_(j), initial_(std::move(initial)), src_(src), bal_(bal), y_(y), pattern_(pattern),
+        phase_out_(phase_out) {}
   engine::Stage stage() const override { return engine::Stage::Controller; }
   int state_size() const override { return 1; }
   void init(std::span<double> state, std::span<double> signals) const override {
     state[0] = src_.initial;
     signals[phase_out_.offset] = src_.initial;
     sine_pattern(p_, joints_, src_.initial, 0.0, initial_, signals.subspan(y_.offset, y_.size));
+    sine_pattern(p_, joints_, src_.initial, 0.0, initial_, signals.subspan(pattern_.offset, pattern_.size));
   }
   engine::StepStatus step(const engine::StepContext& ctx) const override {
     double phi = 0.0;
@@ -57,32 +57,17 @@ class SineWalkerNode : public engine::Node {
     ctx.signals[phase_out_.offset] = phi;
     std::span<double> y = ctx.out(y_);
     sine_pattern(p_, joints_, phi, ctx.t, initial_, y);
+    std::span<double> pattern = ctx.out(pattern_);
+    std::copy(y.begin(), y.end(), pattern.begin());
     if (bal_.active()) add_balance(ctx, y);
     return engine::StepStatus::fine();
   }
 
  private:
   void add_balance(const engine::StepContext& ctx, std::span<double> y) const {
-    double roll = 0.0, pitch = 0.0, roll_rate = 0.0, pitch_rate = 0.0;
-    if (bal_.rpy >= 0) {
-      std::span<const double> rpy = ctx.in(bal_.rpy);
-      roll = rpy[0];
-      pitch = rpy[1];
-    }
-    if (bal_.angvel >= 0) {  // world-frame angular velocity: close enough to the rpy rates near upright
-      std::span<const double> w = ctx.in(bal_.angvel);
-      roll_rate = w[0];
-      pitch_rate = w[1];
-    }
-    const double g = p_.sway.at(ctx.t);  // on with the sway, from a standing start
-    const double d_roll = g * (bal_.roll * roll + bal_.roll_rate * roll_rate);
-    const double d_pitch = g * (bal_.pitch * pitch + bal_.pitch_rate * pitch_rate);
-    if (!std::isfinite(d_roll) || !std::isfinite(d_pitch)) return;
-    using W = WalkerJoints;
-    for (W::Id id : {W::AnkleRollL, W::AnkleRollR})
-      if (joints_.index[id] >= 0) y[joints_.index[id]] += d_roll;
-    for (W::Id id : {W::AnklePitchL, W::AnklePitchR})
-      if (joints_.index[id] >= 0) y[joints_.index[id]] += d_pitch;
+    // on with the sway, from a standing start
+    add_ankle_balance(bal_.gains, joints_, p_.sway.at(ctx.t), bal_.rpy >= 0 ? ctx.in(bal_.rpy) : std::span<const double>{},
+                      bal_.angvel >= 0 ? ctx.in(bal_.angvel) : std::span<const double>{}, y);
   }
 
   SinePatternParams p_;
@@ -90,7 +75,7 @@ class SineWalkerNode : public engine::Node {
   std::vector<double> initial_;
   PhaseSource src_;
   Balance bal_;
-  engine::SignalSlot y_, phase_out_;
+  engine::SignalSlot y_, pattern_, phase_out_;
 };
 
 Ramp read_ramp(controllers::NodeParams& r, const std::string& prefix, Ramp fallback) {
@@ -98,6 +83,15 @@ Ramp read_ramp(controllers::NodeParams& r, const std::string& prefix, Ramp fallb
 }
 
 }  // namespace
+
+BalanceGains read_balance_gains(controllers::NodeParams& r) {
+  BalanceGains g;
+  g.roll = r.number("balance_roll", 0.0);
+  g.roll_rate = r.number("balance_roll_rate", 0.0);
+  g.pitch = r.number("balance_pitch", 0.0);
+  g.pitch_rate = r.number("balance_pitch_rate", 0.0);
+  return g;
+}
 
 bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p) {
   SinePatternParams d;
@@ -152,17 +146,15 @@ std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::Buil
   if (!phase.empty()) src.phase = ctx.input(phase, 1, r.span("phase"));
   if (!cop.empty()) src.cop_phase = ctx.input(cop, 1, r.span("cop_phase"));
   Balance bal;
-  bal.roll = r.number("balance_roll", 0.0);
-  bal.roll_rate = r.number("balance_roll_rate", 0.0);
-  bal.pitch = r.number("balance_pitch", 0.0);
-  bal.pitch_rate = r.number("balance_pitch_rate", 0.0);
+  bal.gains = read_balance_gains(r);
   if (const std::string s = r.text("base_rpy"); !s.empty()) bal.rpy = ctx.input(s, 3, r.span("base_rpy"));
   if (const std::string s = r.text("base_angvel"); !s.empty()) bal.angvel = ctx.input(s, 3, r.span("base_angvel"));
   if (!r.ok()) return nullptr;
   engine::SignalSlot y = ctx.output(n.name, "y", static_cast<int>(body.names.size()), false, n.span);
+  engine::SignalSlot pat = ctx.output(n.name, "pattern", static_cast<int>(body.names.size()), false, n.span);
   engine::SignalSlot ph = ctx.output(n.name, "phase", 1, true, n.span);
-  if (!y.valid() || !ph.valid()) return nullptr;
-  return std::make_unique<SineWalkerNode>(p, joints, body.initial, src, bal, y, ph);
+  if (!y.valid() || !pat.valid() || !ph.valid()) return nullptr;
+  return std::make_unique<SineWalkerNode>(p, joints, body.initial, src, bal, y, pat, ph);
 }
 
 }  // namespace sp::walking

@@ -4,10 +4,14 @@
 #include <memory>
 
 #include "controllers/common/node_params.h"
+#include "controllers/walking/balance.h"
 #include "controllers/walking/sine_pattern.h"
 #include "engine/plugin/node.h"
 
 namespace sp::walking {
+
+/// Reads balance_roll, balance_roll_rate, balance_pitch, balance_pitch_rate (default 0).
+BalanceGains read_balance_gains(controllers::NodeParams& r);
 
 /// Reads every sine_pattern parameter of a node (angles rad, times s); false after errors.
 bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p);
@@ -21,6 +25,9 @@ std::unique_ptr<engine::Node> make_observed_motion(const spec::Node& n, engine::
 
 /// `tracking_error`: E(t) = |a - b| / D of two joint vectors (Fig. 11).
 std::unique_ptr<engine::Node> make_tracking_error(const spec::Node& n, engine::BuildContext& ctx);
+
+/// `ankle_balance`: a joint target vector with the balance feedback of balance.h added.
+std::unique_ptr<engine::Node> make_ankle_balance(const spec::Node& n, engine::BuildContext& ctx);
 
 /// `recorded_pattern`: the joint pattern of a recorded walk at a phase signal (the simulated
 /// user's intended motion, Sec. 4.4).

@@ -134,6 +134,11 @@ std::optional<spec::Value> Checker::schema_value(const spec::ParamSchema& p, con
         x.nums = {v.num()};
       }
       bool vec = p.kind == VK::Vector;
+      if (vec && x.k == QVal::K::List && x.items.empty()) {   // [] : an empty vector, of any unit
+        out.rows = 0;
+        out.cols = 1;
+        return out;
+      }
       if (x.k == QVal::K::List) {  // a list that did not fold to numbers: name the element
         for (size_t i = 0; i < x.items.size(); ++i) {
           const QVal& it = x.items[i];

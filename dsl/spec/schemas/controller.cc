@@ -67,6 +67,7 @@ NodeSchema sine_walker_schema() {
     s.params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
   }
   s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
+               {"pattern", -1, "y without the balance feedback: the pattern of the phase alone [rad]"},
                {"phase", 1, "the controller phase used [rad]"}};
   return s;
 }
@@ -124,6 +125,25 @@ NodeSchema recorded_pattern_schema() {
   return s;
 }
 
+NodeSchema ankle_balance_schema() {
+  NodeSchema s;
+  s.kind = "ankle_balance";
+  s.category = Node::Category::Controller;
+  s.doc = "Joint targets plus the ankle-strategy balance feedback of the base's roll and pitch (as sine_walker's)";
+  s.params = {name_param("body", Value::Kind::String, true, "the body whose ankles balance"),
+              name_param("target", Value::Kind::Signal, true, "joint targets, one per 1-DOF joint of the body"),
+              name_param("base_rpy", Value::Kind::Signal, false, "the body's base.rpy"),
+              name_param("base_angvel", Value::Kind::Signal, false, "the body's base.angvel"),
+              number("balance_roll", dims::none, 0.0, "ankle roll target per rad of base roll [rad/rad]"),
+              number("balance_roll_rate", dims::time, 0.0, "ankle roll target per rad/s of base roll rate [s]"),
+              number("balance_pitch", dims::none, 0.0, "ankle pitch target per rad of base pitch [rad/rad]"),
+              number("balance_pitch_rate", dims::time, 0.0, "ankle pitch target per rad/s of base pitch rate [s]"),
+              number("start", dims::time, 0.0, "the feedback ramps in from here"),
+              number("ramp", dims::time, 0.0, "over this long")};
+  s.outputs = {{"y", -1, "target plus the feedback [rad]"}};
+  return s;
+}
+
 NodeSchema signal_blend_schema() {
   NodeSchema s;
   s.kind = "signal_blend";
@@ -146,6 +166,7 @@ void register_controller_schemas(SchemaRegistry& reg) {
   reg.add(tracking_error_schema());
   reg.add(signal_blend_schema());
   reg.add(recorded_pattern_schema());
+  reg.add(ankle_balance_schema());
 }
 
 }  // namespace sp::spec
