@@ -5,7 +5,11 @@
 # generator, the CoP, the user now and predicted. The ablations of Fig. 12b, c:
 #   stylephase run scenes/assist_fig12a.sps --set k_r=0/s      # without CoP adaptation
 #   stylephase run scenes/assist_fig12a.sps --set k_w=0/s      # without style adaptation
-import "user_gaits.sps"
+import "user_gait_grid.sps"
+import "user_model.sps"
+# normal -> running -> striding at 20 s and 40 s, all at 4.2 rad/s (the starter walks the first)
+param user_sequence = [1, 4, 7]
+param user_switch_at = [20, 40] s
 import "exo_setup.sps"
 
 experiment fig12a {
@@ -24,6 +28,6 @@ experiment fig12a {
   metric tracking_rmse = rms(user_track.error * 22 / sqrt(22)) from 20 s
   metric est_phase_rmse = rms(wrap(user_est.phase - model_phase_offset - user_phase.phase)) from 20 s
   metric lock_user = mean(abs(wrap(pg.phase - user_phase.phase))) from 20 s
-  metric cop_lock = mean(abs(wrap(exo_cop.phase - pg.phase))) from 20 s
+  metric cop_lock = mean(abs(wrap(exo_cop.phase - pg.phase - exo_cop_offset))) from 20 s
   metric forward = final(user.base.pos[0])
 }

@@ -45,8 +45,8 @@ for s in [l, r] {
   coupling cuff_{s}_forearm { a = exo.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
 }
 
-model user_model = pattern_model { file = model_file; channels = "robot.joints.angle" }   # what is measured
-model exo_model = pattern_model { file = model_file; channels = "walker.y" }              # what is commanded
+model user_model = pattern_model { file = model_file; channels = model_angles }          # what is measured
+model exo_model = pattern_model { file = model_file; channels = model_targets }           # what is commanded
 
 estimator user_est = style_phase_em { model = user_model; observe = user.joints.angle
                                       Q = diag(0.001, 0.01); R = 0.2; lambda = 0.9; error_time = 0 s
@@ -55,19 +55,29 @@ estimator exo_cop = cop_phase { signal = exo.cop_heading[1]; omega = omega_h; cu
 
 oscillator pg = style_phase_pg {
   omega0 = omega_h; k_h = k_h; k_r = k_r; t_on = 15 s
-  offset = model_phase_offset; cop_offset = 0
+  offset = model_phase_offset; cop_offset = exo_cop_offset
   observed = user_est.phase_pred; cop = exo_cop.phase
 }
 style pg_style { model = exo_model; input user_est.style gain k_w = when(t > 15 s, k_w, 0 /s) }
 controller pg_out = pattern { model = exo_model; phase = pg.phase; style = pg_style.w; phase_offset = model_phase_offset }
 controller exo_starter = sine_walker {
   body = exo; phase = pg.phase
-  roll_amplitude = starter_roll; lift_amplitude = starter_lift; step_amplitude = starter_stride
-  lift_offset = starter_lift_offset
-  hip_pitch_bias = -10 deg; knee_bias = 20 deg; ankle_pitch_bias = -10 deg; lean = 1.5 deg
-  hip_roll_bias = 4 deg
+  roll_amplitude = roll;  lift_amplitude = lift;  step_amplitude = stride;  arm_swing = arms
+  hip_pitch_bias = hip_bias;  knee_bias = knee_bias;  ankle_pitch_bias = ankle_bias;  lean = lean
+  torso_pitch_bias = torso
+  elbow_bias = elbow;  shoulder_roll_bias = shoulder_roll;  hip_roll_bias = spread
+  lift_offset = lift_offset;  stride_offset = stride_offset;  lift_threshold = lift_th
   sway_start = 1 s; step_start = 4 s; walk_start = 8 s
 }
-controller exo_handover = signal_blend { a = exo_starter.y; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
-controller exo_pd = pd { body = exo; joints = all; target = exo_handover.y; kp = exo_kp; kd = exo_kd }
+controller exo_handover = signal_blend { a = exo_starter.pattern; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
+# The exoskeleton balances on its own feet as the user does (ankle strategy, balance.h);
+# exo_balance = 0 leaves it out.
+param exo_balance = 1
+controller exo_bal = ankle_balance {
+  body = exo; target = exo_handover.y; base_rpy = exo.base.rpy; base_angvel = exo.base.angvel
+  balance_roll = exo_balance * b_roll;  balance_roll_rate = exo_balance * b_roll_rate
+  balance_pitch = exo_balance * b_pitch;  balance_pitch_rate = exo_balance * b_pitch_rate
+  start = 1 s; ramp = 3 s
+}
+controller exo_pd = pd { body = exo; joints = all; target = exo_bal.y; kp = exo_kp; kd = exo_kd }
 controller user_track = tracking_error { a = user_balance.y; b = user.joints.angle }

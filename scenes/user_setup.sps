@@ -7,14 +7,15 @@
 # coordination with the CoP trajectory is implemented for the user model to stabilize
 # walking"). The user starts from standing with the sinusoidal walker on the same phase and
 # is handed over to the recordings at 12-15 s (as the imitation's robot is).
-# The importing scene declares the gait (user_gaits.sps: omega_h, the CoP coupling k_r and
-# cop_offset, the sinusoidal walker's and balance parameters of the gait the recordings were
-# made with, as scenes/human_walk.sps names them) and user_recordings, user_sequence,
-# user_switch_at, then adds the rest.
+# The importing scene declares the gait (user_gait_grid.sps: omega_h, the CoP coupling user_k_r
+# and user_cop_offset, the sinusoidal walker's and balance parameters of the gait the
+# recordings were made with, as scenes/human_walk.sps names them, and user_recordings) and
+# user_sequence, user_switch_at (which recordings, when), then adds the rest.
 import "bodies/humanoid22.sps"
 
-param user_kp = 2000 N*m/rad           # "high" gains (NOTES.md item 8); "low": 800 and 5
-param user_kd = 10 N*m*s/rad
+param user_low = 0                     # the user's PD gains: 0 "high" Kp 2000, Kd 10; 1 "low" Kp 800, Kd 5 (NOTES.md item 8)
+param user_kp = (user_low > 0.5) * (800 N*m/rad) + (user_low < 0.5) * (2000 N*m/rad)
+param user_kd = (user_low > 0.5) * (5 N*m*s/rad) + (user_low < 0.5) * (10 N*m*s/rad)
 param user_blend = 1 s
 param drop = 0 m                       # initial height of the soles above the ground (initial condition)
 
@@ -29,7 +30,7 @@ body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374
 estimator user_cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
 oscillator user_phase = phase {
   omega = omega_h
-  input user_cop.phase gain k_r_user = k_r offset cop_offset
+  input user_cop.phase gain k_r_user = user_k_r offset user_cop_offset
 }
 controller user_intent_rec = recorded_pattern {
   recordings = user_recordings; phase = user_phase.phase; columns = "walker.pattern"; from = 30 s
