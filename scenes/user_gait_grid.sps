@@ -10,26 +10,32 @@ param gait = 3 * family + speed
 #   gait 0: user_normal_39 (normal, 3.9 rad/s) omega_h=3.9rad/s
 #   gait 1: user_normal_42 (normal, 4.2 rad/s) 
 #   gait 2: user_normal_46 (normal, 4.6 rad/s) omega_h=4.6rad/s
-param omega_h = (gait == 0) * (3.9 rad/s) + (gait == 1) * (4.2 rad/s) + (gait == 2) * (4.6 rad/s)
-param user_k_r = 8 /s
+#   gait 3: user_running_39 (running, 3.9 rad/s) omega_h=3.9rad/s k_r=4/s hip_bias=-20deg knee_bias=40deg ankle_bias=-20deg lean=5.3119deg stride=4.6397deg stride_offset=0.78365rad roll=3.8943deg lift=3.6519deg spread=8deg b_roll=0.060386 b_pitch=1.7049 b_roll_rate=0.0086901s b_pitch_rate=0s lift_th=0.089779
+#   gait 4: user_running_42 (running, 4.2 rad/s) k_r=4/s hip_bias=-20deg knee_bias=40deg ankle_bias=-20deg lean=5.3119deg stride=4.6397deg stride_offset=0.78365rad roll=3.8943deg lift=3.6519deg spread=8deg b_roll=0.060386 b_pitch=1.7049 b_roll_rate=0.0086901s b_pitch_rate=0s lift_th=0.089779
+#   gait 5: user_running_46 (running, 4.6 rad/s) omega_h=4.6rad/s k_r=4/s hip_bias=-20deg knee_bias=40deg ankle_bias=-20deg lean=5.3119deg stride=4.6397deg stride_offset=0.78365rad roll=3.8943deg lift=3.6519deg spread=8deg b_roll=0.060386 b_pitch=1.7049 b_roll_rate=0.0086901s b_pitch_rate=0s lift_th=0.089779
+#   gait 6: user_striding_39 (striding, 3.9 rad/s) omega_h=3.9rad/s k_r=4/s lean=5.3846deg stride=6deg stride_offset=0.97207rad roll=5.2313deg lift=7.1189deg spread=5.9321deg b_roll=3.6099 b_pitch=1.4062 b_roll_rate=0.13739s b_pitch_rate=0s lift_th=0.22678
+#   gait 7: user_striding_42 (striding, 4.2 rad/s) k_r=4/s lean=5.3846deg stride=6deg stride_offset=0.97207rad roll=5.2313deg lift=7.1189deg spread=5.9321deg b_roll=3.6099 b_pitch=1.4062 b_roll_rate=0.13739s b_pitch_rate=0s lift_th=0.22678
+#   gait 8: user_striding_46 (striding, 4.6 rad/s) omega_h=4.6rad/s k_r=4/s lean=5.3846deg stride=6deg stride_offset=0.97207rad roll=5.2313deg lift=7.1189deg spread=5.9321deg b_roll=3.6099 b_pitch=1.4062 b_roll_rate=0.13739s b_pitch_rate=0s lift_th=0.22678
+param omega_h = (gait == 0) * (3.9 rad/s) + (gait == 1) * (4.2 rad/s) + (gait == 2) * (4.6 rad/s) + (gait == 3) * (3.9 rad/s) + (gait == 4) * (4.2 rad/s) + (gait == 5) * (4.6 rad/s) + (gait == 6) * (3.9 rad/s) + (gait == 7) * (4.2 rad/s) + (gait == 8) * (4.6 rad/s)
+param user_k_r = (gait == 0) * (8 /s) + (gait == 1) * (8 /s) + (gait == 2) * (8 /s) + (gait == 3) * (4 /s) + (gait == 4) * (4 /s) + (gait == 5) * (4 /s) + (gait == 6) * (4 /s) + (gait == 7) * (4 /s) + (gait == 8) * (4 /s)
 param user_cop_offset = -1.547 rad
-param roll = 4.934 deg
-param lift = 8.4485 deg
-param lift_th = 0.10452
-param stride = 3.7451 deg
-param stride_offset = 1.0816 rad
+param roll = (gait == 0) * (4.934 deg) + (gait == 1) * (4.934 deg) + (gait == 2) * (4.934 deg) + (gait == 3) * (3.8943 deg) + (gait == 4) * (3.8943 deg) + (gait == 5) * (3.8943 deg) + (gait == 6) * (5.2313 deg) + (gait == 7) * (5.2313 deg) + (gait == 8) * (5.2313 deg)
+param lift = (gait == 0) * (8.4485 deg) + (gait == 1) * (8.4485 deg) + (gait == 2) * (8.4485 deg) + (gait == 3) * (3.6519 deg) + (gait == 4) * (3.6519 deg) + (gait == 5) * (3.6519 deg) + (gait == 6) * (7.1189 deg) + (gait == 7) * (7.1189 deg) + (gait == 8) * (7.1189 deg)
+param lift_th = (gait == 0) * (0.10452) + (gait == 1) * (0.10452) + (gait == 2) * (0.10452) + (gait == 3) * (0.089779) + (gait == 4) * (0.089779) + (gait == 5) * (0.089779) + (gait == 6) * (0.22678) + (gait == 7) * (0.22678) + (gait == 8) * (0.22678)
+param stride = (gait == 0) * (3.7451 deg) + (gait == 1) * (3.7451 deg) + (gait == 2) * (3.7451 deg) + (gait == 3) * (4.6397 deg) + (gait == 4) * (4.6397 deg) + (gait == 5) * (4.6397 deg) + (gait == 6) * (6 deg) + (gait == 7) * (6 deg) + (gait == 8) * (6 deg)
+param stride_offset = (gait == 0) * (1.0816 rad) + (gait == 1) * (1.0816 rad) + (gait == 2) * (1.0816 rad) + (gait == 3) * (0.78365 rad) + (gait == 4) * (0.78365 rad) + (gait == 5) * (0.78365 rad) + (gait == 6) * (0.97207 rad) + (gait == 7) * (0.97207 rad) + (gait == 8) * (0.97207 rad)
 param lift_offset = 0 rad
 param arms = 0 deg
-param hip_bias = -10 deg
-param knee_bias = 20 deg
-param ankle_bias = -10 deg
-param lean = 4.4504 deg
+param hip_bias = (gait == 0) * (-10 deg) + (gait == 1) * (-10 deg) + (gait == 2) * (-10 deg) + (gait == 3) * (-20 deg) + (gait == 4) * (-20 deg) + (gait == 5) * (-20 deg) + (gait == 6) * (-10 deg) + (gait == 7) * (-10 deg) + (gait == 8) * (-10 deg)
+param knee_bias = (gait == 0) * (20 deg) + (gait == 1) * (20 deg) + (gait == 2) * (20 deg) + (gait == 3) * (40 deg) + (gait == 4) * (40 deg) + (gait == 5) * (40 deg) + (gait == 6) * (20 deg) + (gait == 7) * (20 deg) + (gait == 8) * (20 deg)
+param ankle_bias = (gait == 0) * (-10 deg) + (gait == 1) * (-10 deg) + (gait == 2) * (-10 deg) + (gait == 3) * (-20 deg) + (gait == 4) * (-20 deg) + (gait == 5) * (-20 deg) + (gait == 6) * (-10 deg) + (gait == 7) * (-10 deg) + (gait == 8) * (-10 deg)
+param lean = (gait == 0) * (4.4504 deg) + (gait == 1) * (4.4504 deg) + (gait == 2) * (4.4504 deg) + (gait == 3) * (5.3119 deg) + (gait == 4) * (5.3119 deg) + (gait == 5) * (5.3119 deg) + (gait == 6) * (5.3846 deg) + (gait == 7) * (5.3846 deg) + (gait == 8) * (5.3846 deg)
 param torso = 0 deg
 param elbow = 0 deg
 param shoulder_roll = 0 deg
-param spread = 5.4196 deg
-param b_roll = 2.4876
-param b_roll_rate = 0.14302 s
-param b_pitch = 1.3405
+param spread = (gait == 0) * (5.4196 deg) + (gait == 1) * (5.4196 deg) + (gait == 2) * (5.4196 deg) + (gait == 3) * (8 deg) + (gait == 4) * (8 deg) + (gait == 5) * (8 deg) + (gait == 6) * (5.9321 deg) + (gait == 7) * (5.9321 deg) + (gait == 8) * (5.9321 deg)
+param b_roll = (gait == 0) * (2.4876) + (gait == 1) * (2.4876) + (gait == 2) * (2.4876) + (gait == 3) * (0.060386) + (gait == 4) * (0.060386) + (gait == 5) * (0.060386) + (gait == 6) * (3.6099) + (gait == 7) * (3.6099) + (gait == 8) * (3.6099)
+param b_roll_rate = (gait == 0) * (0.14302 s) + (gait == 1) * (0.14302 s) + (gait == 2) * (0.14302 s) + (gait == 3) * (0.0086901 s) + (gait == 4) * (0.0086901 s) + (gait == 5) * (0.0086901 s) + (gait == 6) * (0.13739 s) + (gait == 7) * (0.13739 s) + (gait == 8) * (0.13739 s)
+param b_pitch = (gait == 0) * (1.3405) + (gait == 1) * (1.3405) + (gait == 2) * (1.3405) + (gait == 3) * (1.7049) + (gait == 4) * (1.7049) + (gait == 5) * (1.7049) + (gait == 6) * (1.4062) + (gait == 7) * (1.4062) + (gait == 8) * (1.4062)
 param b_pitch_rate = 0 s
-param user_recordings = "recordings/user_normal_39.csv, recordings/user_normal_42.csv, recordings/user_normal_46.csv"
+param user_recordings = "recordings/user_normal_39.csv, recordings/user_normal_42.csv, recordings/user_normal_46.csv, recordings/user_running_39.csv, recordings/user_running_42.csv, recordings/user_running_46.csv, recordings/user_striding_39.csv, recordings/user_striding_42.csv, recordings/user_striding_46.csv"
