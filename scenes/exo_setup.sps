@@ -58,7 +58,8 @@ oscillator pg = style_phase_pg {
   offset = model_phase_offset; cop_offset = exo_cop_offset
   observed = user_est.phase_pred; cop = exo_cop.phase
 }
-style pg_style { model = exo_model; input user_est.style gain k_w = when(t > 15 s, k_w, 0 /s) }
+param style_on = 5 s                    # the style adapts from here, so that it has converged by the hand-over (12-15 s)
+style pg_style { model = exo_model; input user_est.style gain k_w = when(t > style_on, k_w, 0 /s) }
 controller pg_out = pattern { model = exo_model; phase = pg.phase; style = pg_style.w; phase_offset = model_phase_offset }
 controller exo_starter = sine_walker {
   body = exo; phase = pg.phase

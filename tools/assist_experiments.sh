@@ -9,7 +9,8 @@
 #   Fig. 15: the normal pattern at 4.6 rad/s, high / low gains, alone / assisted;
 #   Fig. 17: scenes/assist_fig17.sps, 108 points with -j, the torque ratio against the alone grid.
 # Usage: tools/assist_experiments.sh [stylephase binary] [output markdown]
-#   runs go to $SP_RUNS (runs/assist), $SP_JOBS points at a time (default 2).
+#   runs go to $SP_RUNS (runs/assist), $SP_JOBS points at a time (default 2); SP_SKIP_SINGLE=1
+#   and SP_SKIP_GRIDS=1 leave out the single runs or the two grids (their runs must be there).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$root/build/stylephase}
@@ -29,6 +30,7 @@ one() {   # one NAME SCENE [--set k=v ...]: one run (no sweep) into $runs/NAME
 }
 pool() { while (( $(jobs -rp | wc -l) >= jobs )); do wait -n || true; done; }
 
+if [[ -z "${SP_SKIP_SINGLE:-}" ]]; then
 one calibrate assist_calibrate.sps --set k_r=0/s &
 pool
 for mm in 0 1 2 3 4 5 6 7 8 9; do
@@ -48,13 +50,18 @@ for low in 0 1; do
   pool
 done
 wait
+fi
 t1=$(date +%s)
-"$bin" run scenes/user_alone.sps -q -o "$runs/alone_grid" -j "$jobs" --force >"$runs/alone_grid.log" 2>&1 || true
-t2=$(date +%s)
-"$bin" run scenes/assist_fig17.sps -q -o "$runs/fig17" -j "$jobs" --force >"$runs/fig17.log" 2>&1 || true
-t3=$(date +%s)
+if [[ -z "${SP_SKIP_GRIDS:-}" ]]; then
+  "$bin" run scenes/user_alone.sps -q -o "$runs/alone_grid" -j "$jobs" --force >"$runs/alone_grid.log" 2>&1 || true
+  t2=$(date +%s)
+  "$bin" run scenes/assist_fig17.sps -q -o "$runs/fig17" -j "$jobs" --force >"$runs/fig17.log" 2>&1 || true
+  t3=$(date +%s)
+  echo "$((t2 - t1)) $((t3 - t2))" >"$runs/grid_seconds.txt"
+fi
+read -r t_alone t_grid <"$runs/grid_seconds.txt"
 
-python3 - "$runs" "$doc" "$root" "$((t1 - t0))" "$((t2 - t1))" "$((t3 - t2))" "$jobs" <<'PY'
+python3 - "$runs" "$doc" "$root" "$((t1 - t0))" "$t_alone" "$t_grid" "$jobs" <<'PY'
 import json, math, os, re, sys
 runs, doc, root, t_single, t_alone, t_grid, jobs = sys.argv[1:8]
 def load(name):
@@ -184,7 +191,7 @@ for s in range(3):
             if v: bests.append(min(v)[1])
     w("- omega_h %.1f rad/s: best dt_pred per pattern and gain: %s ms." % (spd[s], ", ".join(str(b) for b in bests) or "-"))
 w("")
-w("Wall time on %s cores: single runs %s s; the 18-point alone grid %s s and the 108-point Fig. 17 grid %s s with `-j %s`." % (os.cpu_count(), t_single, t_alone, t_grid, jobs))
+w("Wall time on %s cores: the 18-point alone grid %s s and the 108-point Fig. 17 grid %s s with `-j %s`." % (os.cpu_count(), t_alone, t_grid, jobs))
 # plot: ratio vs dt_pred, one line per (pattern, speed, gains), as SVG
 W, H, L, B = 640, 360, 60, 40
 rs = [r for (r, oc) in ratio.values() if r is not None] or [1.0]

@@ -37,7 +37,7 @@ while read -r line; do
   n=$((n + 1))
   name=$(printf 's%02d' "$n")
   sets=()
-  for kv in $line; do sets+=(--set "$kv"); done
+  for kv in $line; do [[ $kv == *=* ]] && sets+=(--set "$kv"); done   # a leading NAME (no '=') names the walk
   "$bin" run "$root/scenes/$scene" -q --no-sweep -o "$out/$name" "${sets[@]}"
   if ! grep -q '"outcome": *"completed"' "$out/$name/manifest.json"; then
     echo "make_training_data: walk $name ($line) did not complete:" >&2
