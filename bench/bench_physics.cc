@@ -9,8 +9,6 @@
 // (publish_sensors, then step; Stepping::Auto: each multibody stepped directly) and, for
 // comparison, through stepSimulation; the second baseline line is Bullet alone stepped
 // directly.
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/timing.h"
 #include "dsl/load.h"
 #include "engine/run/compile.h"
 #include "engine/world/bullet.h"
@@ -65,34 +64,9 @@ experiment e {
 }
 )";
 
-// CPU time of this thread [s]: on a shared, oversubscribed machine the wall clock also
-// counts time spent waiting for a core.
-double thread_cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-// Steps per second by wall clock and by this thread's CPU time.
-struct Rate {
-  double wall = 0, cpu = 0;
-};
-
-// The runs of one case and their medians (and the spread of the CPU-time rates).
-struct Runs {
-  std::vector<double> wall, cpu;
-  void add(const Rate& r) {
-    wall.push_back(r.wall);
-    cpu.push_back(r.cpu);
-  }
-  static double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  }
-  Rate rate() const { return {median(wall), median(cpu)}; }
-  double cpu_min() const { return *std::min_element(cpu.begin(), cpu.end()); }
-  double cpu_max() const { return *std::max_element(cpu.begin(), cpu.end()); }
-};
+using bench::Rate;
+using bench::Runs;
+using bench::thread_cpu_seconds;
 
 // A scene compiled as a run compiles it: the world publishes only what the experiment reads.
 struct Compiled {

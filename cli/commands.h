@@ -12,5 +12,6 @@ void add_run_command(CLI::App& app, int* exit_code);
 void add_learn_command(CLI::App& app, int* exit_code);
 void add_estimate_command(CLI::App& app, int* exit_code);
 void add_report_command(CLI::App& app, int* exit_code);
+void add_export_command(CLI::App& app, int* exit_code);
 
 }  // namespace sp::cli

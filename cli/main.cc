@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   sp::cli::add_learn_command(app, &exit_code);
   sp::cli::add_estimate_command(app, &exit_code);
   sp::cli::add_report_command(app, &exit_code);
+  sp::cli::add_export_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -8,6 +8,7 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)   # SHA-256 of scene files (dsl/spec/sha256.cc)
+find_package(urdfdom REQUIRED)   # URDF bodies (dsl/urdf/), Debian liburdfdom-dev
 
 # Bullet: the double-precision libraries only. BT_USE_DOUBLE_PRECISION must be defined in
 # every translation unit that includes a Bullet header (engine/world/bullet.h checks it).
@@ -28,4 +29,5 @@ if(STYLEPHASE_TESTS)
 endif()
 if(STYLEPHASE_BENCH)
   find_package(benchmark REQUIRED)
+  find_package(mujoco QUIET)   # bench_mujoco: our world against MuJoCo
 endif()

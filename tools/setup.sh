@@ -14,6 +14,8 @@ PACKAGES=(
   # libraries (not pulled in with --no-install-recommends) mujoco is silently not found
   # and the MuJoCo cross-check test skips.
   libgl-dev libopengl-dev
+  # URDF bodies (dsl/urdf/): urdfdom and the TinyXML it parses with
+  liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
 )
 
 need=()

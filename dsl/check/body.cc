@@ -51,8 +51,14 @@ void Checker::body(const ast::Stmt& s, const Env& env) {
   b.span = decl_span(s);
   if (!claim(*n, s.name.span, "body")) return;
   parents_.clear();
-  auto stmt = [&](const ast::Stmt& x, const Env& e) { body_statement(b, x, e); };
-  if (s.value) {
+  urdf_links_.clear();
+  // `urdf("file")`: the URDF's links; the block then overrides (dsl/check/urdf_body.cc).
+  const bool from_urdf = s.value && s.value->kind == ast::Expr::Kind::Call && s.value->text == "urdf";
+  if (from_urdf && !urdf_body(b, *s.value)) return;
+  auto stmt = [&](const ast::Stmt& x, const Env& e) {
+    if (!from_urdf || !urdf_setting(b, x, e)) body_statement(b, x, e);
+  };
+  if (s.value && !from_urdf) {
     const ast::Expr& v = *s.value;
     std::string tname;
     const std::vector<ast::Arg>* args = nullptr;
@@ -141,6 +147,7 @@ void Checker::body(const ast::Stmt& s, const Env& env) {
     each_stmt(t.block, tenv, stmt);
   }
   if (s.has_block) each_stmt(s.block, env, stmt);
+  if (from_urdf) urdf_finish(b);
   finish_body(b);
   scene_.bodies.push_back(std::move(b));
 }
@@ -187,16 +194,19 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
   if (!n) return;
   if (s.value) diags_.error(s.value->span, "a link is written `link name { ... }`");
   int existing = b.find_link(*n);
-  if (existing >= 0) {
+  // A URDF body's link, changed once by the scene: it starts from the URDF's values.
+  const bool overriding = existing >= 0 && urdf_links_.erase(*n) > 0;
+  if (existing >= 0 && !overriding) {
     diags_.error(s.name.span, "duplicate link '" + *n + "' in body '" + b.name + "'",
                  {"first defined at " + at_text(b.links[existing].span)});
     return;
   }
-  spec::Link l;
+  spec::Link l = overriding ? b.links[existing] : spec::Link{};
   l.name = *n;
-  l.span = decl_span(s);
+  if (!overriding) l.span = decl_span(s);
   const std::string where = "link '" + *n + "'";
-  bool has_mass = false, has_com = false;
+  bool has_mass = overriding, has_com = overriding, inertia_set = false;
+  const double urdf_mass = l.mass;
   std::string parent;
   spec::Span parent_span;
   Fields f;
@@ -235,6 +245,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
     if (!i) return;
     l.inertia = *i;
     l.inertia_given = true;
+    inertia_set = true;
     const auto& I = *i;
     if (I[0] <= 0 || I[4] <= 0 || I[8] <= 0)
       diags_.error(v.span, "inertia must have positive diagonal elements");
@@ -269,6 +280,14 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
     l.points.push_back({*pn, *pos, x.keyword == "contact", decl_span(x)});
     return true;
   });
+  if (overriding) {
+    if (!parent.empty()) diags_.error(parent_span, "the parent of link '" + *n + "' is given by the URDF");
+    // A new mass without a new inertia scales the URDF's inertia with it.
+    if (l.mass != urdf_mass && !inertia_set && urdf_mass > 0)
+      for (double& x : l.inertia) x *= l.mass / urdf_mass;
+    b.links[existing] = std::move(l);
+    return;
+  }
   if (!has_mass) diags_.error(l.span, where + " has no mass", {"add `mass = ... kg`"});
   if (!has_com) l.com = l.shape_offset;
   if (!l.inertia_given) {

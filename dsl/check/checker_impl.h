@@ -8,6 +8,7 @@
 
 #include "dsl/check/checker.h"
 #include "dsl/check/qval.h"
+#include "dsl/urdf/urdf_import.h"
 
 namespace sp::dsl {
 
@@ -82,6 +83,11 @@ class Checker {
   void joint(spec::Link& l, const QVal& v, const Env& env);
   void shape(spec::Link& l, const QVal& v);
   void finish_body(spec::Body& b);
+  // URDF bodies (urdf_body.cc): loads the file's links into b; false after errors.
+  bool urdf_body(spec::Body& b, const ast::Expr& call);
+  /// Handles a URDF body's own settings (`mass_scale`); false for any other statement.
+  bool urdf_setting(spec::Body& b, const ast::Stmt& s, const Env& env);
+  void urdf_finish(spec::Body& b);
   void coupling(const ast::Stmt& s, const Env& env);
   void node(const ast::Stmt& s, const Env& env);
   void schema_params(const spec::NodeSchema& schema, const std::string& owner,
@@ -134,6 +140,11 @@ class Checker {
   std::vector<LinkRef> link_refs_;   ///< coupling ends, resolved once every body is known
   struct SweepCheck { std::string path; std::vector<QVal> values; spec::Span span; };
   std::vector<SweepCheck> sweeps_;
+  std::set<std::string> urdf_links_;   ///< of the URDF body being checked, not yet overridden
+  std::vector<UrdfShapeProblem> urdf_problems_;
+  std::string urdf_note_;              ///< "in the URDF body ... at file:line:col"
+  std::optional<double> mass_scale_;
+  std::vector<spec::SourceFile> urdf_files_;   ///< URDF files read (manifest hashes)
   bool in_custom_type_ = false;   ///< unknown dotted names are errors, not signals
   long expansions_ = 0;
   bool expansion_reported_ = false;

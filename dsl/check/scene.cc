@@ -79,6 +79,7 @@ std::optional<spec::Scene> Checker::run() {
   check_signals();
   check_overrides_and_sweeps();
   scene_.files = prog_.sources;
+  scene_.files.insert(scene_.files.end(), urdf_files_.begin(), urdf_files_.end());
   if (!diags_.empty()) return std::nullopt;
   return std::move(scene_);
 }

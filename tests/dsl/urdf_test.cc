@@ -1,0 +1,231 @@
+// URDF bodies (dsl/urdf/, docs/urdf.md): the round trip scene body -> URDF -> imported body
+// keeps every mass, inertia, frame, axis and shape; joint rotations are folded into
+// world-parallel frames; the scene's overrides apply; every URDF problem names the URDF's
+// file:line and the scene's line; the checked-in URDFs load.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dsl/export/export.h"
+#include "dsl/load.h"
+
+namespace sp::dsl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = std::string(SP_SOURCE_DIR) + "/scenes";
+
+spec::Body load_body(const std::string& text, const std::string& dir = kScenes) {
+  LoadResult r = load_scene_text(text, dir + "/urdf_test.sps");
+  EXPECT_TRUE(r.ok()) << r.rendered();
+  return r.scene && !r.scene->bodies.empty() ? r.scene->bodies[0] : spec::Body{};
+}
+
+std::string errors_of(const std::string& text, const std::string& dir) {
+  LoadResult r = load_scene_text(text, dir + "/scene.sps");
+  EXPECT_FALSE(r.ok());
+  return r.rendered();
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sp_urdf_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+std::string temp_dir() { return (fs::path(::testing::TempDir()) / "sp_urdf_test").string(); }
+
+double max_abs_diff(const spec::Vec3& a, const spec::Vec3& b) {
+  return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+}
+
+const char* kHumanoid = "import \"bodies/humanoid22.sps\"\nbody robot = humanoid22()\n";
+
+TEST(Urdf, HumanoidRoundTripKeepsMassesInertiasAndKinematics) {
+  const spec::Body a = load_body(kHumanoid);
+  std::string err;
+  auto urdf = body_to_urdf(a, "humanoid22", &err);
+  ASSERT_TRUE(urdf) << err;
+  const std::string path = write_temp("humanoid22.urdf", *urdf);
+  const spec::Body b = load_body("body robot = urdf(\"humanoid22.urdf\")\n", temp_dir());
+  ASSERT_EQ(a.links.size(), b.links.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.links.size(); ++i) {
+    const spec::Link &x = a.links[i], &y = b.links[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.parent, y.parent) << x.name;
+    EXPECT_EQ(x.joint.type, y.joint.type) << x.name;
+    EXPECT_EQ(x.joint.limited, y.joint.limited) << x.name;
+    EXPECT_EQ(x.shape.kind, y.shape.kind) << x.name;
+    worst = std::max({worst, std::abs(x.mass - y.mass), max_abs_diff(x.origin, y.origin), max_abs_diff(x.com, y.com),
+                      max_abs_diff(x.joint.axis, y.joint.axis), max_abs_diff(x.shape_offset, y.shape_offset),
+                      max_abs_diff(x.shape.size, y.shape.size), std::abs(x.shape.radius - y.shape.radius),
+                      std::abs(x.shape.length - y.shape.length)});
+    for (int k = 0; k < 9; ++k) worst = std::max(worst, std::abs(x.inertia[k] - y.inertia[k]));
+  }
+  std::printf("humanoid22 scene body -> URDF -> imported body: %zu links, max |difference| = %.3g\n",
+              a.links.size(), worst);
+  EXPECT_LE(worst, 1e-12);
+}
+
+TEST(Urdf, CheckedInHumanoidIsTheExportOfTheSceneBody) {
+  const spec::Body a = load_body(kHumanoid);
+  const spec::Body b = load_body("body robot = urdf(\"bodies/humanoid22.urdf\")\n");
+  ASSERT_EQ(a.links.size(), b.links.size());
+  ASSERT_EQ(a.links.size(), 26u);   // pelvis, 2 waist links, head, 7 per leg, 4 per arm
+  double worst = 0;
+  for (size_t i = 0; i < a.links.size(); ++i) {
+    EXPECT_EQ(a.links[i].name, b.links[i].name);
+    worst = std::max({worst, std::abs(a.links[i].mass - b.links[i].mass), max_abs_diff(a.links[i].origin, b.links[i].origin)});
+  }
+  EXPECT_EQ(worst, 0.0) << "scenes/bodies/humanoid22.urdf is stale: re-export it (docs/urdf.md)";
+}
+
+TEST(Urdf, JointRotationsAreFoldedIntoWorldParallelFrames) {
+  // A leg whose hip frame is yawed by 90 degrees and whose knee frame is pitched by 90
+  // degrees: the knee's axis, origin and COM come out in world-parallel axes.
+  write_temp("rotated.urdf", R"(<?xml version="1.0"?>
+<robot name="leg">
+  <link name="pelvis"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.3"/></inertial></link>
+  <joint name="hip" type="continuous">
+    <origin xyz="0 0.1 0" rpy="0 0 1.5707963267948966"/>
+    <parent link="pelvis"/><child link="thigh"/><axis xyz="1 0 0"/>
+  </joint>
+  <link name="thigh">
+    <inertial><origin xyz="0.2 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial>
+    <collision><origin xyz="0.2 0 0"/><geometry><box size="0.4 0.1 0.05"/></geometry></collision>
+  </link>
+  <joint name="knee" type="revolute">
+    <origin xyz="0.4 0 0" rpy="0 0 0"/>
+    <parent link="thigh"/><child link="shank"/><axis xyz="0 1 0"/>
+    <limit lower="-2" upper="0.5" effort="80" velocity="5"/><dynamics damping="0.3"/>
+  </joint>
+  <link name="shank"><inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.002"/></inertial></link>
+</robot>
+)");
+  const spec::Body b = load_body("body leg = urdf(\"rotated.urdf\") { fixed_base = true }\n", temp_dir());
+  ASSERT_EQ(b.links.size(), 3u);
+  const spec::Link& thigh = b.links[1];
+  const spec::Link& knee = b.links[2];
+  // Yaw +90 deg: local x is world y, local y is world -x.
+  EXPECT_NEAR(thigh.joint.axis[1], 1.0, 1e-15);
+  EXPECT_NEAR(thigh.com[1], 0.2, 1e-15);
+  EXPECT_NEAR(thigh.inertia[0], 0.02, 1e-15);   // world-x moment is the local y moment
+  EXPECT_NEAR(thigh.inertia[4], 0.01, 1e-15);
+  EXPECT_NEAR(thigh.shape.size[0], 0.1, 1e-15);  // the box's edges swap
+  EXPECT_NEAR(thigh.shape.size[1], 0.4, 1e-15);
+  EXPECT_NEAR(knee.origin[1], 0.4, 1e-15);
+  EXPECT_NEAR(knee.joint.axis[0], -1.0, 1e-15);
+  EXPECT_TRUE(knee.joint.limited);
+  EXPECT_EQ(knee.joint.lower, -2.0);
+  EXPECT_EQ(knee.joint.effort_limit, 80.0);
+  EXPECT_EQ(knee.joint.damping, 0.3);
+  EXPECT_EQ(knee.joint.name, "knee");
+  EXPECT_EQ(b.links[1].joint.name, "hip");
+}
+
+TEST(Urdf, SceneOverridesApplyOnTop) {
+  const spec::Body b = load_body(R"(body robot = urdf("bodies/humanoid22.urdf") {
+  position = [0, 0, 1] m
+  mass_scale = 1.5
+  link l_foot { contact l_heel = [-0.05, 0.04, -0.06] m; point l_cuff = [0, 0, 0] m }
+  link r_knee { mass = 5.22 kg; joint = revolute { initial = 0.3 } }
+  link r_foot { shape = sphere(radius = 0.02 m) }
+  link backpack { parent = waist_pitch; origin = [-0.1, 0, 0.1] m; mass = 3 kg; shape = box(0.2 m, 0.3 m, 0.3 m) }
+}
+)");
+  const spec::Body a = load_body(kHumanoid);
+  ASSERT_EQ(b.links.size(), a.links.size() + 1);
+  EXPECT_EQ(b.base_pos[2], 1.0);
+  const int foot = b.find_link("l_foot"), knee = b.find_link("r_knee"), rfoot = b.find_link("r_foot");
+  ASSERT_GE(foot, 0);
+  ASSERT_EQ(b.links[foot].points.size(), 2u);
+  EXPECT_TRUE(b.links[foot].points[0].contact);
+  EXPECT_FALSE(b.links[foot].points[1].contact);
+  EXPECT_DOUBLE_EQ(b.links[foot].mass, 1.5 * a.links[foot].mass);
+  // A new mass scales the URDF's inertia with it (then mass_scale scales both).
+  EXPECT_DOUBLE_EQ(b.links[knee].mass, 1.5 * 5.22);
+  EXPECT_NEAR(b.links[knee].inertia[0], 1.5 * a.links[knee].inertia[0] * 5.22 / a.links[knee].mass, 1e-15);
+  EXPECT_EQ(b.links[knee].joint.initial, 0.3);
+  EXPECT_EQ(b.links[knee].joint.axis, a.links[knee].joint.axis);   // the URDF's axis is kept
+  EXPECT_EQ(b.links[rfoot].shape.kind, spec::Shape::Kind::Sphere);
+  EXPECT_EQ(b.links.back().name, "backpack");
+  EXPECT_EQ(b.links.back().parent, b.find_link("waist_pitch"));
+}
+
+TEST(Urdf, WinterLegLoadsWithItsPublishedMass) {
+  const spec::Body b = load_body("body leg = urdf(\"bodies/leg_winter.urdf\")\n");
+  ASSERT_FALSE(b.links.empty());
+  double mass = 0;
+  int joints = 0;
+  for (const auto& l : b.links) {
+    mass += l.mass;
+    joints += l.joint.type == spec::Joint::Type::Revolute;
+  }
+  std::printf("leg_winter.urdf: %zu links, %d revolute joints, %.3f kg\n", b.links.size(), joints, mass);
+  EXPECT_EQ(joints, 3);
+  EXPECT_TRUE(b.fixed_base);
+  EXPECT_EQ(b.base_pos[2], 1.0);
+  EXPECT_NEAR(mass - b.links[0].mass, 12.075, 1e-12);   // thigh, shank and foot of a 75 kg subject
+  const int knee = b.find_link("shank");
+  ASSERT_GE(knee, 0);
+  EXPECT_EQ(b.links[knee].joint.name, "knee");
+  EXPECT_NEAR(b.links[knee].joint.upper, 2.3561945, 1e-12);   // 135 deg of flexion
+}
+
+// Each problem: its URDF file:line, the message, and the scene line that asked for the file.
+struct Bad {
+  const char* what;
+  const char* urdf;
+  const char* expect;   // in the rendered diagnostics
+};
+
+TEST(Urdf, EveryProblemNamesTheUrdfLineAndTheSceneLine) {
+  const std::string inertial = R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)";
+  const Bad cases[] = {
+      {"missing inertial", "<robot name=\"r\">\n  <link name=\"a\"/>\n</robot>\n", "bad.urdf:2:3: error: link 'a' has no <inertial>"},
+      {"floating joint",
+       "<robot name=\"r\">\n<link name=\"a\">I</link>\n<joint name=\"j\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n<link name=\"b\">I</link>\n</robot>\n",
+       "bad.urdf:3:1: error: joint 'j': unsupported joint type"},
+      {"mesh collision",
+       "<robot name=\"r\">\n<link name=\"a\">I\n  <collision><geometry><mesh filename=\"a.stl\"/></geometry></collision>\n</link>\n</robot>\n",
+       "bad.urdf:3:3: error: link 'a': the collision geometry is a mesh"},
+      {"bad xml", "<robot name=\"r\">\n<link name=\"a\">\n</robot>\n", "bad.urdf:3:"},
+      {"revolute without limit (urdfdom)",
+       "<robot name=\"r\">\n<link name=\"a\">I</link>\n<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>\n<link name=\"b\">I</link>\n</robot>\n",
+       "bad.urdf:3:1: error: URDF:"},
+      {"off-diagonal inertia",
+       "<robot name=\"r\">\n<link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0.1\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n</robot>\n",
+       "bad.urdf:2:16: error: link 'a': the inertia is not diagonal"},
+  };
+  for (const auto& c : cases) {
+    std::string text = c.urdf;
+    for (size_t p; (p = text.find(">I<")) != std::string::npos || (p = text.find(">I\n")) != std::string::npos;)
+      text.replace(p + 1, 1, inertial);
+    write_temp("bad.urdf", text);
+    const std::string out = errors_of("param x = 1\nbody robot = urdf(\"bad.urdf\")\n", temp_dir());
+    EXPECT_NE(out.find(c.expect), std::string::npos) << c.what << ":\n" << out;
+    EXPECT_NE(out.find("in the URDF body 'robot' at " + temp_dir() + "/scene.sps:2:14"), std::string::npos)
+        << c.what << ":\n" << out;
+  }
+  // A mesh is fine once the scene gives the link a shape of its own.
+  write_temp("mesh.urdf", "<robot name=\"r\">\n<link name=\"a\">" + inertial +
+                              "<collision><geometry><mesh filename=\"a.stl\"/></geometry></collision></link>\n</robot>\n");
+  const spec::Body b = load_body("body robot = urdf(\"mesh.urdf\") { link a { shape = box(0.1 m, 0.1 m, 0.1 m) } }\n", temp_dir());
+  EXPECT_EQ(b.links.size(), 1u);
+  // The scene's own mistakes: a missing file (at the path string), a parent the URDF sets.
+  EXPECT_NE(errors_of("body robot = urdf(\"nowhere.urdf\")\n", temp_dir()).find("scene.sps:1:19: error:"), std::string::npos);
+  EXPECT_NE(errors_of("body robot = urdf(\"mesh.urdf\") { link a { parent = a; shape = none } }\n", temp_dir())
+                .find("the parent of link 'a' is given by the URDF"),
+            std::string::npos);
+  EXPECT_NE(errors_of("body robot = urdf(path = \"mesh.urdf\")\n", temp_dir()).find("scene.sps:1:14: error: a URDF body is written"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace sp::dsl
