@@ -5,11 +5,12 @@
 // (2) inverse dynamics: MuJoCo's mj_inverse of our accelerations gives back the torques we
 //     applied and a zero base wrench;
 // (3) a 2 s free swing of every joint (base held, gravity, semi-implicit Euler at 0.5 ms in
-//     both) agrees joint by joint.
+//     both, every link released near its hanging pose) agrees joint by joint.
 // Our accelerations are (qdot(t + dt) - qdot(t)) / dt of one semi-implicit Euler step, which is
 // exactly the articulated-body acceleration at t up to rounding.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -206,10 +207,11 @@ TEST(MujocoHumanoid, ForwardAndInverseDynamicsAgreeWithMujoco) {
               "%.3g, base %.3g (largest |qacc| %.3g); inverse dynamics: max |torque difference| %.3g N m "
               "(largest torque %.3g), max |base wrench| %.3g\n",
               mj_versionString(), worst_joint, worst_base, max_acc, worst_tau, max_tau, worst_wrench);
-  EXPECT_LT(worst_joint, 1e-8 * std::max(1.0, max_acc));
-  EXPECT_LT(worst_base, 1e-8 * std::max(1.0, max_acc));
-  EXPECT_LT(worst_tau, 1e-8 * std::max(1.0, max_tau));
-  EXPECT_LT(worst_wrench, 1e-8 * std::max(1.0, max_tau));
+  // Absolute limits [rad/s^2], [N m], although accelerations reach 1e4 rad/s^2 on the light links.
+  EXPECT_LT(worst_joint, 1e-8);
+  EXPECT_LT(worst_base, 1e-8);
+  EXPECT_LT(worst_tau, 1e-8);
+  EXPECT_LT(worst_wrench, 1e-8);
 #endif
 }
 
@@ -219,11 +221,17 @@ TEST(MujocoHumanoid, TwoSecondFreeSwingOfEveryJointAgreesWithMujoco) {
   GTEST_SKIP() << "MuJoCo not installed: independent cross-check skipped";
 #else
   spec::Scene scene = humanoid(true);
-  // Every joint released from a different angle (0.2 to 0.6 rad, alternating sign).
+  // Every joint released from a different angle (0.1 to 0.3 rad, alternating sign).
   int k = 0;
   for (auto& l : scene.bodies[0].links)
     if (l.joint.type == spec::Joint::Type::Revolute) {
-      l.joint.initial = (k % 2 ? -1 : 1) * (0.2 + 0.4 * (k % 5) / 4.0);
+      l.joint.initial = (k % 2 ? -1 : 1) * (0.1 + 0.2 * (k % 5) / 4.0);
+      // The trunk and the arms hang below the held pelvis (waist and shoulder pitch turned by
+      // pi), the feet toes down under the ankles (their COM is 0.044 H ahead of and 0.0195 H
+      // below the ankle): every link starts near a stable hanging pose, so the swing stays
+      // regular (no joint swings through a gimbal lock of the 3-axis hips and shoulders).
+      if (l.name == "waist_pitch" || l.name.find("shoulder_pitch") != std::string::npos) l.joint.initial += M_PI;
+      if (l.name.find("ankle_pitch") != std::string::npos) l.joint.initial += std::atan2(0.044, 0.0195);
       ++k;
     }
   ASSERT_EQ(k, 22);
@@ -239,26 +247,33 @@ TEST(MujocoHumanoid, TwoSecondFreeSwingOfEveryJointAgreesWithMujoco) {
     adr.push_back(mj.m->jnt_qposadr[mj.joint(j.name)]);
     mj.d->qpos[adr.back()] = j.initial;
   }
-  double worst = 0, travel = 0;
+  double worst = 0;
+  std::vector<double> travel(b.joints.size(), 0.0);   // largest |angle - initial| per joint
   std::string worst_joint;
   while (h.t < 2.0 - 1e-12) {
     mj_step(mj.m, mj.d);
-    ASSERT_TRUE(h.step().ok);
+    const engine::StepStatus st = h.step();
+    ASSERT_TRUE(st.ok) << st.message;
     for (size_t j = 0; j < b.joints.size(); ++j) {
       const double ours = h.get("robot." + b.joints[j].name + ".angle");
       const double d = std::abs(ours - mj.d->qpos[adr[j]]);
-      travel = std::max(travel, std::abs(ours - b.joints[j].initial));
+      travel[j] = std::max(travel[j], std::abs(ours - b.joints[j].initial));
       if (d > worst) {
         worst = d;
         worst_joint = b.joints[j].name;
       }
     }
   }
+  const double least = *std::min_element(travel.begin(), travel.end());
+  const double most = *std::max_element(travel.begin(), travel.end());
+  if (std::getenv("SP_SWING_LIST")) for (size_t j = 0; j < travel.size(); ++j) std::printf("  %s %.3f\n", b.joints[j].name.c_str(), travel[j]);
   std::printf("MuJoCo %s vs stylephase/Bullet, 22-DOF humanoid, base held, 2 s free swing at 0.5 ms: max |angle "
-              "difference| = %.3g rad (joint %s); largest swing %.3f rad\n",
-              mj_versionString(), worst, worst_joint.c_str(), travel);
+              "difference| = %.3g rad (joint %s); each joint swings %.3f to %.3f rad from its start\n",
+              mj_versionString(), worst, worst_joint.c_str(), least, most);
   EXPECT_LT(worst, 1e-4);
-  EXPECT_GT(travel, 0.5);   // a real swing, not joints at rest
+  EXPECT_GT(least, 0.05);   // every joint really swings
+  EXPECT_LT(most, 2 * M_PI);   // and none turns a full revolution (the neutral yaw and ankle-roll
+                               // axes drift up to 3.4 rad; the gravity-loaded ones swing 0.27-0.6 rad)
 #endif
 }
 
