@@ -37,7 +37,7 @@ grep -q "is an input of the scene; not overwritten" "$tmp/ow.out" || bad "overwr
 cmp -s "$tmp/o/walk.sps" scenes/walk.sps || bad "the scene was overwritten by export"
 printf 'body r = urdf("nowhere.urdf")\n' >"$tmp/missing.sps"
 "$exe" check "$tmp/missing.sps" >"$tmp/missing.out" 2>&1; [ $? = 1 ] || bad "missing URDF: expected exit 1"
-grep -q "missing.sps:1:19: error:" "$tmp/missing.out" || bad "missing URDF: $(cat "$tmp/missing.out")"
+grep -q "missing.sps:1:15: error: cannot open" "$tmp/missing.out" || bad "missing URDF: $(cat "$tmp/missing.out")"
 
 # 4. The humanoid from URDF walks as the scene-language one.
 mkdir -p "$tmp/s"
