@@ -21,18 +21,7 @@ spec::Scene driven_pendulum() {
   arm.joint = revolute({0, 1, 0});
   b.links.push_back(arm);
   s.bodies.push_back(b);
-  spec::Node n;
-  n.kind = "joint_torque";
-  n.name = "drive";
-  spec::Value body;
-  body.kind = spec::Value::Kind::String;
-  body.str = "p";
-  spec::Value torque;
-  torque.kind = spec::Value::Kind::Signal;
-  torque.str = "ext.u";
-  n.params["body"] = body;
-  n.params["torque"] = torque;
-  s.nodes.push_back(n);
+  s.nodes.push_back(joint_torque_node("drive", "p", "ext.u"));
   return s;
 }
 

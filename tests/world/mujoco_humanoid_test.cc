@@ -20,6 +20,7 @@
 #include "dsl/export/export.h"
 #include "dsl/load.h"
 #include "engine/world/world_model.h"
+#include "tests/world/scene_builder.h"
 #include "tests/world/test_context.h"
 
 #ifdef SP_HAVE_MUJOCO
@@ -42,17 +43,7 @@ spec::Scene humanoid(bool fixed_base) {
 
 // The scene with joint_torque node "drive" reading the 22 torques from signal "ext.tau".
 spec::Scene driven(spec::Scene s) {
-  spec::Node n;
-  n.kind = "joint_torque";
-  n.name = "drive";
-  spec::Value body, torque;
-  body.kind = spec::Value::Kind::String;
-  body.str = "robot";
-  torque.kind = spec::Value::Kind::Signal;
-  torque.str = "ext.tau";
-  n.params["body"] = body;
-  n.params["torque"] = torque;
-  s.nodes.push_back(n);
+  s.nodes.push_back(joint_torque_node("drive", "robot", "ext.tau"));
   return s;
 }
 

@@ -48,6 +48,20 @@ spec::Body contact_box(const std::string& name, double mass, spec::Vec3 size, sp
   return b;
 }
 
+spec::Node joint_torque_node(const std::string& name, const std::string& body, const std::string& signal) {
+  spec::Node n;
+  n.kind = "joint_torque";
+  n.name = name;
+  spec::Value b, torque;
+  b.kind = spec::Value::Kind::String;
+  b.str = body;
+  torque.kind = spec::Value::Kind::Signal;
+  torque.str = signal;
+  n.params["body"] = b;
+  n.params["torque"] = torque;
+  return n;
+}
+
 spec::Ground spring_damper_ground(double kp_z, double kd_z, double kd_xy) {
   spec::Ground g;
   g.model = spec::Ground::Model::SpringDamper;

@@ -18,6 +18,9 @@ spec::Joint revolute(spec::Vec3 axis, double initial = 0.0);
 /// A free box of edge lengths `size` with a contact point at each of its 8 corners.
 spec::Body contact_box(const std::string& name, double mass, spec::Vec3 size, spec::Vec3 position);
 
+/// A joint_torque node `name` on every 1-DOF joint of `body`, reading the torques from `signal`.
+spec::Node joint_torque_node(const std::string& name, const std::string& body, const std::string& signal);
+
 /// The paper's ground model with the given gains.
 spec::Ground spring_damper_ground(double kp_z, double kd_z, double kd_xy);
 
