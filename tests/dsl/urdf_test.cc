@@ -158,6 +158,36 @@ TEST(Urdf, SceneOverridesApplyOnTop) {
   EXPECT_EQ(b.links.back().parent, b.find_link("waist_pitch"));
 }
 
+TEST(Urdf, ImportedBodiesWorkInCouplingsSignalsAndControllers) {
+  // An exoskeleton-style pair: the URDF humanoid coupled to the scene-language one at the
+  // shanks, its PD and its signals (joint angle, CoP) recorded, a fall rule on its base.
+  LoadResult r = load_scene_text(std::string(kHumanoid) + R"(
+ground { model = spring_damper; kp_z = 30000 N/m; kd_z = 1000 N*s/m; kd_x = 2500 N*s/m; kd_y = 2500 N*s/m }
+body exo = urdf("bodies/humanoid22.urdf") { link l_foot { contact heel = [-0.05, 0, -0.06] m } }
+coupling cuff { a = exo.l_knee @ [0, 0, -0.19] m; b = robot.l_knee @ [0, 0, -0.19] m; kp = 150 N/m; kd = 5 N*s/m }
+controller exo_pd = pd { body = exo; joints = all; kp = 100 N*m/rad; kd = 5 N*m*s/rad }
+experiment e {
+  duration = 1 s; step = 0.5 ms
+  record = [exo.l_knee.angle, exo.cop, cuff.force]
+  fall when exo.base.height < 0.5 m
+}
+)", kScenes + "/urdf_pair.sps");
+  ASSERT_TRUE(r.ok()) << r.rendered();
+  ASSERT_EQ(r.scene->bodies.size(), 2u);
+  EXPECT_EQ(r.scene->couplings.at(0).body_a, "exo");
+  // The URDF is one of the scene's files (its SHA-256 goes into the manifest).
+  bool listed = false;
+  for (const auto& f : r.scene->files) listed = listed || f.path.find("humanoid22.urdf") != std::string::npos;
+  EXPECT_TRUE(listed);
+  // A misspelt URDF link is an error at the scene's reference, as for any body.
+  LoadResult bad = load_scene_text(std::string(kHumanoid) + R"(
+body exo = urdf("bodies/humanoid22.urdf")
+coupling cuff { a = exo.l_kne @ [0, 0, 0] m; b = robot.l_knee @ [0, 0, 0] m; kp = 150 N/m; kd = 5 N*s/m }
+)", kScenes + "/urdf_pair.sps");
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.rendered().find("l_kne"), std::string::npos) << bad.rendered();
+}
+
 TEST(Urdf, WinterLegLoadsWithItsPublishedMass) {
   const spec::Body b = load_body("body leg = urdf(\"bodies/leg_winter.urdf\")\n");
   ASSERT_FALSE(b.links.empty());
