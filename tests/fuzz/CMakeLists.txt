@@ -9,7 +9,7 @@ add_executable(fuzz_front_end ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_front_end.cc ${fu
 target_include_directories(fuzz_front_end PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(fuzz_front_end PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
 target_link_options(fuzz_front_end PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_front_end PRIVATE fmt::fmt OpenSSL::Crypto)
+target_link_libraries(fuzz_front_end PRIVATE fmt::fmt OpenSSL::Crypto urdfdom::urdfdom_model)
 set_target_properties(fuzz_front_end PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The stages after the front end (compile, a short run): every library of the project is in it,
