@@ -53,6 +53,13 @@ NodeSchema sine_walker_schema() {
       number("shoulder_pitch_bias", dims::none, 0.0, "shoulder pitch"),
       number("shoulder_roll_bias", dims::none, 0.0, "arm abduction (positive)"),
       number("elbow_bias", dims::none, 0.0, "elbow angle"),
+      number("lift_threshold", dims::none, 0.0, "a leg lifts while +-sin(phi + lift_offset) exceeds it (0: the whole half-wave)"),
+      name_param("base_rpy", Value::Kind::Signal, false, "balance feedback: the body's base.rpy"),
+      name_param("base_angvel", Value::Kind::Signal, false, "balance feedback: the body's base.angvel"),
+      number("balance_roll", dims::none, 0.0, "ankle roll target per rad of base roll [rad/rad]"),
+      number("balance_roll_rate", dims::time, 0.0, "ankle roll target per rad/s of base roll rate [s]"),
+      number("balance_pitch", dims::none, 0.0, "ankle pitch target per rad of base pitch [rad/rad]"),
+      number("balance_pitch_rate", dims::time, 0.0, "ankle pitch target per rad/s of base pitch rate [s]"),
   };
   for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
                                    std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
@@ -94,6 +101,29 @@ NodeSchema tracking_error_schema() {
   return s;
 }
 
+NodeSchema recorded_pattern_schema() {
+  NodeSchema s;
+  s.kind = "recorded_pattern";
+  s.category = Node::Category::Controller;
+  s.doc = "Recorded walks (CSV: time, phase, joint columns) replayed at a phase signal, a sequence of them switched at given times";
+  s.params = {name_param("recordings", Value::Kind::String, true, "comma-separated CSV files (e.g. runs' signals.csv), relative to the scene file"),
+              name_param("phase", Value::Kind::Signal, true, "the phase to replay them at (e.g. a phase oscillator)"),
+              number("phase_offset", dims::none, 0.0, "added to the phase before the look-up [rad]"),
+              vector_param("sequence", dims::none, "indices into recordings, one per segment (default [0])"),
+              vector_param("switch_at", dims::time, "start of every segment after the first [s]"),
+              number("blend", dims::time, 1.0, "half-cosine blend from one segment to the next"),
+              name_param("time_column", Value::Kind::String, false, "time column (default t)"),
+              name_param("phase_column", Value::Kind::String, false, "phase column (default walker.phase)"),
+              name_param("columns", Value::Kind::String, false, "joint columns prefix: prefix[0], prefix[1], ... (default walker.y)"),
+              number("from", dims::time, 0.0, "first sample used (the steady part)"),
+              number("to", dims::time, 1e300, "last sample used"),
+              number("bins", dims::none, 100.0, "phase bins of the cycle")};
+  s.outputs = {{"y", -1, "the recorded joint values at the phase [rad]"},
+               {"phase", 1, "the phase looked up (input + phase_offset) [rad]"},
+               {"segment", 1, "the segment being replayed (fractional while blending)"}};
+  return s;
+}
+
 NodeSchema signal_blend_schema() {
   NodeSchema s;
   s.kind = "signal_blend";
@@ -115,6 +145,7 @@ void register_controller_schemas(SchemaRegistry& reg) {
   reg.add(observed_motion_schema());
   reg.add(tracking_error_schema());
   reg.add(signal_blend_schema());
+  reg.add(recorded_pattern_schema());
 }
 
 }  // namespace sp::spec
