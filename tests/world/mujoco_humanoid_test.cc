@@ -73,7 +73,8 @@ struct Mj {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
   }
-  int joint(const std::string& n) const { return mj_name2id(m, mjOBJ_JOINT, ("robot." + n).c_str()); }
+  int joint(const std::string& n) const { return mj_name2id(m, mjOBJ_JOINT, (body + "." + n).c_str()); }
+  std::string body = "robot";   ///< the exporter names joints body.joint
 };
 
 using V = std::array<double, 3>;
@@ -265,6 +266,72 @@ TEST(MujocoHumanoid, TwoSecondFreeSwingOfEveryJointAgreesWithMujoco) {
   EXPECT_GT(least, 0.05);   // every joint really swings
   EXPECT_LT(most, 2 * M_PI);   // and none turns a full revolution (the neutral yaw and ankle-roll
                                // axes drift up to 3.4 rad; the gravity-loaded ones swing 0.27-0.6 rad)
+#endif
+}
+
+// The hand-written URDF leg (scenes/bodies/leg_winter.urdf) through the same chain: URDF ->
+// spec -> MJCF; MuJoCo reads the same masses and joint ranges, and a 2 s swing from a flexed
+// hip, knee and ankle agrees. Our world does not enforce joint position limits (MuJoCo does),
+// so the swing must stay inside them: the dangling foot hangs toes down at 1.15 rad, beyond
+// the ankle's 50 deg of plantarflexion, and the knee swings through straight as the hip swings
+// back, so the scene widens those two ranges for this test.
+TEST(MujocoHumanoid, UrdfLegSwingsAsInMujoco) {
+#ifndef SP_HAVE_MUJOCO
+  ci_requires_mujoco();
+  GTEST_SKIP() << "MuJoCo not installed: independent cross-check skipped";
+#else
+  dsl::LoadResult r = dsl::load_scene_text(R"(body leg = urdf("bodies/leg_winter.urdf") {
+  link thigh { joint = revolute { initial = -0.2 } }
+  link shank { joint = revolute { initial = 0.3; limits = [-1, 2.3561945] } }
+  link foot { joint = revolute { initial = 1.0; limits = [-0.35, 2.5] } }
+}
+)", std::string(SP_SOURCE_DIR) + "/scenes/mujoco_leg.sps");
+  ASSERT_TRUE(r.ok()) << r.rendered();
+  const spec::Scene& scene = *r.scene;
+  Mj mj(scene, "sp_leg");
+  ASSERT_TRUE(mj.d);
+  mj.body = "leg";
+  ASSERT_EQ(mj.m->nv, 3);
+  const spec::Body& sb = scene.bodies[0];
+  for (size_t i = 0; i < sb.links.size(); ++i) {
+    const int id = mj_name2id(mj.m, mjOBJ_BODY, ("leg." + sb.links[i].name).c_str());
+    ASSERT_GE(id, 0) << sb.links[i].name;
+    EXPECT_EQ(mj.m->body_mass[id], sb.links[i].mass) << sb.links[i].name;
+  }
+  Harness h(scene);
+  ASSERT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
+  const BodyModel& b = h.model->bodies[0];
+  ASSERT_EQ(b.joints.size(), 3u);
+  std::vector<int> adr;
+  for (const auto& j : b.joints) {
+    const int id = mj.joint(j.name);
+    ASSERT_GE(id, 0) << j.name;
+    const spec::Joint& sj = sb.links[j.link].joint;
+    EXPECT_TRUE(mj.m->jnt_limited[id]);
+    EXPECT_EQ(mj.m->jnt_range[2 * id], sj.lower);
+    EXPECT_EQ(mj.m->jnt_range[2 * id + 1], sj.upper);
+    adr.push_back(mj.m->jnt_qposadr[id]);
+    mj.d->qpos[adr.back()] = j.initial;
+  }
+  double worst = 0, travel = 0;
+  while (h.t < 2.0 - 1e-12) {
+    mj_step(mj.m, mj.d);
+    const engine::StepStatus st = h.step();
+    ASSERT_TRUE(st.ok) << st.message;
+    for (size_t j = 0; j < b.joints.size(); ++j) {
+      const double ours = h.get("leg." + b.joints[j].name + ".angle");
+      const spec::Joint& sj = sb.links[b.joints[j].link].joint;
+      ASSERT_GT(ours, sj.lower) << b.joints[j].name << " reached its lower limit: the swing must stay inside";
+      ASSERT_LT(ours, sj.upper) << b.joints[j].name << " reached its upper limit";
+      worst = std::max(worst, std::abs(ours - mj.d->qpos[adr[j]]));
+      travel = std::max(travel, std::abs(ours - b.joints[j].initial));
+    }
+  }
+  std::printf("MuJoCo %s vs stylephase/Bullet, leg_winter.urdf via MJCF, 2 s swing: max |angle difference| = %.3g "
+              "rad; largest swing %.3f rad\n",
+              mj_versionString(), worst, travel);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(travel, 0.3);
 #endif
 }
 
