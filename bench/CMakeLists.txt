@@ -11,3 +11,5 @@ endforeach()
 if(TARGET bench_mujoco)
   target_link_libraries(bench_mujoco PRIVATE mujoco::mujoco)
 endif()
+# The closed-loop bench loads scenes as the CLI does (cli/scene_loading.cc).
+target_sources(bench_assist PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)
