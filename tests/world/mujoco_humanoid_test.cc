@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "dsl/export/export.h"
@@ -90,6 +91,43 @@ V rotate(const double* q, const V& v) {
 V rotate_inv(const double* q, const V& v) {
   const double qi[4] = {-q[0], -q[1], -q[2], q[3]};
   return rotate(qi, v);
+}
+
+// Both simulations from the joints' initial angles, side by side for `seconds`: the largest
+// angle difference (and its joint) and each joint's largest |angle - initial|. `check` sees
+// each of our angles (joint index, angle) after every step.
+struct Swing {
+  double worst = 0;
+  std::string worst_joint;
+  std::vector<double> travel;
+};
+Swing swing_side_by_side(Mj& mj, Harness& h, double seconds,
+                         const std::function<void(size_t, double)>& check = nullptr) {
+  const BodyModel& b = h.model->bodies[0];
+  std::vector<int> adr;
+  for (const auto& j : b.joints) {
+    adr.push_back(mj.m->jnt_qposadr[mj.joint(j.name)]);
+    mj.d->qpos[adr.back()] = j.initial;
+  }
+  Swing out;
+  out.travel.assign(b.joints.size(), 0.0);
+  while (h.t < seconds - 1e-12) {
+    mj_step(mj.m, mj.d);
+    const engine::StepStatus st = h.step();
+    EXPECT_TRUE(st.ok) << st.message;
+    if (!st.ok) break;
+    for (size_t j = 0; j < b.joints.size(); ++j) {
+      const double ours = h.get(b.name + "." + b.joints[j].name + ".angle");
+      const double d = std::abs(ours - mj.d->qpos[adr[j]]);
+      out.travel[j] = std::max(out.travel[j], std::abs(ours - b.joints[j].initial));
+      if (d > out.worst) {
+        out.worst = d;
+        out.worst_joint = b.joints[j].name;
+      }
+      if (check) check(j, ours);
+    }
+  }
+  return out;
 }
 #endif
 
@@ -234,35 +272,14 @@ TEST(MujocoHumanoid, TwoSecondFreeSwingOfEveryJointAgreesWithMujoco) {
   Harness h(scene);
   ASSERT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
   const BodyModel& b = h.model->bodies[0];
-  std::vector<int> adr;
-  for (const auto& j : b.joints) {
-    adr.push_back(mj.m->jnt_qposadr[mj.joint(j.name)]);
-    mj.d->qpos[adr.back()] = j.initial;
-  }
-  double worst = 0;
-  std::vector<double> travel(b.joints.size(), 0.0);   // largest |angle - initial| per joint
-  std::string worst_joint;
-  while (h.t < 2.0 - 1e-12) {
-    mj_step(mj.m, mj.d);
-    const engine::StepStatus st = h.step();
-    ASSERT_TRUE(st.ok) << st.message;
-    for (size_t j = 0; j < b.joints.size(); ++j) {
-      const double ours = h.get("robot." + b.joints[j].name + ".angle");
-      const double d = std::abs(ours - mj.d->qpos[adr[j]]);
-      travel[j] = std::max(travel[j], std::abs(ours - b.joints[j].initial));
-      if (d > worst) {
-        worst = d;
-        worst_joint = b.joints[j].name;
-      }
-    }
-  }
+  const Swing sw = swing_side_by_side(mj, h, 2.0);
+  const std::vector<double>& travel = sw.travel;
   const double least = *std::min_element(travel.begin(), travel.end());
   const double most = *std::max_element(travel.begin(), travel.end());
-  if (std::getenv("SP_SWING_LIST")) for (size_t j = 0; j < travel.size(); ++j) std::printf("  %s %.3f\n", b.joints[j].name.c_str(), travel[j]);
   std::printf("MuJoCo %s vs stylephase/Bullet, 22-DOF humanoid, base held, 2 s free swing at 0.5 ms: max |angle "
               "difference| = %.3g rad (joint %s); each joint swings %.3f to %.3f rad from its start\n",
-              mj_versionString(), worst, worst_joint.c_str(), least, most);
-  EXPECT_LT(worst, 1e-4);
+              mj_versionString(), sw.worst, sw.worst_joint.c_str(), least, most);
+  EXPECT_LT(sw.worst, 1e-4);
   EXPECT_GT(least, 0.05);   // every joint really swings
   EXPECT_LT(most, 2 * M_PI);   // and none turns a full revolution (the neutral yaw and ankle-roll
                                // axes drift up to 3.4 rad; the gravity-loaded ones swing 0.27-0.6 rad)
@@ -302,7 +319,6 @@ TEST(MujocoHumanoid, UrdfLegSwingsAsInMujoco) {
   ASSERT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
   const BodyModel& b = h.model->bodies[0];
   ASSERT_EQ(b.joints.size(), 3u);
-  std::vector<int> adr;
   for (const auto& j : b.joints) {
     const int id = mj.joint(j.name);
     ASSERT_GE(id, 0) << j.name;
@@ -310,27 +326,16 @@ TEST(MujocoHumanoid, UrdfLegSwingsAsInMujoco) {
     EXPECT_TRUE(mj.m->jnt_limited[id]);
     EXPECT_EQ(mj.m->jnt_range[2 * id], sj.lower);
     EXPECT_EQ(mj.m->jnt_range[2 * id + 1], sj.upper);
-    adr.push_back(mj.m->jnt_qposadr[id]);
-    mj.d->qpos[adr.back()] = j.initial;
   }
-  double worst = 0, travel = 0;
-  while (h.t < 2.0 - 1e-12) {
-    mj_step(mj.m, mj.d);
-    const engine::StepStatus st = h.step();
-    ASSERT_TRUE(st.ok) << st.message;
-    for (size_t j = 0; j < b.joints.size(); ++j) {
-      const double ours = h.get("leg." + b.joints[j].name + ".angle");
-      const spec::Joint& sj = sb.links[b.joints[j].link].joint;
-      ASSERT_GT(ours, sj.lower) << b.joints[j].name << " reached its lower limit: the swing must stay inside";
-      ASSERT_LT(ours, sj.upper) << b.joints[j].name << " reached its upper limit";
-      worst = std::max(worst, std::abs(ours - mj.d->qpos[adr[j]]));
-      travel = std::max(travel, std::abs(ours - b.joints[j].initial));
-    }
-  }
+  const Swing sw = swing_side_by_side(mj, h, 2.0, [&](size_t j, double ours) {
+    const spec::Joint& sj = sb.links[b.joints[j].link].joint;
+    EXPECT_TRUE(ours > sj.lower && ours < sj.upper) << b.joints[j].name << " left its range: the swing must stay inside";
+  });
+  const double travel = *std::max_element(sw.travel.begin(), sw.travel.end());
   std::printf("MuJoCo %s vs stylephase/Bullet, leg_winter.urdf via MJCF, 2 s swing: max |angle difference| = %.3g "
               "rad; largest swing %.3f rad\n",
-              mj_versionString(), worst, travel);
-  EXPECT_LT(worst, 1e-4);
+              mj_versionString(), sw.worst, travel);
+  EXPECT_LT(sw.worst, 1e-4);
   EXPECT_GT(travel, 0.3);
 #endif
 }
