@@ -11,5 +11,9 @@ endforeach()
 if(TARGET bench_mujoco)
   target_link_libraries(bench_mujoco PRIVATE mujoco::mujoco)
 endif()
+if(TARGET bench_sweep)
+  add_dependencies(bench_sweep stylephase)   # it times the program itself
+  target_compile_definitions(bench_sweep PRIVATE SP_STYLEPHASE_EXE="$<TARGET_FILE:stylephase>")
+endif()
 # The closed-loop bench loads scenes as the CLI does (cli/scene_loading.cc).
 target_sources(bench_assist PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)
