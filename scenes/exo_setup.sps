@@ -71,9 +71,13 @@ controller exo_starter = sine_walker {
   sway_start = 1 s; step_start = 4 s; walk_start = 8 s
 }
 controller exo_handover = signal_blend { a = exo_starter.pattern; b = pg_out.y; size = 22; start = 12 s; ramp = 3 s }
-# The exoskeleton balances on its own feet as the user does (ankle strategy, balance.h);
+# The exoskeleton balances on its own feet as the user does (ankle strategy, balance.h), with the
+# user's gait gains scaled by the two servos' stiffness ratio 2000/3000 (the same feedback
+# torque per radian of lean): at the user's gains (exo_balance = 1) the exoskeleton's ankle roll
+# diverged at 41.5 s in 4 of the 5 initial conditions of Fig. 12a run (striding); at 2/3 see
+# docs/assist-results.md (10 initial conditions);
 # exo_balance = 0 leaves it out.
-param exo_balance = 1
+param exo_balance = 0.6667
 controller exo_bal = ankle_balance {
   body = exo; target = exo_handover.y; base_rpy = exo.base.rpy; base_angvel = exo.base.angvel
   balance_roll = exo_balance * b_roll;  balance_roll_rate = exo_balance * b_roll_rate
