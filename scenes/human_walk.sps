@@ -75,7 +75,7 @@ experiment walk60 {
   duration = 60 s
   step = 0.5 ms
   record_every = 10 ms
-  record = [user.base.pos, user.base.height, user.l_foot.pos, user.r_foot.pos, walker.phase, cop.phase,
+  record = [user.base.pos, user.base.height, user.l_foot.pos, user.r_foot.pos, walker.phase, walker.pattern, cop.phase,
             user.cop, user.joints.angle, walker.y, user.torque_total, track.error]
   fall when user.base.height < 0.5 m
   metric forward = final(user.base.pos[0])
