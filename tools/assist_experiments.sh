@@ -49,6 +49,13 @@ for low in 0 1; do
   one "fig15_assist_low$low" assist_fig17.sps --set family=0 --set speed=2 --set "user_low=$low" --set dt_pred=50ms &
   pool
 done
+# What the paper's soft cuffs transmit: the cuffs' stiffness and damping scaled (cuff = 1 the paper's).
+for c in 1 3 10; do
+  for low in 0 1; do
+    one "cuff${c}_low$low" assist_fig17.sps --set "cuff=$c" --set "user_low=$low" --set dt_pred=100ms &
+    pool
+  done
+done
 wait
 fi
 t1=$(date +%s)
@@ -67,6 +74,17 @@ runs, doc, root, t_single, t_alone, t_grid, jobs = sys.argv[1:8]
 def load(name):
     d = os.path.join(runs, name)
     return json.load(open(os.path.join(d, "manifest.json"))), json.load(open(os.path.join(d, "metrics.json")))
+def cuff_forces(path):
+    import csv
+    r = csv.reader(open(path)); h = next(r); i = {n: k for k, n in enumerate(h)}
+    cuffs = sorted({n.split(".")[0] for n in h if n.startswith("cuff_")})
+    acc = {c: 0.0 for c in cuffs}; n = 0
+    for row in r:
+        if float(row[0]) < 20: continue
+        n += 1
+        for c in cuffs:
+            acc[c] += math.sqrt(sum(float(row[i["%s.force[%d]" % (c, k)]]) ** 2 for k in range(3)))
+    return {c: v / max(n, 1) for c, v in acc.items()}
 def num(m, k, fmt="%.3f"):
     v = m.get(k)
     return "not reached" if v is None else fmt % v
@@ -157,6 +175,24 @@ for p in g["points"]:
     num_ = p["metrics"].get("user_torque") if p["outcome"] == "completed" else None
     den = base["metrics"].get("torque_mean") if base and base["outcome"] == "completed" else None
     ratio[(f, s, low, dt)] = (num_ / den if num_ is not None and den else None, p["outcome"])
+# cuff scan
+w("## What the cuffs transmit (normal 4.2 rad/s, dt_pred = 100 ms)")
+w("")
+man, m = load("fig12a_drop0mm")
+w("Fig. 12a (drop 0 mm), mean |force| per cuff over 20-60 s [N]: " + ", ".join(
+    "%s %.1f" % (c[5:], v) for c, v in sorted(cuff_forces(os.path.join(runs, "fig12a_drop0mm", "signals.csv")).items())) + ".")
+w("")
+w("| cuff stiffness and damping | user gains | outcome | user mean abs(u) [N m] | ratio to alone (high) |")
+w("|---|---|---|---|---|")
+base = alone.get((0, 1, 0))
+for c in (1, 3, 10):
+    for low in (0, 1):
+        man, m = load("cuff%d_low%d" % (c, low))
+        u = m.get("user_torque") if man["outcome"] == "completed" else None
+        rr = "%.3f" % (u / base["metrics"]["torque_mean"]) if u is not None and base else "-"
+        w("| x%d (%d N/m, %d N s/m; feet x%d) | %s | %s | %s | %s |" % (c, 150 * c, 5 * c, c, "low" if low else "high",
+          man.get("outcome_text", man["outcome"]), num(m, "user_torque", "%.1f"), rr))
+w("")
 w("## Fig. 17: torque ratio against the prediction time (scenes/assist_fig17.sps, 108 points)")
 w("")
 w("Ratio = mean total abs(u) of the assisted user (20-60 s) / the same pattern walked alone with high gains.")
