@@ -54,7 +54,7 @@ int run_point(const RunOptions& o, const std::vector<std::string>& sets, const s
     return 1;
   }
   const double sim = state.t;
-  if (!o.quiet)
+  if (!o.quiet && result.outcome.complete())   // a failure is printed once, below, at its scene location
     std::printf("%s: %s; %.3f s simulated in %.3f s (%.1fx real time); wrote %s\n", o.file.c_str(),
                 result.outcome.describe().c_str(), sim, result.wall_time,
                 result.wall_time > 0 ? sim / result.wall_time : 0.0, dir.c_str());
@@ -67,6 +67,7 @@ int run_point(const RunOptions& o, const std::vector<std::string>& sets, const s
   }
   if (!result.outcome.complete()) {
     print_run_failure(result.outcome);
+    if (!o.quiet) std::printf("%s: the incomplete run is in %s\n", o.file.c_str(), dir.c_str());
     return 1;
   }
   return 0;

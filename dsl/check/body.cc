@@ -1,4 +1,5 @@
 // Bodies: template instances, links, joints, shapes, inertia, named and contact points.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,12 @@
 #include "dsl/units/units.h"
 
 namespace sp::dsl {
+
+namespace {
+// Masses (and inertia moments) beyond this make m*g, contact and joint forces overflow or lose
+// all precision in the physics engine's double arithmetic (1e308 kg gave NaN at the first step).
+constexpr double kMaxMass = 1e30;
+}  // namespace
 
 namespace {
 
@@ -222,6 +229,9 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
     }
     has_mass = true;
     if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + number_text(*m) + " kg");
+    else if (*m > kMaxMass)
+      diags_.error(v.span, "mass " + number_text(*m) + " kg is too large (at most " + number_text(kMaxMass) + " kg)",
+                   {"forces such as m*g and contact forces must stay finite in double precision"});
     l.mass = *m;
   }, std::nullopt};
   f["inertia"] = {[&](const QVal& v) {
@@ -238,6 +248,8 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
     const auto& I = *i;
     if (I[0] <= 0 || I[4] <= 0 || I[8] <= 0)
       diags_.error(v.span, "inertia must have positive diagonal elements");
+    else if (std::max({I[0], I[4], I[8]}) > kMaxMass)
+      diags_.error(v.span, "inertia is too large (moments at most " + number_text(kMaxMass) + " kg*m^2)");
     else if (I[1] != I[3] || I[2] != I[6] || I[5] != I[7])
       diags_.error(v.span, "inertia must be symmetric");
     else if (I[0] + I[4] < I[8] || I[0] + I[8] < I[4] || I[4] + I[8] < I[0])
@@ -317,7 +329,15 @@ void Checker::joint(spec::Link& l, const QVal& v, const Env& env) {
   };
   Fields f;
   f["damping"] = nonneg(&j.damping, damp, "damping");
-  f["armature"] = nonneg(&j.armature, arm, "armature");
+  f["armature"] = {[this, &j, arm](const QVal& q) {
+                     auto x = constant(q, arm, "armature");
+                     if (!x) return;
+                     if (*x != 0)
+                       diags_.error(q.span, "joint armature is not supported: Bullet's btMultiBody has no rotor inertia",
+                                    {"add the rotor's inertia to the link's `inertia` instead, or write `armature = 0`"});
+                     j.armature = *x;
+                   },
+                   std::nullopt};
   if (j.type == T::Revolute || j.type == T::Prismatic) {
     f["effort_limit"] = nonneg(&j.effort_limit, eff, "effort_limit");
     f["axis"] = {[&](const QVal& q) {
@@ -413,11 +433,51 @@ void Checker::shape(spec::Link& l, const QVal& v) {
   if (sh.kind == K::Capsule || sh.kind == K::Cylinder) sh.length = *vals[1];
 }
 
+// Every signal name a body publishes (engine/sensors/body_signals.cc) must be unique: a link
+// named `joints` with a joint, a contact point named like a foot link, or a second link
+// `base` would publish one name twice. The first link may be called `base`: its frame
+// signals are the body's base signals.
+void Checker::unique_body_signals(const spec::Body& b) {
+  std::map<std::string, std::string> owner;   // signal suffix -> what publishes it
+  auto claim_signal = [&](const std::string& suffix, const std::string& what, const spec::Span& at) {
+    auto [it, fresh] = owner.emplace(suffix, what);
+    if (fresh) return true;
+    diags_.error(at, "signal '" + b.name + "." + suffix + "' would be published twice: by " + it->second + " and by " + what,
+                 {"rename " + what + (it->second == "the body" && suffix.rfind("base.", 0) == 0
+                                          ? " (only the first link, the base, may be called 'base')" : "")});
+    return false;
+  };
+  for (const char* s : {"joints.angle", "joints.velocity", "joints.torque", "torque_total", "base.pos", "base.height",
+                        "base.quat", "base.rpy", "base.linvel", "base.angvel", "com", "mass", "contact_force", "cop",
+                        "cop_heading", "support.count", "support.polygon", "support.area", "support.margin"})
+    owner.emplace(s, "the body");
+  for (size_t i = 0; i < b.links.size(); ++i) {
+    const spec::Link& l = b.links[i];
+    const std::string what = "link '" + l.name + "'";
+    bool ok = true;
+    if (!(i == 0 && l.name == "base"))
+      for (const char* s : {".pos", ".quat", ".linvel", ".angvel"}) ok = ok && claim_signal(l.name + s, what, l.span);
+    using T = spec::Joint::Type;
+    if (i > 0 && (l.joint.type == T::Revolute || l.joint.type == T::Prismatic)) {
+      const std::string j = l.joint.name.empty() ? l.name : l.joint.name;
+      for (const char* s : {".angle", ".velocity", ".torque"}) ok = ok && claim_signal(j + s, what, l.span);
+    }
+    bool contact = false;
+    for (const auto& p : l.points) contact = contact || p.contact;
+    if (contact)
+      for (const char* s : {".force", ".fz", ".cop"}) ok = ok && claim_signal(l.name + s, what, l.span);
+  }
+  for (const auto& l : b.links)
+    for (const auto& p : l.points)
+      if (p.contact) claim_signal(p.name + ".force", "contact point '" + p.name + "'", p.span);
+}
+
 void Checker::finish_body(spec::Body& b) {
   if (b.links.empty()) {
     diags_.error(b.span, "body '" + b.name + "' has no links");
     return;
   }
+  unique_body_signals(b);
   std::vector<std::string> names;
   for (const auto& l : b.links) names.push_back(l.name);
   for (const auto& p : parents_) {

@@ -15,6 +15,7 @@ namespace sp::dsl {
 struct Field {
   std::function<void(const QVal&)> set;
   std::optional<spec::Dim> dim;  ///< set: settable from the command line as `<prefix>.<key>`
+  bool name_valued = false;      ///< a name (`integrator = rk4`), settable from the command line too
 };
 using Fields = std::map<std::string, Field>;
 
@@ -67,6 +68,9 @@ class Checker {
   /// The value of a settable `path`: the `--set` override if given, else the file's.
   QVal settable(const std::string& path, const ast::Expr* file_value, const Env& env,
                 const std::optional<spec::Dim>& dim);
+  struct Override;
+  void check_frequency_units(const std::string& path, const ast::Expr& file_value, const Override& o,
+                             const QVal& value);
   void not_allowed(const ast::Stmt& s, const std::string& where);
   bool expansion_budget(const spec::Span& at);
 
@@ -82,6 +86,7 @@ class Checker {
   void joint(spec::Link& l, const QVal& v, const Env& env);
   void shape(spec::Link& l, const QVal& v);
   void finish_body(spec::Body& b);
+  void unique_body_signals(const spec::Body& b);
   void coupling(const ast::Stmt& s, const Env& env);
   void node(const ast::Stmt& s, const Env& env);
   void schema_params(const spec::NodeSchema& schema, const std::string& owner,
@@ -104,6 +109,7 @@ class Checker {
   /// Defers a check that `body.link` (or `body.link.point`) exists.
   void want_link(const std::string& n, const spec::Span& at);
   void check_signals();
+  void contact_signal(const spec::Body& body, const std::string& member, const std::string& signal, const spec::Span& at);
   void check_overrides_and_sweeps();
   std::string span_text(const spec::Span& s) const;
 

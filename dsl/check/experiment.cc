@@ -1,5 +1,6 @@
 // The experiment block: duration, step, recording, stop rules, metrics and sweeps.
 #include <cmath>
+#include <map>
 
 #include "dsl/check/checker_impl.h"
 #include "dsl/parse/parser.h"
@@ -7,6 +8,29 @@
 #include "dsl/units/units.h"
 
 namespace sp::dsl {
+
+namespace {
+// A stop rule must be a condition: a comparison, a logical operation, an event (`after`) or a
+// `when` choosing between conditions. `b.base.height - 0.5 m` is a number, nonzero at t = 0.
+bool is_condition(const spec::Expr& e, bool branch = false) {
+  using Op = spec::Expr::Op;
+  switch (e.op) {
+    case Op::Const: return branch && (e.value == 0 || e.value == 1);   // when(c, x < 1 m, false)
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+    case Op::And: case Op::Or: case Op::Not: case Op::Latch:
+      return true;
+    case Op::If: return e.args.size() == 3 && is_condition(e.args[1], true) && is_condition(e.args[2], true);
+    default: return false;
+  }
+}
+
+// The number of steps of length `step` in `length`, if it is a whole number (to 1e-9 relative).
+std::optional<double> whole_steps(double length, double step) {
+  const double n = std::round(length / step);
+  if (std::abs(n * step - length) > 1e-9 * std::max(length, step)) return std::nullopt;
+  return n;
+}
+}  // namespace
 
 void Checker::experiment(const ast::Stmt& s, const Env& env) {
   auto [it, fresh] = seen_sections_.insert("experiment");
@@ -19,10 +43,12 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
   if (!n) return;
   x.name = *n;
   x.span = join(s.keyword_span, s.name.span);
-  auto time = [this](double* out, const char* what, bool positive) {
-    return Field{[this, out, what, positive](const QVal& v) {
+  std::map<std::string, spec::Span> at;   // where duration, step, record_every were written
+  auto time = [this, &at](double* out, const char* what, bool positive) {
+    return Field{[this, out, what, positive, &at](const QVal& v) {
                    auto t = constant(v, spec::dims::time, what);
                    if (!t) return;
+                   at[what] = v.span;
                    if (positive ? *t <= 0 : *t < 0)
                      diags_.error(v.span, std::string("'") + what + (positive ? "' must be positive" : "' must not be negative"));
                    else
@@ -57,6 +83,11 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
     if (st.kind == K::Fall) {
       QVal c = eval(*st.value, e);
       auto ex = scalar(c, {}, "fall condition", true);
+      if (ex && c.k != QVal::K::Bool && !is_condition(*ex)) {
+        diags_.error(st.value->span, "'fall when' needs a condition (a comparison such as `x < 0.5 m`), not a number",
+                     {"a number would count as true whenever it is not 0"});
+        return true;
+      }
       if (ex) x.fall.push_back({*ex, span_text(st.value->span), st.span});
       return true;
     }
@@ -158,7 +189,29 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
     }
     return false;
   });
-  if (x.step > x.duration) diags_.error(x.span, "experiment step is longer than its duration");
+  if (x.step > x.duration) {
+    diags_.error(x.span, "experiment step is longer than its duration");
+    return;
+  }
+  // The run loop counts whole steps (t = k * step, exact for k < 2^53) and records every n-th.
+  auto where = [&](const char* what) { return at.count(what) ? at[what] : x.span; };
+  const double steps = x.duration / x.step;
+  if (!(steps <= 9007199254740992.0)) {
+    diags_.error(where("duration"), "experiment '" + x.name + "' would take " + number_text(steps, 3) +
+                                        " steps (duration / step), more than the run's step counter holds (2^53)");
+    return;
+  }
+  if (!whole_steps(x.duration, x.step))
+    diags_.error(where("duration"), "duration " + number_text(x.duration, 15) + " s is not a whole number of steps of " +
+                                        number_text(x.step, 15) + " s",
+                 {"the run would stop after " + number_text(std::round(steps), 15) + " steps"});
+  if (x.record_every > 0 && x.record_every < x.step * (1 - 1e-9))
+    diags_.error(where("record_every"), "record_every (" + number_text(x.record_every, 15) +
+                                            " s) is shorter than step (" + number_text(x.step, 15) + " s)",
+                 {"rows are recorded at steps; use record_every = 0 (every step) or a multiple of step"});
+  else if (x.record_every > 0 && !whole_steps(x.record_every, x.step))
+    diags_.error(where("record_every"), "record_every (" + number_text(x.record_every, 15) +
+                                            " s) is not a multiple of step (" + number_text(x.step, 15) + " s)");
 }
 
 }  // namespace sp::dsl

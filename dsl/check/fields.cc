@@ -1,4 +1,6 @@
 // Blocks of `key = value` settings, for-loop expansion and command-line overrides.
+#include <cmath>
+
 #include "dsl/check/checker_impl.h"
 #include "dsl/source/suggest.h"
 #include "dsl/units/units.h"
@@ -73,6 +75,46 @@ void Checker::not_allowed(const ast::Stmt& s, const std::string& where) {
   diags_.error(s.keyword_span.valid() ? s.keyword_span : s.span, what + " is not allowed in " + where);
 }
 
+namespace {
+// The units written in an expression (and whether it mentions `pi`).
+void written_units(const ast::Expr& e, std::vector<std::string>& units, bool& pi) {
+  if (!e.unit_text.empty()) units.push_back(e.unit_text);
+  if (e.kind == ast::Expr::Kind::Path && e.path.size() == 1 && e.path[0].raw() == "pi") pi = true;
+  for (const auto& i : e.items) written_units(*i, units, pi);
+  for (const auto& a : e.args) written_units(*a.value, units, pi);
+}
+bool any_unit(const std::vector<std::string>& units, const std::vector<std::string>& words) {
+  for (const auto& u : units)
+    for (const auto& w : words)
+      if (u.find(w) != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+// Hz is 1/s, the same dimension as rad/s: `--set w=8Hz` for a value the scene writes in rad/s
+// would silently be 8 rad/s. Such an override must say what it means (2*pi*8Hz or rad/s).
+void Checker::check_frequency_units(const std::string& path, const ast::Expr& file_value, const Override& o,
+                                    const QVal& v) {
+  if (!v.is_const_num()) return;
+  std::vector<std::string> file_units, set_units;
+  bool file_pi = false, set_pi = false;
+  written_units(file_value, file_units, file_pi);
+  written_units(*o.expr, set_units, set_pi);
+  const bool file_angle = any_unit(file_units, {"rad", "deg"}), set_angle = any_unit(set_units, {"rad", "deg"});
+  const bool file_hz = any_unit(file_units, {"Hz"}), set_hz = any_unit(set_units, {"Hz"});
+  const std::string x = number_text(v.num());
+  if (file_angle && set_hz && !set_pi && !set_angle)
+    diags_.error(o.span, "--set " + path + ": the scene writes '" + path + "' as an angular rate (" + file_units[0] +
+                             " at " + at_text(file_value.span) + "); Hz is 1/s, so " + o.value + " is " + x +
+                             " rad/s here, not 2*pi*" + x + " = " + number_text(2 * M_PI * v.num(), 4) + " rad/s",
+                 {"write --set " + path + "=" + number_text(2 * M_PI * v.num(), 4) + "rad/s, or " + path + "=2*pi*" +
+                  o.value + " (cycles per second)"});
+  else if (file_hz && !file_pi && set_angle && !set_hz)
+    diags_.error(o.span, "--set " + path + ": the scene writes '" + path + "' in Hz (1/s, at " +
+                             at_text(file_value.span) + ") and " + o.value + " is an angular rate",
+                 {"Hz is 1/s here, not 2 pi rad/s: write the value in Hz as the scene does"});
+}
+
 QVal Checker::settable(const std::string& path, const ast::Expr* file_value, const Env& env,
                        const std::optional<spec::Dim>& dim) {
   auto& st = settables_[path];
@@ -85,7 +127,9 @@ QVal Checker::settable(const std::string& path, const ast::Expr* file_value, con
       QVal none;
       return none;
     }
-    return eval(*it->second.expr, globals_);
+    QVal v = eval(*it->second.expr, globals_);
+    if (file_value) check_frequency_units(path, *file_value, it->second, v);
+    return v;
   }
   if (!file_value) return QVal{};
   return eval(*file_value, env);
@@ -123,13 +167,13 @@ void Checker::assign_block(const std::vector<ast::Stmt>& block, const Env& env, 
       return;
     }
     if (!first_setting(seen, key, s.name.span, where)) return;
-    QVal v = (!prefix.empty() && f->second.dim) ? settable(prefix + "." + key, s.value.get(), e, f->second.dim)
+    QVal v = (!prefix.empty() && (f->second.dim || f->second.name_valued)) ? settable(prefix + "." + key, s.value.get(), e, f->second.dim)
                                                 : eval(*s.value, e);
     if (v.ok()) f->second.set(v);
   });
   if (prefix.empty()) return;
   for (const auto& [key, f] : fields) {
-    if (!f.dim || seen.count(key)) continue;
+    if ((!f.dim && !f.name_valued) || seen.count(key)) continue;
     std::string path = prefix + "." + key;
     QVal v = settable(path, nullptr, env, f.dim);
     if (v.ok()) f.set(v);

@@ -55,6 +55,45 @@ std::string Checker::span_text(const spec::Span& s) const {
   return out;
 }
 
+// The contact signals exist only where the run computes contact forces: with the spring-damper
+// ground, on bodies (and links) with contact points (engine/sensors/body_signals.cc).
+void Checker::contact_signal(const spec::Body& body, const std::string& member, const std::string& signal,
+                             const spec::Span& at) {
+  static const std::vector<std::string> body_level = {"cop", "cop_heading", "contact_force"};
+  static const std::vector<std::string> link_level = {"force", "fz", "cop"};
+  const int li = body.find_link(member);
+  const bool on_link = li >= 0 && has(link_level, signal);
+  const spec::Point* point = nullptr;
+  for (const auto& l : body.links)
+    for (const auto& p : l.points)
+      if (p.name == member && li < 0) point = &p;
+  if (!(member == "support" || (signal.empty() && has(body_level, member)) || on_link || point)) return;
+  const std::string name = body.name + "." + member + (signal.empty() ? "" : "." + signal);
+  if (point && !point->contact) {
+    diags_.error(at, "'" + member + "' is a `point`, not a `contact` point: only contact points publish '" + name + "'",
+                 {"declare it as `contact " + member + " = [x, y, z] m` to get its ground-contact force"});
+    return;
+  }
+  bool any = false;
+  for (const auto& l : body.links)
+    for (const auto& p : l.points) any = any || p.contact;
+  if (scene_.ground.model != spec::Ground::Model::SpringDamper) {
+    diags_.error(at, "'" + name + "' is published only with the spring-damper ground, and this scene's ground is " +
+                         (scene_.ground.model == spec::Ground::Model::None ? "none" : "bullet"),
+                 {scene_.ground.model == spec::Ground::Model::None ? "a scene without a `ground` block has no ground; add `ground { model = spring_damper; ... }`"
+                                                                   : "Bullet's own collision reports no contact forces; use `model = spring_damper`"});
+  } else if (on_link) {
+    bool mine = false;
+    for (const auto& p : body.links[li].points) mine = mine || p.contact;
+    if (!mine)
+      diags_.error(at, "link '" + member + "' of body '" + body.name + "' has no contact points, so it publishes no '" + signal + "'",
+                   {"add `contact name = [x, y, z] m` to the link"});
+  } else if (!any) {
+    diags_.error(at, "body '" + body.name + "' has no contact points, so it publishes no '" + name + "'",
+                 {"add `contact name = [x, y, z] m` to a link"});
+  }
+}
+
 void Checker::check_signals() {
   std::vector<std::string> entity_names;
   for (const auto& b : scene_.bodies) entity_names.push_back(b.name);
@@ -89,6 +128,7 @@ void Checker::check_signals() {
       else if (p1 == "support") allowed = &kSupportSignals;
       else if (has(kBodySignals, p1)) {
         if (parts.size() > 2) diags_.error(r.span, "'" + parts[0] + "." + p1 + "' has no member '" + parts[2] + "'");
+        else contact_signal(*body, p1, "", r.span);
         continue;
       } else if (body->find_link(p1) >= 0) allowed = &kLinkSignals;
       else if (has(points, p1)) {
@@ -107,8 +147,11 @@ void Checker::check_signals() {
                                  }());
         continue;
       }
-      if (parts[2] != "*" && !has(*allowed, parts[2]))
+      if (parts[2] != "*" && !has(*allowed, parts[2])) {
         diags_.error(r.span, "unknown signal '" + parts[2] + "' of '" + parts[0] + "." + p1 + "'", did_you_mean(parts[2], *allowed));
+        continue;
+      }
+      if (parts[2] != "*") contact_signal(*body, p1, parts[2], r.span);
       continue;
     }
     auto it = outputs_.find(parts[0]);

@@ -76,6 +76,18 @@ std::optional<spec::Scene> Checker::run() {
     }
     top_statement(*s, globals_);
   }
+  // `--set world.integrator=rk4` on a scene without a `world` block acts on an empty one.
+  for (const char* section : {"world", "ground", "integrator"}) {
+    if (seen_sections_.count(section)) continue;
+    const std::string prefix = std::string(section) + ".";
+    bool wanted = false;
+    for (const auto& [k, _] : overrides_) wanted = wanted || k.rfind(prefix, 0) == 0;
+    if (!wanted) continue;
+    ast::Stmt empty;
+    empty.kind = ast::Stmt::Kind::Decl;
+    empty.keyword = section;
+    top_statement(empty, globals_);
+  }
   check_signals();
   check_overrides_and_sweeps();
   scene_.files = prog_.sources;
@@ -130,15 +142,17 @@ void Checker::param(const ast::Stmt& s, const Env& env) {
   QVal v = file;
   auto it = overrides_.find(*n);
   if (it != overrides_.end()) {
+    // A bad override is reported once; the scene goes on with the file's value, so that later
+    // uses of the parameter do not report it as unknown.
     v = settable(*n, s.value.get(), env, dim);
-    if (!v.ok()) return;
-    if (v.k != file.k && !(v.k == QVal::K::Num && file.k == QVal::K::Num)) {
+    if (!v.ok()) {
+      v = file;
+    } else if (v.k != file.k && !(v.k == QVal::K::Num && file.k == QVal::K::Num)) {
       diags_.error(v.span, "--set " + *n + ": expected " + describe(file) + ", got " + describe(v));
-      return;
-    }
-    if (dim && !v.zero && v.dim != *dim) {
+      v = file;
+    } else if (dim && !v.zero && v.dim != *dim) {
       diags_.error(v.span, "--set " + *n + ": expected " + dim_text(*dim) + ", got " + dim_text(v.dim));
-      return;
+      v = file;
     }
   } else {
     settables_[*n] = {dim, s.name.span};
@@ -163,7 +177,7 @@ void Checker::world(const ast::Stmt& s, const Env& env) {
                        else diags_.error(v.span, "unknown physics integrator '" + *n + "'",
                                          did_you_mean(*n, {"semi_implicit_euler", "rk4"}));
                      },
-                     std::nullopt};
+                     std::nullopt, true};
   assign_block(s.block, env, "world", f, "world", nullptr);
 }
 
@@ -192,7 +206,7 @@ void Checker::ground(const ast::Stmt& s, const Env& env) {
     else if (*n == "bullet") g.model = spec::Ground::Model::Bullet;
     else if (*n == "none") g.model = spec::Ground::Model::None;
     else diags_.error(v.span, "unknown ground model '" + *n + "'", did_you_mean(*n, {"spring_damper", "bullet", "none"}));
-  }, std::nullopt};
+  }, std::nullopt, true};
   f["height"] = {[&](const QVal& v) { if (auto x = constant(v, spec::dims::length, "height")) g.height = *x; },
                  spec::dims::length};
   f["kp_z"] = nonneg(&g.kp_z, spec::dims::stiffness_lin, "kp_z");
@@ -241,7 +255,7 @@ void Checker::integrator(const ast::Stmt& s, const Env& env) {
     std::vector<std::string> names;
     for (const auto& [k, _] : methods) names.push_back(k);
     diags_.error(v.span, "unknown integration method '" + *n + "'", did_you_mean(*n, names));
-  }, std::nullopt};
+  }, std::nullopt, true};
   f["rtol"] = positive(&in.rtol, "rtol");
   f["atol"] = positive(&in.atol, "atol");
   f["fixed_step"] = {[&](const QVal& v) {

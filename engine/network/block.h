@@ -50,22 +50,29 @@ struct Param {
   }
 };
 
-/// An input value: element `state` of the state vector, or element `held` of the held inputs.
-struct Source {
-  int state = -1;
-  int held = -1;
-  double value(const RhsEnv& e, int k = 0) const {
-    return state >= 0 ? e.y[state + k] : e.held[held + k];
-  }
-  bool internal() const { return state >= 0; }
-};
-
 /// Accumulates Jacobian entries d ydot[row] / d y[col] (global indices) into a dense
 /// column-major matrix.
 struct JacobianSink {
   double* J = nullptr;
   int n = 0;
   void add(int row, int col, double v) const { J[row + col * n] += v; }
+};
+
+class Block;
+
+/// An input value: element `state` of the state vector, output `output` of block `from`
+/// computed from the current state vector (an output that is a function of that block's
+/// states), or element `held` of the held inputs.
+struct Source {
+  int state = -1;
+  int held = -1;
+  const Block* from = nullptr;
+  int output = -1;
+  inline double value(const RhsEnv& e, int k = 0) const;
+  /// Read from the state vector (a state, or an output computed from states).
+  bool internal() const { return state >= 0 || from; }
+  /// Adds `d` times d(this input)/dy into Jacobian row `row` (nothing for a held input).
+  inline void add_jacobian(const RhsEnv& e, int row, double d, const JacobianSink& J) const;
 };
 
 /// Turns scene names into Sources and Params while compiling (engine/network/linker.cc).
@@ -112,7 +119,25 @@ class Block {
   /// Signals whose values live in this block's state: (name, first element, size).
   struct StateSignal { std::string name; int element; int size; };
   std::vector<StateSignal> state_signals;
+  /// Scalar outputs that are functions of this block's states (and of t and its parameters,
+  /// not of its inputs): other blocks read them through computed_value at the integrator's
+  /// state, exactly like states, instead of holding them over the step. (name, index).
+  struct ComputedSignal { std::string name; int index; };
+  std::vector<ComputedSignal> computed_signals;
+  /// The value of computed signal `index` at e.t and e.y.
+  virtual double computed_value(const RhsEnv& e, int index) const { return 0.0; }
+  /// Adds `scale` * d(computed signal `index`)/dy into Jacobian row `row`.
+  virtual void computed_jacobian(const RhsEnv& e, int index, int row, double scale, const JacobianSink& J) const {}
 };
+
+double Source::value(const RhsEnv& e, int k) const {
+  return state >= 0 ? e.y[state + k] : from ? from->computed_value(e, output) : e.held[held + k];
+}
+void Source::add_jacobian(const RhsEnv& e, int row, double d, const JacobianSink& J) const {
+  if (d == 0.0) return;
+  if (state >= 0) J.add(row, state, d);
+  else if (from) from->computed_jacobian(e, output, row, d, J);
+}
 
 /// Makes the block for one spec::Oscillator of a built-in kind; null if the kind is not
 /// built in. Errors (bad parameters) go to ctx.error.

@@ -1,6 +1,7 @@
 // spec::Network -> NetworkModel: one block per oscillator and style adapter, laid out in one
 // state vector; inputs that name another block's state are read from the state vector
-// (exact coupling inside the network), all others are held over each co-simulation step.
+// (exact coupling inside the network), and so are outputs computed from a block's states;
+// all others are held over each co-simulation step.
 #include <charconv>
 #include <map>
 
@@ -29,8 +30,10 @@ std::pair<std::string, int> split_index(const std::string& s) {
 class NetworkLinker : public Linker {
  public:
   NetworkLinker(NetworkModel& m, engine::BuildContext& ctx) : m_(m), ctx_(ctx) {
-    for (const auto& b : m.blocks_)
+    for (const auto& b : m.blocks_) {
       for (const auto& s : b->state_signals) state_[s.name] = {b->offset + s.element, s.size};
+      for (const auto& c : b->computed_signals) computed_[c.name] = {b.get(), c.index};
+    }
   }
 
   Source scalar(const std::string& signal, const spec::Span& span) override {
@@ -45,6 +48,7 @@ class NetworkLinker : public Linker {
                                        "' (" + std::to_string(n) + " elements)");
       return Source{first, -1};
     }
+    if (auto it = computed_.find(signal); it != computed_.end()) return Source{-1, -1, it->second.first, it->second.second};
     return Source{-1, held(signal, 1, span)};
   }
 
@@ -88,6 +92,7 @@ class NetworkLinker : public Linker {
   engine::BuildContext& ctx_;
   std::map<std::string, std::pair<int, int>> state_;   // name -> (first element, size)
   std::map<std::string, int> held_;                    // external signal -> held offset
+  std::map<std::string, std::pair<const Block*, int>> computed_;   // output computed from states -> (block, index)
 
   int held(const std::string& signal, int size, const spec::Span& span) {
     if (auto it = held_.find(signal); it != held_.end()) return it->second;

@@ -31,7 +31,7 @@ void PhaseCoupling::jacobian(const RhsEnv& e, double phi, int row, int self, dou
   for (const Term& t : terms_) {
     double d = scale * t.gain.value(e) * std::cos(t.source.value(e) - phi - t.offset.value(e));
     J.add(row, self, -d);
-    if (t.source.internal()) J.add(row, t.source.state, d);
+    t.source.add_jacobian(e, row, d, J);
   }
 }
 

@@ -2,6 +2,7 @@
 // right-hand side and output is compiled once into a tape over the locals
 // [states..., parameters..., inputs...]; the Jacobian comes from forward-mode derivatives
 // of the same tapes. Inputs are bound by instance parameters (`u = other.signal`).
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -44,6 +45,13 @@ class CustomBlock : public Block {
     n_locals_ = k;
     size = int(type.states.size());
     for (int i = 0; i < size; ++i) state_signals.push_back({osc.name + "." + type.states[i].name, i, 1});
+    // An output that does not read the type's inputs is a function of its states: other blocks
+    // read it at the integrator's state, like a state (held over the step, it lagged one step).
+    int index = 0;
+    for (const auto& [n, e] : type.outputs) {
+      if (!reads_any(e, type.inputs)) computed_signals.push_back({osc.name + "." + n, index});
+      ++index;
+    }
   }
 
   void connect(Linker& link) override {
@@ -93,13 +101,26 @@ class CustomBlock : public Block {
         double d = rhs_[i].derivative(e, l, j);
         if (d != 0.0) J.add(offset + i, offset + j, d);
       }
-    // Inputs read from another block's state: d rhs / d input goes to that state's column.
+    // Inputs read from another block's state (or an output computed from it): d rhs / d input
+    // times d input / dy.
     for (const Input& in : inputs_) {
       if (!in.is_source || !in.source.internal()) continue;
-      for (int i = 0; i < int(rhs_.size()); ++i) {
-        double d = rhs_[i].derivative(e, l, in.local);
-        if (d != 0.0) J.add(offset + i, in.source.state, d);
-      }
+      for (int i = 0; i < int(rhs_.size()); ++i) in.source.add_jacobian(e, offset + i, rhs_[i].derivative(e, l, in.local), J);
+    }
+  }
+  double computed_value(const RhsEnv& e, int index) const override {
+    const Output& o = outputs_[index];
+    double v = o.value.value(e, state_locals(e));
+    // A phase is continued from its published (unwrapped) value at the step start.
+    if (o.phase && e.signals && o.slot.valid()) v = unwrap_next(e.signals[o.slot.offset], v);
+    return v;
+  }
+  void computed_jacobian(const RhsEnv& e, int index, int row, double scale, const JacobianSink& J) const override {
+    const Output& o = outputs_[index];
+    const double* l = state_locals(e);
+    for (int j = 0; j < size; ++j) {
+      const double d = o.value.derivative(e, l, j);
+      if (d != 0.0) J.add(row, offset + j, scale * d);
     }
   }
   bool stiff() const override { return true; }
@@ -131,6 +152,22 @@ class CustomBlock : public Block {
     for (const Param& p : params_) buf[k++] = p.value(e);
     for (const Input& in : inputs_) buf[k++] = in.is_source ? in.source.value(e) : in.value.value(e);
     return buf.data();
+  }
+  // The locals without the inputs (left 0), for outputs that do not read them; a buffer of its
+  // own, as another block may evaluate this while its own locals are being filled.
+  double* state_locals(const RhsEnv& e) const {
+    thread_local std::vector<double> buf;
+    buf.assign(n_locals_, 0.0);
+    int k = 0;
+    for (int i = 0; i < size; ++i) buf[k++] = e.y[offset + i];
+    for (const Param& p : params_) buf[k++] = p.value(e);
+    return buf.data();
+  }
+  static bool reads_any(const spec::Expr& e, const std::vector<std::string>& names) {
+    if (e.op == spec::Expr::Op::Local && std::find(names.begin(), names.end(), e.name) != names.end()) return true;
+    for (const auto& a : e.args)
+      if (reads_any(a, names)) return true;
+    return false;
   }
   spec::CustomType type_;
   std::map<std::string, int> locals_;

@@ -51,7 +51,7 @@ class StyleBlock : public Block {
       for (int j = 0; j < size; ++j) {
         double k = t.gains[t.gains.size() == 1 ? 0 : j].value(e);
         J.add(offset + j, offset + j, -k);
-        if (t.source.internal()) J.add(offset + j, t.source.state + j, k);
+        if (t.source.state >= 0) J.add(offset + j, t.source.state + j, k);   // vectors are states or held
       }
   }
   void publish(const RhsEnv& e, double* signals, double*) const override {

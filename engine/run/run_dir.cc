@@ -53,6 +53,18 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
   manifest["parameters"] = sc.parameters;
   manifest["overrides"] = sc.overrides;
   manifest["recorded_rows"] = recorder.rows();
+  // Why a metric may be null in metrics.json: its window (docs/language.md, "The experiment").
+  json windows = json::object();
+  for (size_t i = 0; i < result.metrics.size() && i < model.metrics.size(); ++i) {
+    const MetricValue& v = result.metrics[i];
+    const CompiledMetric& m = model.metrics[i];
+    windows[v.name] = {{"reducer", m.reducer},
+                       {"from", m.from},
+                       {"to", number_or_null(m.to)},
+                       {"window", MetricValue::window_name(v.window)},
+                       {"samples", v.samples}};
+  }
+  manifest["metric_windows"] = windows;
   // The bodies' link trees, so that reports can draw recorded link positions.
   json bodies = json::array();
   for (const auto& b : sc.bodies) {

@@ -10,22 +10,35 @@
 namespace sp::run {
 namespace {
 
-// Online reducer of one metric over its time window.
+// Online reducer of one metric over its time window [from, to]. The run's samples are the
+// states at t_k = k * step, k = 0 .. the last step (the final state, or the state at a fall).
+// Point reducers (max, min, final) take every sample with from <= t_k <= to; the integrating
+// reducers (mean, rms, mean_abs, integral) the rectangles [t_k, t_k + step) that lie inside
+// the window (from <= t_k, t_k + step <= to), so that a window [0, duration] integrates
+// exactly duration and a step at t = to does not leak into a window ending there.
 struct MetricAccumulator {
   double sum = 0, sum_sq = 0, sum_abs = 0, max = -std::numeric_limits<double>::infinity(),
-         min = std::numeric_limits<double>::infinity(), last = 0, time = 0;
-  long n = 0;
-  void add(double v, double dt) {
-    sum += v * dt;
-    sum_sq += v * v * dt;
-    sum_abs += std::abs(v) * dt;
+         min = std::numeric_limits<double>::infinity(), last = 0, time = 0, last_t = 0;
+  long points = 0;
+  void add_point(double v, double t) {
     max = std::max(max, v);
     min = std::min(min, v);
     last = v;
-    time += dt;
-    ++n;
+    last_t = t;
+    ++points;
   }
+  void add_interval(double v, double dt) {
+    sum += v * dt;
+    sum_sq += v * v * dt;
+    sum_abs += std::abs(v) * dt;
+    time += dt;
+  }
+  static bool integrates(const std::string& reducer) {
+    return reducer == "mean" || reducer == "rms" || reducer == "mean_abs" || reducer == "integral";
+  }
+  bool defined(const std::string& reducer) const { return integrates(reducer) ? time > 0 : points > 0; }
   double value(const std::string& reducer) const {
+    if (!defined(reducer)) return std::numeric_limits<double>::quiet_NaN();
     if (reducer == "mean") return sum / time;
     if (reducer == "rms") return std::sqrt(sum_sq / time);
     if (reducer == "mean_abs") return sum_abs / time;
@@ -48,7 +61,9 @@ std::string Outcome::describe() const {
   switch (kind) {
     case Kind::Completed: return "completed";
     case Kind::Fell: return "fell at " + format_time(t) + (message.empty() ? "" : " (" + message + ")");
-    case Kind::Diverged: return "diverged at " + format_time(t) + ": " + message;
+    // Messages of the world and the network name the time themselves ("at t = 0.001 s: ...").
+    case Kind::Diverged:
+      return message.rfind("at t = ", 0) == 0 ? "diverged " + message : "diverged at " + format_time(t) + ": " + message;
     case Kind::Error: return "error at " + format_time(t) + ": " + message;
   }
   return "error";
@@ -86,6 +101,7 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     return eval_scalar(e, t, sig, model.inputs, latches.data());
   };
   const double dt = model.step;
+  const double eps = 1e-9 * dt;   // window edges on the step grid are met exactly despite round-off
 
   engine::StepContext ctx;
   ctx.dt = dt;
@@ -115,10 +131,6 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     if (!run_stage(model.controllers)) break;
     // 4. the recorder samples; metrics accumulate; stop rules are checked.
     if (state.step % model.record_stride == 0) recorder.sample(t, sig);
-    for (size_t i = 0; i < model.metrics.size(); ++i) {
-      const auto& m = model.metrics[i];
-      if (t >= m.from && t <= m.to && state.step < model.steps) acc[i].add(evaluate(m.value, metric_latches[i], t), dt);
-    }
     bool stopped = false;
     for (size_t i = 0; i < model.stops.size(); ++i) {
       const auto& s = model.stops[i];
@@ -127,6 +139,15 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
         stopped = true;
         break;
       }
+    }
+    // The step's rectangle [t, t + dt) counts only if the run goes on past this state.
+    const bool last = stopped || state.step >= model.steps;
+    for (size_t i = 0; i < model.metrics.size(); ++i) {
+      const auto& m = model.metrics[i];
+      if (t < m.from - eps || t > m.to + eps) continue;
+      const double v = evaluate(m.value, metric_latches[i], t);
+      acc[i].add_point(v, t);
+      if (!last && t + dt <= m.to + eps) acc[i].add_interval(v, dt);
     }
     if (stopped || state.step >= model.steps) break;
     // 5. the network advances with its inputs held over the step; forces are applied and
@@ -144,8 +165,19 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
   }
   world.save_state(state.world);
   net.save_state(state.network);
-  for (size_t i = 0; i < model.metrics.size(); ++i)
-    result.metrics.push_back({model.metrics[i].name, acc[i].n ? acc[i].value(model.metrics[i].reducer) : 0.0, acc[i].n > 0});
+  // A window is reached when the run got to its start, complete when it got to its end (or to
+  // the end of the experiment, for a window reaching past it).
+  const double end = static_cast<double>(model.steps) * dt;
+  for (size_t i = 0; i < model.metrics.size(); ++i) {
+    const auto& m = model.metrics[i];
+    const MetricAccumulator& a = acc[i];
+    MetricValue v{m.name, a.value(m.reducer), a.defined(m.reducer)};
+    v.samples = a.points;
+    v.window = a.points == 0 ? MetricValue::Window::NotReached
+               : a.last_t + eps >= std::min(m.to, end) ? MetricValue::Window::Complete
+                                                       : MetricValue::Window::Partial;
+    result.metrics.push_back(std::move(v));
+  }
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }

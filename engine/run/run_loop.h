@@ -20,8 +20,17 @@ struct Outcome {
 
 struct MetricValue {
   std::string name;
-  double value = 0.0;
-  bool defined = false;      ///< false when the window held no sample
+  double value = 0.0;        ///< NaN when not defined
+  bool defined = false;      ///< false when the window held no sample (or no whole step, for mean/rms/integral)
+  /// NotReached: the run ended (fell, diverged, or its duration is shorter) before the window's
+  /// start; Partial: it ended inside the window; Complete: it covered the window (up to the
+  /// experiment's end when the window reaches past it).
+  enum class Window { Complete, Partial, NotReached };
+  Window window = Window::NotReached;
+  long samples = 0;          ///< states sampled inside the window
+  static const char* window_name(Window w) {
+    return w == Window::Complete ? "complete" : w == Window::Partial ? "partial" : "not_reached";
+  }
 };
 
 struct RunResult {

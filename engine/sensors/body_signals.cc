@@ -26,9 +26,13 @@ BodySignals declare_body_signals(const world::BodyModel& b, bool contact_sensors
   s.base_omega = out("base.angvel", 3);
   s.com = out("com", 3);
   s.mass = out("mass", 1);
-  for (const auto& l : b.links)
-    s.links.push_back({out(l.name + ".pos", 3), out(l.name + ".quat", 4), out(l.name + ".linvel", 3),
-                       out(l.name + ".angvel", 3)});
+  for (size_t i = 0; i < b.links.size(); ++i) {
+    const std::string& l = b.links[i].name;
+    if (i == 0 && l == "base")   // the base link called `base`: its frame signals are the body's base signals
+      s.links.push_back({s.base_position, s.base_quat, s.base_velocity, s.base_omega});
+    else
+      s.links.push_back({out(l + ".pos", 3), out(l + ".quat", 4), out(l + ".linvel", 3), out(l + ".angvel", 3)});
+  }
   if (!contact_sensors || b.n_contact_points == 0) return s;
   for (const auto& p : b.points)
     s.point_force.push_back(p.contact ? out(p.name + ".force", 3) : engine::SignalSlot{});

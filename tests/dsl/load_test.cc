@@ -137,7 +137,7 @@ TEST(Load, TemplatesLoopsAndMirroring) {
 }
 
 const char* kNetwork = R"(
-body p { link base { shape = sphere(0.1 m); mass = 1 kg } }
+ground { model = spring_damper }; body p { link base { shape = sphere(0.1 m); mass = 1 kg; contact c = [0, 0, -0.1] m } }
 model walk = pattern_model { file = "models/walk.model"; Q = diag(0.001, 0.01) }
 estimator cop = cop_phase { signal = p.cop[1]; cutoff = 8 Hz }
 controller hold = pd { kp = 30 N*m/rad; kd = when(cop.amplitude > 0.01 m, 2, 1) N*m*s/rad; body = p; joints = all }
@@ -245,6 +245,48 @@ TEST(Overrides, WrongUnitUnknownNameAndBadSyntaxAreErrors) {
   LoadResult good = load(kPendulum, {{"speed", "4.0rad/s"}});
   ASSERT_TRUE(good.ok()) << good.rendered();
   EXPECT_EQ(good.scene->parameters.at("speed"), "4 1/s");
+}
+
+const char* kFrequencies = R"(param w1 = 4 rad/s
+param w2 = w1 * 2
+body b { link l { shape = sphere(0.1 m); mass = 1 kg } }
+oscillator o = phase { omega = w2 }
+)";
+
+TEST(Overrides, NameValuedFieldsAndFieldsOfOmittedBlocks) {
+  // The file has no world, ground or integrator block: --set acts on an empty one.
+  LoadResult r = load(kFrequencies, {{"world.integrator", "rk4"}, {"ground.model", "bullet"},
+                                     {"ground.friction", "0.5"}, {"integrator.method", "arkode_erk"}});
+  ASSERT_TRUE(r.ok()) << r.rendered();
+  EXPECT_EQ(r.scene->physics_integrator, spec::Scene::PhysicsIntegrator::Rk4);
+  EXPECT_EQ(r.scene->ground.model, spec::Ground::Model::Bullet);
+  EXPECT_DOUBLE_EQ(r.scene->ground.friction, 0.5);
+  EXPECT_EQ(r.scene->network.integrator.method, spec::Integrator::Method::ArkodeErk);
+  LoadResult none = load(kNetwork, {{"ground.model", "none"}});
+  EXPECT_NE(none.rendered().find("published only with the spring-damper ground"), std::string::npos) << none.rendered();
+  LoadResult bad = load(kFrequencies, {{"world.integrator", "rk5"}});
+  EXPECT_EQ(bad.rendered(), "<--set world.integrator>:1:1: error: unknown physics integrator 'rk5'\n"
+                            " 1 | rk5\n"
+                            "   | ^~~\n"
+                            "note: did you mean `rk4`?\n");
+}
+
+TEST(Overrides, ABadValueIsReportedOnceWithoutFollowUpErrors) {
+  LoadResult r = load(kFrequencies, {{"w1", "8 m"}});
+  EXPECT_EQ(r.rendered(), "<--set w1>:1:1: error: --set w1: expected 1/s, got m\n"
+                          " 1 | 8 m\n"
+                          "   | ^~~\n");
+}
+
+TEST(Overrides, HertzForAnAngularRateIsAnError) {
+  LoadResult hz = load(kFrequencies, {{"w1", "8Hz"}});
+  EXPECT_NE(hz.rendered().find("error: --set w1: the scene writes 'w1' as an angular rate (rad/s at 1:12); Hz is 1/s, "
+                               "so 8Hz is 8 rad/s here, not 2*pi*8 = 50.27 rad/s"),
+            std::string::npos)
+      << hz.rendered();
+  EXPECT_TRUE(load(kFrequencies, {{"w1", "2*pi*8Hz"}}).ok());
+  EXPECT_TRUE(load(kFrequencies, {{"w1", "50rad/s"}}).ok());
+  EXPECT_TRUE(load(kFrequencies, {{"o.omega", "3rad/s"}}).ok());
 }
 
 TEST(Load, EveryIndependentErrorInOneRun) {

@@ -17,7 +17,7 @@ body pendulum {
     parent = support
     origin = [0, 0, 0] m
     joint = revolute { axis = [0, 1, 0]; limits = [-90 deg, 90 deg]
-                       damping = 0 N*m*s/rad; armature = 0.01 kg*m^2; initial = 10 deg
+                       damping = 0 N*m*s/rad; armature = 0 kg*m^2; initial = 10 deg
                        effort_limit = 200 N*m }
     shape = capsule(radius = 0.02 m, length = 1 m)   # box(x, y, z) sphere(radius) cylinder(radius, length)
     shape_offset = [0, 0, -0.5] m
