@@ -2,6 +2,7 @@
 // derivatives, and the stiff Van der Pol oscillator (mu = 1000) with CVODE BDF.
 #include <cmath>
 
+#include "engine/network/block.h"
 #include "tests/network/harness.h"
 
 namespace sp::network::testing {
@@ -120,6 +121,28 @@ TEST(CustomType, InputFromAnotherBlockIsItsStateWithTheJacobianColumn) {
   ASSERT_TRUE(h.run(20000, 1e-3).ok);
   EXPECT_NEAR(std::remainder(h.sig("src.phase") - h.sig("f.phase"), 2 * M_PI), std::asin(0.2), 1e-9);
   expect_jacobian_matches_finite_differences(h, 2);
+}
+
+TEST(CustomType, InputFromAnotherBlocksOutputIsReadAtTheStateWithItsJacobian) {
+  // f follows the phase output of a Van der Pol oscillator, atan2(-v, x): a function of the
+  // vdp's states, read at the integrator's state (not held over the step), with the chain rule
+  // d rhs_f / d u * d u / d (x, v) in the vdp's columns.
+  Harness h;
+  h.scene.network.types.push_back(vdp_type());
+  h.scene.network.types.push_back(follower_type());
+  h.scene.network.oscillators.push_back(vdp("v1", 1.0));
+  spec::Oscillator f;
+  f.name = "f";
+  f.kind = "follower";
+  spec::Value u;
+  u.kind = spec::Value::Kind::Signal;
+  u.str = "v1.phase";
+  f.params["u"] = u;
+  h.scene.network.oscillators.push_back(f);
+  ASSERT_TRUE(h.build()) << h.errors();
+  ASSERT_EQ(h.model->blocks()[0]->computed_signals.size(), 1u);
+  ASSERT_TRUE(h.run(500, 1e-3).ok);
+  expect_jacobian_matches_finite_differences(h, 3);
 }
 
 TEST(CustomType, PhaseOutputIsUnwrapped) {
