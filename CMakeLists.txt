@@ -27,6 +27,7 @@ add_subdirectory(dsl)
 add_subdirectory(engine)
 add_subdirectory(controllers)
 add_subdirectory(cli)
+include(cmake/Install.cmake)   # after cli/ (the stylephase target), before examples/ (uses the SDK target)
 add_subdirectory(examples)
 
 if(STYLEPHASE_TESTS)

@@ -1,7 +1,10 @@
-// stylephase check FILE... [--set NAME=VALUE]...: parse and check scenes, print diagnostics.
+// stylephase check FILE... [--set NAME=VALUE]... [--plugin LIB]...: parse and check scenes,
+// print diagnostics. Plugins register their oscillator kinds' schemas, so that a scene using
+// them is checked like one using built-in kinds.
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/scene_loading.h"
 #include "dsl/load.h"
 
 namespace sp::cli {
@@ -10,11 +13,13 @@ namespace {
 struct CheckArgs {
   std::vector<std::string> files;
   std::vector<std::string> sets;
+  std::vector<std::string> plugins;
   int max_errors = 50;
   bool quiet = false;
 };
 
 int check_files(const CheckArgs& a) {
+  if (!load_plugins(a.plugins)) return 2;
   dsl::LoadOptions lo;
   lo.max_errors = a.max_errors;
   for (const auto& s : a.sets) {
@@ -49,6 +54,8 @@ void add_check_command(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand("check", "Parse and check scene files; print every error with its location");
   sub->add_option("files", args->files, "Scene files (.sps)")->required();
   sub->add_option("--set", args->sets, "Override a parameter, checked like the file: NAME=VALUE (repeatable)");
+  sub->add_option("--plugin", args->plugins, "Load an oscillator plugin (shared library) whose kinds the scenes use")
+      ->allow_extra_args(false);
   sub->add_option("--max-errors", args->max_errors, "Stop after this many errors")->check(CLI::Range(1, 10000));
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing when a scene is fine");
   sub->callback([args, exit_code] { *exit_code = check_files(*args); });

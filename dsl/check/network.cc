@@ -94,7 +94,10 @@ void Checker::oscillator(const ast::Stmt& s, const Env& env) {
     for (const auto& k : reg_.kinds())
       if (reg_.find(k)->oscillator) kinds.push_back(k);
     for (const auto& t : scene_.network.types) kinds.push_back(t.name);
-    diags_.error(s.value->span, "unknown oscillator kind '" + *kind + "'", did_you_mean(*kind, kinds));
+    std::vector<std::string> notes = did_you_mean(*kind, kinds);
+    if (notes.empty())
+      notes.push_back("a kind implemented in a C++ plugin needs `--plugin path/to/lib.so` (on check and run)");
+    diags_.error(s.value->span, "unknown oscillator kind '" + *kind + "'", notes);
     return;
   }
   for (const auto& out : schema->outputs)

@@ -45,7 +45,12 @@ std::string load_plugin(const std::string& path) {
   void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     const char* e = dlerror();
-    return "cannot load plugin '" + path + "': " + (e ? e : "unknown error");
+    std::string msg = "cannot load plugin '" + path + "': " + (e ? e : "unknown error");
+    // dlopen reads a name without '/' as a library name, not as a file in the current directory.
+    if (path.find('/') == std::string::npos)
+      msg += " (a name without '/' is searched for only on the library path: LD_LIBRARY_PATH, the runpath, "
+             "/etc/ld.so.cache, /lib and /usr/lib, not in the current directory; write ./" + path + " for a file here)";
+    return msg;
   }
   using AbiFn = int (*)();
   using RegisterFn = void (*)(PluginHost*);
