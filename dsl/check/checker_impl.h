@@ -44,6 +44,9 @@ class Checker {
   /// Converts a value to a time-varying expression (names become signals).
   std::optional<spec::Expr> to_expr(const QVal& v);
   void expect_dim(const QVal& v, const spec::Dim& dim, const std::string& what, bool* ok);
+  /// Reports an unknown bare name: a parameter used above its declaration, a unit misspelt
+  /// (`rad/sec`), or the nearest known names.
+  void unknown_name(const std::string& n, const spec::Span& at);
 
   // ---- blocks (fields.cc) -----------------------------------------------------------
   /// Dispatches the assignments of a block to `fields` (expanding for loops, reporting
@@ -100,6 +103,8 @@ class Checker {
   void custom_type(const ast::Stmt& s, const Env& env);
   void experiment(const ast::Stmt& s, const Env& env);
   QVal gain_value(const std::string& owner, const ast::Stmt& s, const Env& env);
+  /// Reports a gain name used twice in one oscillator or style (false then, or when unresolved).
+  bool unique_gain_name(const ast::Stmt& x, const Env& env, std::set<std::string>& seen, const std::string& owner);
 
   // ---- names and references (refs.cc) -------------------------------------------------
   /// Claims a unique entity name (body, node, oscillator, style) or reports a duplicate.
@@ -120,6 +125,7 @@ class Checker {
   spec::Scene scene_;
   Env globals_;
   std::map<std::string, const ast::Stmt*> templates_;
+  std::map<std::string, spec::Span> declared_params_;   ///< top-level `param` names (plain ones), for messages
   std::map<std::string, spec::Span> entities_;        ///< every claimed name
   std::map<std::string, std::vector<std::string>> outputs_;  ///< entity -> output names
   std::set<std::string> seen_sections_;               ///< world, ground, integrator, experiment

@@ -2,6 +2,8 @@
 // names become variables, signals or plain names depending on where they appear.
 #include <cmath>
 
+#include <map>
+
 #include "dsl/check/checker_impl.h"
 #include "dsl/source/suggest.h"
 #include "dsl/units/units.h"
@@ -162,7 +164,7 @@ std::optional<spec::Expr> Checker::to_expr(const QVal& v) {
     case QVal::K::Bool: return Expr::constant(v.flag ? 1.0 : 0.0, v.span);
     case QVal::K::Name: {
       if (v.text.find('.') == std::string::npos) {
-        diags_.error(v.span, "unknown name '" + v.text + "'", did_you_mean(v.text, globals_.names()));
+        unknown_name(v.text, v.span);
         return std::nullopt;
       }
       want_signal(v.text, v.span);
@@ -179,6 +181,19 @@ std::optional<spec::Expr> Checker::to_expr(const QVal& v) {
       diags_.error(v.span, "expected a number, found " + describe(v));
       return std::nullopt;
   }
+}
+
+void Checker::unknown_name(const std::string& n, const spec::Span& at) {
+  if (auto d = declared_params_.find(n); d != declared_params_.end() && !globals_.find(n)) {
+    diags_.error(at, "parameter '" + n + "' is used before its declaration at " + at_text(d->second),
+                 {"a `param` sees only the parameters declared above it (so parameters cannot refer to each other in a cycle)"});
+    return;
+  }
+  if (is_unit_alias(n)) {
+    diags_.error(at, "unknown name '" + n + "'", unit_notes(n));
+    return;
+  }
+  diags_.error(at, "unknown name '" + n + "'", did_you_mean(n, globals_.names()));
 }
 
 // Converts an operand for arithmetic; names become signals (with an unknown dimension).

@@ -152,7 +152,12 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
         unit = list->unit_text;
         list = list->items[0].get();
       }
-      if (list->kind != ast::Expr::Kind::List || list->items.empty()) {
+      if (list->kind == ast::Expr::Kind::List && list->items.empty()) {
+        diags_.error(st.value->span, "the sweep of '" + *path + "' has an empty list of values",
+                     {"give at least one value: `sweep " + *path + " in [1, 2, 3] unit`"});
+        return true;
+      }
+      if (list->kind != ast::Expr::Kind::List) {
         diags_.error(st.value->span, "a sweep is `sweep name in [value, ...] unit`");
         return true;
       }

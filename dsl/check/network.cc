@@ -19,7 +19,18 @@ QVal Checker::gain_value(const std::string& owner, const ast::Stmt& s, const Env
     return QVal{};
   }
   if (s.gain_name.empty()) return eval(*s.gain, env);
-  return settable(owner + "." + s.gain_name, s.gain.get(), env, spec::dims::frequency);
+  auto name = resolve(s.gain_name, env);
+  if (!name) return QVal{};
+  return settable(owner + "." + *name, s.gain.get(), env, spec::dims::frequency);
+}
+
+bool Checker::unique_gain_name(const ast::Stmt& x, const Env& env, std::set<std::string>& seen, const std::string& owner) {
+  if (x.gain_name.empty()) return true;
+  auto name = resolve(x.gain_name, env);
+  if (!name) return false;
+  if (seen.insert(*name).second) return true;
+  diags_.error(x.gain_name.span, "duplicate gain name '" + *name + "' in " + owner);
+  return false;
 }
 
 void Checker::oscillator(const ast::Stmt& s, const Env& env) {
@@ -41,10 +52,7 @@ void Checker::oscillator(const ast::Stmt& s, const Env& env) {
   std::set<std::string> gain_names;
   auto input = [&](const ast::Stmt& x, const Env& e) {
     if (x.kind != ast::Stmt::Kind::Input) return false;
-    if (!x.gain_name.empty() && !gain_names.insert(x.gain_name).second) {
-      diags_.error(x.gain_name_span, "duplicate gain name '" + x.gain_name + "' in oscillator '" + *n + "'");
-      return true;
-    }
+    if (!unique_gain_name(x, e, gain_names, "oscillator '" + *n + "'")) return true;
     osc_input(o, x, e);
     return true;
   };
@@ -170,10 +178,7 @@ void Checker::style(const ast::Stmt& s, const Env& env) {
   assign_block(s.block, env, "style '" + *n + "'", f, "", [&](const ast::Stmt& x, const Env& e) {
     if (x.kind != ast::Stmt::Kind::Input) return false;
     if (x.offset) diags_.error(x.offset->span, "style inputs have no offset");
-    if (!x.gain_name.empty() && !gain_names.insert(x.gain_name).second) {
-      diags_.error(x.gain_name_span, "duplicate gain name '" + x.gain_name + "' in style '" + *n + "'");
-      return true;
-    }
+    if (!unique_gain_name(x, e, gain_names, "style '" + *n + "'")) return true;
     spec::StyleInput in;
     in.span = x.span;
     QVal sig = eval(*x.target, e);

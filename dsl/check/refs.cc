@@ -1,5 +1,7 @@
 // Names and references: unique entity names, deferred checks of signal references and of
 // coupling ends (once every body and node is known), unused overrides and sweep values.
+#include <map>
+
 #include "dsl/check/checker_impl.h"
 #include "dsl/source/source_registry.h"
 #include "dsl/source/suggest.h"
@@ -228,10 +230,22 @@ void Checker::check_overrides_and_sweeps() {
       continue;
     }
     if (!it->second.dim) continue;
+    // One error per sweep and unit: `[1 m, 2 m, 3 m]` for a gain is one mistake, not three.
+    std::map<std::string, std::vector<const QVal*>> wrong;   // unit -> values
+    std::vector<std::string> order;
     for (const auto& v : sw.values) {
       if (v.zero || v.any_dim || v.dim == *it->second.dim) continue;
-      diags_.error(v.span, "sweep value for '" + sw.path + "': expected " + dim_text(*it->second.dim) + ", got " +
-                               dim_text(v.dim));
+      auto& list = wrong[dim_text(v.dim)];
+      if (list.empty()) order.push_back(dim_text(v.dim));
+      list.push_back(&v);
+    }
+    for (const auto& unit : order) {
+      const auto& list = wrong[unit];
+      std::vector<std::string> notes;
+      if (list.size() == 2) notes.push_back("so is the other value in " + unit);
+      if (list.size() > 2) notes.push_back("so are the other " + std::to_string(list.size() - 1) + " values in " + unit);
+      diags_.error(list[0]->span, "sweep value for '" + sw.path + "': expected " + dim_text(*it->second.dim) + ", got " + unit,
+                   notes);
     }
   }
 }

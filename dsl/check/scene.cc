@@ -65,6 +65,8 @@ std::optional<spec::Scene> Checker::run() {
       }
     } else if (s->keyword == "oscillator_type") {
       custom_type(*s, globals_);
+    } else if (s->keyword == "param" && s->name.pieces.size() == 1 && !s->name.pieces[0].var) {
+      declared_params_.emplace(s->name.pieces[0].text, s->name.span);
     }
   }
   for (const ast::Stmt* s : prog_.top) {
@@ -136,7 +138,10 @@ void Checker::param(const ast::Stmt& s, const Env& env) {
     return;
   }
   QVal file = eval(*s.value, env);
-  if (!file.ok()) return;
+  if (!file.ok()) {
+    globals_.bind(*n, file);   // declared (its error is reported): later uses are not "unknown"
+    return;
+  }
   std::optional<spec::Dim> dim;
   if (file.k == QVal::K::Num || file.k == QVal::K::Vec || file.k == QVal::K::Mat) dim = file.dim;
   QVal v = file;

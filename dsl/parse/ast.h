@@ -94,8 +94,7 @@ struct Stmt {
   spec::Span block_span;        ///< the opening '{'
   std::vector<NamePiece> vars;  ///< For
   ExprP target;                 ///< Input signal, Sweep parameter (a Path)
-  std::string gain_name;        ///< Input: `gain k_h = ...`
-  spec::Span gain_name_span;
+  NamePat gain_name;            ///< Input: `gain k_h = ...` (may interpolate: `gain k{i} = ...`)
   ExprP gain, offset;           ///< Input
   ExprP from, to;               ///< Metric
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "dsl/source/suggest.h"
@@ -139,6 +140,40 @@ class Parser {
     return e;
   }
 
+  // A block ran into the end of the file. The '{' missing its '}' is most plausibly the one
+  // whose block a '}' indented less than the '{''s line closed (that '}' was meant for an
+  // outer block): report where that block ends by indentation, before the misplaced '}'.
+  void unclosed_block(const Token& open) {
+    auto at_text = [](const spec::Span& sp) { return std::to_string(sp.line) + ":" + std::to_string(sp.col); };
+    std::map<int, int> indent;   // line -> column of its first token
+    for (const Token& t : t_)
+      if (t.kind != Tok::Newline && t.kind != Tok::Eof) indent.emplace(t.span.line, t.span.col);
+    std::vector<size_t> stack;   // indices of open '{'
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (t_[i].kind == Tok::LBrace && !interpolation_at(i)) stack.push_back(i);
+      if (t_[i].kind != Tok::RBrace || stack.empty()) continue;
+      if (i >= 2 && interpolation_at(i - 2)) continue;
+      const Token& lb = t_[stack.back()];
+      stack.pop_back();
+      const Token& rb = t_[i];
+      const bool first_on_line = indent[rb.span.line] == rb.span.col;
+      if (!first_on_line || rb.span.line == lb.span.line || rb.span.col >= indent[lb.span.line]) continue;
+      // The last token before the misplaced '}': where the unclosed block ends.
+      size_t k = i;
+      while (k > 0 && (t_[k - 1].kind == Tok::Newline || t_[k - 1].span.line >= rb.span.line)) --k;
+      if (k == 0) break;
+      spec::Span end = t_[k - 1].span;
+      end.line = end.end_line;
+      end.col = end.end_col + 1;
+      end.end_col = end.col;
+      diags_.error(end, "expected '}' to close '{' opened at " + at_text(lb.span),
+                   {"the '}' at " + at_text(rb.span) + " is indented less than the line of that '{', so it closes an outer block "
+                    "and the file ended with '{' at " + at_text(open.span) + " still open"});
+      return;
+    }
+    diags_.error(cur().span, "expected '}', found end of file", {"to close '{' opened at " + at_text(open.span)});
+  }
+
   // Skips to the end of the current statement, across nested brackets.
   void sync() {
     int nest = 0;
@@ -158,10 +193,7 @@ class Parser {
     while (!stop()) {
       while (at(Tok::Newline) || at(Tok::Semi)) take();
       if (at(Tok::Eof)) {
-        if (open)
-          diags_.error(cur().span, "expected '}', found end of file",
-                       {"to close '{' opened at " + std::to_string(open->span.line) + ":" +
-                        std::to_string(open->span.col)});
+        if (open) unclosed_block(*open);
         return;
       }
       if (at(Tok::RBrace)) {
@@ -339,11 +371,9 @@ class Parser {
     s.span = join(s.span, s.target->span);
     if (at_ident("gain")) {
       take();
-      if (at(Tok::Ident) && peek().kind == Tok::Assign) {
-        s.gain_name = cur().text;
-        s.gain_name_span = cur().span;
-        take();
-        take();
+      if (t_[name_pattern_end(pos_)].kind == Tok::Assign && name_pattern_end(pos_) > pos_) {
+        if (!name_pattern(s.gain_name)) return false;
+        take();   // '='
       }
       s.gain = expr(false);
       if (s.gain->kind == Expr::Kind::Error) return false;
@@ -434,6 +464,17 @@ class Parser {
     if (i + 2 >= t_.size()) return false;
     return t_[i].kind == Tok::LBrace && t_[i + 1].kind == Tok::Ident && !t_[i + 1].space_before &&
            t_[i + 2].kind == Tok::RBrace && !t_[i + 2].space_before;
+  }
+
+  // The token after a name pattern starting at i (i itself when there is none).
+  size_t name_pattern_end(size_t i) const {
+    const size_t start = i;
+    while (i < t_.size() && (i == start || !t_[i].space_before)) {
+      if (t_[i].kind == Tok::Ident) ++i;
+      else if (interpolation_at(i)) i += 3;
+      else break;
+    }
+    return std::min(i, t_.size() - 1);
   }
 
   // name := (IDENT | '{' IDENT '}')+ with no whitespace between the pieces.
@@ -635,6 +676,13 @@ class Parser {
         take();
         continue;
       }
+      // `rad/sec`: a touching `*` or `/` followed by a common unit name that is not one of ours.
+      if ((at(Tok::Star) || at(Tok::Slash)) && !cur().space_before && pos_ + 1 < t_.size() &&
+          t_[pos_ + 1].kind == Tok::Ident && !t_[pos_ + 1].space_before && is_unit_alias(t_[pos_ + 1].text)) {
+        diags_.error(t_[pos_ + 1].span, "unknown unit '" + t_[pos_ + 1].text + "'", unit_notes(t_[pos_ + 1].text));
+        take();
+        take();
+      }
       break;
     }
     u = Unit{};
@@ -668,7 +716,7 @@ class Parser {
           e->span = join(e->span, us);
         } else if (at(Tok::Ident) && cur().span.line == t.span.line && !number_follower(cur().text) &&
                    peek().kind != Tok::LParen) {
-          diags_.error(cur().span, "unknown unit '" + cur().text + "'", did_you_mean(cur().text, unit_names()));
+          diags_.error(cur().span, "unknown unit '" + cur().text + "'", unit_notes(cur().text));
           take();
           return error_node(e->span);
         }

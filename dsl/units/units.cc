@@ -1,6 +1,9 @@
 #include "dsl/units/units.h"
 
+#include "dsl/source/suggest.h"
+
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <utility>
 
@@ -33,6 +36,30 @@ std::vector<std::string> unit_names() {
   std::vector<std::string> out;
   for (const auto& e : kUnits) out.push_back(e.name);
   return out;
+}
+
+namespace {
+// Unit names people write that are not units of the language, with the unit meant.
+const std::map<std::string, std::string> kUnitAliases = {
+    {"sec", "s"},      {"secs", "s"},         {"second", "s"},    {"seconds", "s"},  {"msec", "ms"},  {"hz", "Hz"},
+    {"khz", "kHz"},    {"meter", "m"},        {"meters", "m"},    {"metre", "m"},    {"metres", "m"}, {"mins", "min"},
+    {"minute", "min"}, {"minutes", "min"},    {"kilogram", "kg"}, {"kgs", "kg"},     {"newton", "N"}, {"radian", "rad"},
+    {"radians", "rad"}, {"degree", "deg"},    {"degrees", "deg"}, {"rads", "rad"},   {"grams", "g"},  {"watt", "W"},
+    {"joule", "J"},    {"Nm", "N*m"}};
+}  // namespace
+
+bool is_unit_alias(const std::string& word) { return kUnitAliases.count(word) > 0; }
+
+std::vector<std::string> unit_notes(const std::string& word) {
+  std::vector<std::string> notes;
+  if (auto a = kUnitAliases.find(word); a != kUnitAliases.end())
+    notes.push_back("'" + word + "' is not a unit; did you mean `" + a->second + "`?");
+  else
+    notes = did_you_mean(word, unit_names());
+  std::string list;
+  for (const auto& u : unit_names()) list += (list.empty() ? "" : " ") + u;
+  notes.push_back("units: " + list + ", combined with * / ^ (`rad/s`, `N*s/m`, `m/s^2`)");
+  return notes;
 }
 
 std::string number_text(double x, int digits) {

@@ -289,6 +289,21 @@ TEST(Overrides, HertzForAnAngularRateIsAnError) {
   EXPECT_TRUE(load(kFrequencies, {{"o.omega", "3rad/s"}}).ok());
 }
 
+TEST(Overrides, GainNamesInterpolatedInLoopsAreSettable) {
+  const char* text = R"(oscillator src = phase { omega = 1 rad/s }
+for i in range(3) {
+  oscillator o{i} = phase { omega = 1 rad/s; input src.phase gain k{i} = 1 /s }
+}
+)";
+  LoadResult r = load(text, {{"o2.k2", "7 /s"}});
+  ASSERT_TRUE(r.ok()) << r.rendered();
+  ASSERT_EQ(r.scene->network.oscillators.size(), 4u);
+  EXPECT_DOUBLE_EQ(r.scene->network.oscillators[3].inputs[0].gain.value, 7.0);
+  EXPECT_DOUBLE_EQ(r.scene->network.oscillators[2].inputs[0].gain.value, 1.0);
+  LoadResult dup = load("oscillator a = phase { omega = 1 rad/s\n  for i in [1, 1] { input a.phase gain k{i} = 1 /s }\n}\n");
+  EXPECT_NE(dup.rendered().find("duplicate gain name 'k1' in oscillator 'a'"), std::string::npos) << dup.rendered();
+}
+
 TEST(Load, EveryIndependentErrorInOneRun) {
   LoadResult r = load(R"(body p {
   link base { shape = sphere(0.1 m); mass = -1 kg }

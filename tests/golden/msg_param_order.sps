@@ -1,0 +1,4 @@
+# A parameter used above its declaration (a cycle) is not "unknown"; reported once.
+param a = b * 2
+param b = a + 1
+param c = a
