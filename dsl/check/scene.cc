@@ -138,6 +138,10 @@ void Checker::param(const ast::Stmt& s, const Env& env) {
     return;
   }
   QVal file = eval(*s.value, env);
+  if (file.k == QVal::K::Name && declared_params_.count(file.text) && !globals_.find(file.text)) {
+    unknown_name(file.text, file.span);   // `param a = b` above `param b = ...`: not the name "b"
+    file = QVal{};
+  }
   if (!file.ok()) {
     globals_.bind(*n, file);   // declared (its error is reported): later uses are not "unknown"
     return;

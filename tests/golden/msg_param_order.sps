@@ -2,3 +2,5 @@
 param a = b * 2
 param b = a + 1
 param c = a
+param d = e
+param e = 1 m
