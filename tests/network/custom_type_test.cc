@@ -103,18 +103,23 @@ spec::CustomType follower_type() {
   return t;
 }
 
+// An oscillator of the follower type with its input u bound to `signal`.
+spec::Oscillator follower(const std::string& name, const std::string& signal) {
+  spec::Oscillator f;
+  f.name = name;
+  f.kind = "follower";
+  spec::Value u;
+  u.kind = spec::Value::Kind::Signal;
+  u.str = signal;
+  f.params["u"] = u;
+  return f;
+}
+
 TEST(CustomType, InputFromAnotherBlockIsItsStateWithTheJacobianColumn) {
   Harness h;
   h.scene.network.types.push_back(follower_type());
   h.scene.network.oscillators.push_back(phase_osc("src", 2.0, 0.5, {}));
-  spec::Oscillator f;
-  f.name = "f";
-  f.kind = "follower";
-  spec::Value u;
-  u.kind = spec::Value::Kind::Signal;
-  u.str = "src.phase";
-  f.params["u"] = u;
-  h.scene.network.oscillators.push_back(f);
+  h.scene.network.oscillators.push_back(follower("f", "src.phase"));
   ASSERT_TRUE(h.build()) << h.errors();
   // Locked at 1 + 5 sin(src - phi) = 2: exact only if u is read inside the step (a value held
   // over the 1 ms step would lag by omega dt / 2 = 1e-3 rad).
@@ -131,14 +136,7 @@ TEST(CustomType, InputFromAnotherBlocksOutputIsReadAtTheStateWithItsJacobian) {
   h.scene.network.types.push_back(vdp_type());
   h.scene.network.types.push_back(follower_type());
   h.scene.network.oscillators.push_back(vdp("v1", 1.0));
-  spec::Oscillator f;
-  f.name = "f";
-  f.kind = "follower";
-  spec::Value u;
-  u.kind = spec::Value::Kind::Signal;
-  u.str = "v1.phase";
-  f.params["u"] = u;
-  h.scene.network.oscillators.push_back(f);
+  h.scene.network.oscillators.push_back(follower("f", "v1.phase"));
   ASSERT_TRUE(h.build()) << h.errors();
   ASSERT_EQ(h.model->blocks()[0]->computed_signals.size(), 1u);
   ASSERT_TRUE(h.run(500, 1e-3).ok);
