@@ -129,6 +129,7 @@ QVal Checker::settable(const std::string& path, const ast::Expr* file_value, con
     }
     QVal v = eval(*it->second.expr, globals_);
     if (file_value) check_frequency_units(path, *file_value, it->second, v);
+    if (v.is_const_num()) scene_.override_numbers[path] = {v.num(), v.dim};
     return v;
   }
   if (!file_value) return QVal{};
