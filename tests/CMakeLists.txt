@@ -14,6 +14,7 @@ sp_add_test_dir(test_run run stylephase_engine stylephase_controllers stylephase
 if(TARGET test_run)   # tests/run/docs_examples_test.cc compiles scenes with the CLI's options
   target_sources(test_run PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)
 endif()
+sp_add_test_dir(test_batch batch stylephase_batch)
 if(TARGET mujoco::mujoco AND TARGET test_world)
   target_link_libraries(test_world PRIVATE mujoco::mujoco)
   target_compile_definitions(test_world PRIVATE SP_HAVE_MUJOCO=1)
