@@ -44,7 +44,9 @@ class Lexer {
         bool own = line_start_;
         while (pos_ < s_.size() && s_[pos_] != '\n') advance();
         size_t e = pos_;
-        if (e > b && s_[e - 1] == '\r') --e;
+        // Trailing blanks and carriage returns are not part of a comment (`# a\r\r\n` kept
+        // one '\r' per formatting pass: the fuzzer found fmt not idempotent).
+        while (e > b && (s_[e - 1] == '\r' || s_[e - 1] == ' ' || s_[e - 1] == '\t')) --e;
         out.comments.push_back({s_.substr(b, e - b), span(l, col, line_, col_ - 1), own});
         space = true;
         continue;

@@ -56,6 +56,12 @@ TEST(Format, KeepsLineBreaksInsideListsAndUnitAdjacency) {
   EXPECT_EQ(fmt(once), once);
 }
 
+TEST(Format, CommentsLoseTrailingBlanksAndCarriageReturnsOnce) {
+  // Found by fuzz_front_end: `# a\r\r\n` lost one '\r' per pass, so fmt was not idempotent.
+  EXPECT_EQ(fmt("# a\r\r\nparam x = 1 \t\r\n# b  \t\n"), "# a\nparam x = 1\n# b\n");
+  EXPECT_EQ(fmt(fmt("# a\r\r\n")), fmt("# a\r\r\n"));
+}
+
 TEST(Format, RefusesTextWithSyntaxErrors) {
   Diagnostics d;
   EXPECT_FALSE(format_scene("body p {\n", "bad.sps", d).has_value());
