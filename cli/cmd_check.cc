@@ -1,8 +1,11 @@
-// stylephase check FILE... [--set NAME=VALUE]...: parse and check scenes, print diagnostics.
+// stylephase check FILE... [--set NAME=VALUE]... [--plugin LIB]...: parse and check scenes,
+// print diagnostics. Plugins register their oscillator kinds' schemas, so that a scene using
+// them is checked like one using built-in kinds.
 #include <algorithm>
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/scene_loading.h"
 #include "cli/sweep.h"
 #include "dsl/load.h"
 
@@ -13,11 +16,13 @@ struct CheckArgs {
   std::vector<std::string> files;
   std::vector<std::string> sets;
   std::vector<std::string> sweeps;
+  std::vector<std::string> plugins;
   int max_errors = 50;
   bool quiet = false;
 };
 
 int check_files(const CheckArgs& a) {
+  if (!load_plugins(a.plugins)) return 2;
   dsl::LoadOptions lo;
   lo.max_errors = a.max_errors;
   for (const auto& s : a.sets) {
@@ -67,6 +72,8 @@ void add_check_command(CLI::App& app, int* exit_code) {
   sub->add_option("files", args->files, "Scene files (.sps)")->required();
   sub->add_option("--set", args->sets, "Override a parameter, checked like the file: NAME=VALUE (repeatable)");
   sub->add_option("--sweep", args->sweeps, "Also check a sweep NAME=V1,V2,... as `run --sweep` would run it");
+  sub->add_option("--plugin", args->plugins, "Load an oscillator plugin (shared library) whose kinds the scenes use")
+      ->allow_extra_args(false);
   sub->add_option("--max-errors", args->max_errors, "Stop after this many errors")->check(CLI::Range(1, 10000));
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing when a scene is fine");
   sub->callback([args, exit_code] { *exit_code = check_files(*args); });

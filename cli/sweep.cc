@@ -487,7 +487,9 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
     return finish(1);
   }
   const bool interrupted = run::stop_requested() && result.outcome.kind == run::Outcome::Kind::Error;
-  if (!quiet) {
+  if (!quiet && !result.outcome.complete() && !interrupted) {   // the failure is printed once, below
+    std::printf("%s: the incomplete run is in %s\n", file.c_str(), dir.c_str());
+  } else if (!quiet) {
     const double sim = state.t;
     std::printf("%s: %s; %.3f s simulated in %.3f s (%.1fx real time); wrote %s\n", file.c_str(),
                 result.outcome.describe().c_str(), sim, result.wall_time,

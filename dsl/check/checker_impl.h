@@ -16,6 +16,7 @@ namespace sp::dsl {
 struct Field {
   std::function<void(const QVal&)> set;
   std::optional<spec::Dim> dim;  ///< set: settable from the command line as `<prefix>.<key>`
+  bool name_valued = false;      ///< a name (`integrator = rk4`), settable from the command line too
 };
 using Fields = std::map<std::string, Field>;
 
@@ -44,6 +45,9 @@ class Checker {
   /// Converts a value to a time-varying expression (names become signals).
   std::optional<spec::Expr> to_expr(const QVal& v);
   void expect_dim(const QVal& v, const spec::Dim& dim, const std::string& what, bool* ok);
+  /// Reports an unknown bare name: a parameter used above its declaration, a unit misspelt
+  /// (`rad/sec`), or the nearest known names.
+  void unknown_name(const std::string& n, const spec::Span& at);
 
   // ---- blocks (fields.cc) -----------------------------------------------------------
   /// Dispatches the assignments of a block to `fields` (expanding for loops, reporting
@@ -68,6 +72,9 @@ class Checker {
   /// The value of a settable `path`: the `--set` override if given, else the file's.
   QVal settable(const std::string& path, const ast::Expr* file_value, const Env& env,
                 const std::optional<spec::Dim>& dim);
+  struct Override;
+  void check_frequency_units(const std::string& path, const ast::Expr& file_value, const Override& o,
+                             const QVal& value);
   void not_allowed(const ast::Stmt& s, const std::string& where);
   bool expansion_budget(const spec::Span& at);
 
@@ -88,6 +95,7 @@ class Checker {
   /// Handles a URDF body's own settings (`mass_scale`); false for any other statement.
   bool urdf_setting(spec::Body& b, const ast::Stmt& s, const Env& env);
   void urdf_finish(spec::Body& b);
+  void unique_body_signals(const spec::Body& b);
   void coupling(const ast::Stmt& s, const Env& env);
   void node(const ast::Stmt& s, const Env& env);
   void schema_params(const spec::NodeSchema& schema, const std::string& owner,
@@ -101,6 +109,8 @@ class Checker {
   void custom_type(const ast::Stmt& s, const Env& env);
   void experiment(const ast::Stmt& s, const Env& env);
   QVal gain_value(const std::string& owner, const ast::Stmt& s, const Env& env);
+  /// Reports a gain name used twice in one oscillator or style (false then, or when unresolved).
+  bool unique_gain_name(const ast::Stmt& x, const Env& env, std::set<std::string>& seen, const std::string& owner);
 
   // ---- names and references (refs.cc) -------------------------------------------------
   /// Claims a unique entity name (body, node, oscillator, style) or reports a duplicate.
@@ -110,6 +120,7 @@ class Checker {
   /// Defers a check that `body.link` (or `body.link.point`) exists.
   void want_link(const std::string& n, const spec::Span& at);
   void check_signals();
+  void contact_signal(const spec::Body& body, const std::string& member, const std::string& signal, const spec::Span& at);
   void check_overrides_and_sweeps();
   std::string span_text(const spec::Span& s) const;
 
@@ -120,6 +131,7 @@ class Checker {
   spec::Scene scene_;
   Env globals_;
   std::map<std::string, const ast::Stmt*> templates_;
+  std::map<std::string, spec::Span> declared_params_;   ///< top-level `param` names (plain ones), for messages
   std::map<std::string, spec::Span> entities_;        ///< every claimed name
   std::map<std::string, std::vector<std::string>> outputs_;  ///< entity -> output names
   std::set<std::string> seen_sections_;               ///< world, ground, integrator, experiment

@@ -2,6 +2,7 @@
 // derivatives, and the stiff Van der Pol oscillator (mu = 1000) with CVODE BDF.
 #include <cmath>
 
+#include "engine/network/block.h"
 #include "tests/network/harness.h"
 
 namespace sp::network::testing {
@@ -102,24 +103,44 @@ spec::CustomType follower_type() {
   return t;
 }
 
+// An oscillator of the follower type with its input u bound to `signal`.
+spec::Oscillator follower(const std::string& name, const std::string& signal) {
+  spec::Oscillator f;
+  f.name = name;
+  f.kind = "follower";
+  spec::Value u;
+  u.kind = spec::Value::Kind::Signal;
+  u.str = signal;
+  f.params["u"] = u;
+  return f;
+}
+
 TEST(CustomType, InputFromAnotherBlockIsItsStateWithTheJacobianColumn) {
   Harness h;
   h.scene.network.types.push_back(follower_type());
   h.scene.network.oscillators.push_back(phase_osc("src", 2.0, 0.5, {}));
-  spec::Oscillator f;
-  f.name = "f";
-  f.kind = "follower";
-  spec::Value u;
-  u.kind = spec::Value::Kind::Signal;
-  u.str = "src.phase";
-  f.params["u"] = u;
-  h.scene.network.oscillators.push_back(f);
+  h.scene.network.oscillators.push_back(follower("f", "src.phase"));
   ASSERT_TRUE(h.build()) << h.errors();
   // Locked at 1 + 5 sin(src - phi) = 2: exact only if u is read inside the step (a value held
   // over the 1 ms step would lag by omega dt / 2 = 1e-3 rad).
   ASSERT_TRUE(h.run(20000, 1e-3).ok);
   EXPECT_NEAR(std::remainder(h.sig("src.phase") - h.sig("f.phase"), 2 * M_PI), std::asin(0.2), 1e-9);
   expect_jacobian_matches_finite_differences(h, 2);
+}
+
+TEST(CustomType, InputFromAnotherBlocksOutputIsReadAtTheStateWithItsJacobian) {
+  // f follows the phase output of a Van der Pol oscillator, atan2(-v, x): a function of the
+  // vdp's states, read at the integrator's state (not held over the step), with the chain rule
+  // d rhs_f / d u * d u / d (x, v) in the vdp's columns.
+  Harness h;
+  h.scene.network.types.push_back(vdp_type());
+  h.scene.network.types.push_back(follower_type());
+  h.scene.network.oscillators.push_back(vdp("v1", 1.0));
+  h.scene.network.oscillators.push_back(follower("f", "v1.phase"));
+  ASSERT_TRUE(h.build()) << h.errors();
+  ASSERT_EQ(h.model->blocks()[0]->computed_signals.size(), 1u);
+  ASSERT_TRUE(h.run(500, 1e-3).ok);
+  expect_jacobian_matches_finite_differences(h, 3);
 }
 
 TEST(CustomType, PhaseOutputIsUnwrapped) {
