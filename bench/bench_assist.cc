@@ -7,8 +7,6 @@
 // two humanoids with no forces of ours. Prints steps/s, the real-time factor (goal >= 20x) and
 // the ratio to the baseline. The runs of the two cases alternate; medians by thread CPU time.
 //   build/bench/bench_assist            (SP_BENCH_SECONDS=10 simulated seconds per run, 3 runs)
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/timing.h"
 #include "cli/scene_loading.h"
 #include "engine/run/compile.h"
 #include "engine/run/run_loop.h"
@@ -28,16 +27,8 @@ namespace {
 
 using namespace sp;
 
-double thread_cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::thread_cpu_seconds;
+using bench::Runs;
 
 // Steps per CPU second of the closed loop: one run of the scene's experiment (its duration
 // set by the caller) from a fresh state, recorded as a run records it.
@@ -92,7 +83,7 @@ int main() {
     loop.push_back(closed_loop(model, &steps));
     base.push_back(bullet_alone(model, steps, dt));
   }
-  const double l = median(loop), b = median(base), real_time = 1.0 / dt;
+  const double l = Runs::median(loop), b = Runs::median(base), real_time = 1.0 / dt;
   std::printf("bench_assist: scenes/assist_fig12a.sps, %s s simulated (%ld steps of %.2f ms) x %d runs, median steps/s by thread CPU time\n",
               seconds.c_str(), steps, dt * 1e3, reps);
   std::printf("  %-66s %8.0f steps/s  %6.1fx real time\n", "baseline: Bullet alone, the same 2 humanoids, no forces", b, b / real_time);
