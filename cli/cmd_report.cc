@@ -1,4 +1,5 @@
-// stylephase report RUN_DIR [-o FILE]: a self-contained HTML report of a run directory.
+// stylephase report DIR [-o FILE]: a self-contained HTML report of a run directory, or of a
+// sweep directory (its index page, and each point's report beside the point's data).
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -6,27 +7,42 @@
 #include "engine/io/report.h"
 
 namespace sp::cli {
+namespace {
+
+bool write_report(const std::string& dir, const std::string& path, std::string* err) {
+  std::string html;
+  return io::make_html_report(dir, &html, err) && io::write_file_atomic(path, html, err);
+}
+
+}  // namespace
 
 void add_report_command(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("report", "Write a self-contained HTML report (plots, 3D replay) of a run directory");
+  auto* sub = app.add_subcommand(
+      "report", "Write a self-contained HTML report (figures, 3D replay) of a run directory or a sweep directory");
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  sub->add_option("run_dir", *dir, "run directory written by `stylephase run`")->required();
-  sub->add_option("-o,--out", *out, "output file (default RUN_DIR/report.html)");
+  sub->add_option("run_dir", *dir, "run directory written by `stylephase run` (or a sweep's directory)")->required();
+  sub->add_option("-o,--out", *out, "output file (default DIR/report.html)");
   sub->callback([dir, out, exit_code] {
-    std::string html, err;
-    if (!io::make_html_report(*dir, &html, &err)) {
-      std::fprintf(stderr, "stylephase report: error: %s\n", err.c_str());
-      *exit_code = 1;
-      return;
-    }
+    std::string err;
     const std::string path = out->empty() ? *dir + "/report.html" : *out;
-    if (!io::write_file_atomic(path, html, &err)) {
+    auto fail = [&] {
       std::fprintf(stderr, "stylephase report: error: %s\n", err.c_str());
       *exit_code = 1;
-      return;
+    };
+    if (io::is_sweep_dir(*dir)) {
+      std::string html;
+      std::vector<std::string> points;
+      if (!io::make_sweep_report(*dir, &html, &points, &err)) return fail();
+      for (const auto& p : points) {
+        if (!write_report(p, p + "/report.html", &err)) return fail();
+      }
+      if (!io::write_file_atomic(path, html, &err)) return fail();
+      std::printf("wrote %s (and the reports of %zu points)\n", path.c_str(), points.size());
+    } else {
+      if (!write_report(*dir, path, &err)) return fail();
+      std::printf("wrote %s\n", path.c_str());
     }
-    std::printf("wrote %s\n", path.c_str());
     *exit_code = 0;
   });
 }

@@ -48,4 +48,30 @@ experiment imitation {
   metric cop_lock = mean(abs(wrap(cop.phase - pg.phase - cop_offset))) from 20 s
   metric forward = final(robot.base.pos[0])
   metric speed = mean(robot.base.linvel[0]) from 20 s
+  # The report's figures (docs/report.md).
+  figure fig9_phases {
+    title = "Fig. 9: phases of the observed walker, its estimate, the pattern generator and the CoP"
+    signals = [observed.phase, user_motion.phase, pg.phase, cop.phase]
+  }
+  figure fig9_differences {
+    title = "Fig. 9: phase differences to the observed walker (pg locked: -model_phase_offset = 0.771 rad)"
+    signals = [observed.phase, user_motion.phase, pg.phase]
+    differences = true
+  }
+  figure fig10_styles {
+    title = "Fig. 10: styles: observed, estimated (user_motion) and the pattern generator's (pg_style)"
+    signals = [observed.style, user_motion.style, pg_style.w]
+  }
+  figure fig11_error {
+    title = "Fig. 11: tracking error E(t) = |y - y_h| / D"
+    signals = [err.error]
+  }
+  figure frequency {
+    title = "Pattern generator's frequency"
+    signals = [pg.omega]
+  }
+  figure gait {
+    title = "Base position and height"
+    signals = [robot.base.pos, robot.base.height]
+  }
 }

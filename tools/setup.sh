@@ -14,6 +14,9 @@ PACKAGES=(
   # libraries (not pulled in with --no-install-recommends) mujoco is silently not found
   # and the MuJoCo cross-check test skips.
   libgl-dev libopengl-dev
+  # The HTML report: node (npm ci of engine/io/report's uPlot, three.js and playwright-core)
+  # and the browser its test drives (tests/cli/report_browser.sh).
+  nodejs chromium
 )
 
 need=()
@@ -26,6 +29,19 @@ if ((${#need[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+
+# npm: Debian's package, unless a node installation already provides the command.
+if ! command -v npm > /dev/null; then
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive ${SUDO:-} apt-get install -y -qq --no-install-recommends npm
+fi
+# The report's JavaScript libraries, pinned by engine/io/report/package-lock.json (the build
+# embeds them; nothing is downloaded at build time). Re-installed when the lock file changes.
+lock_sum=$(sha256sum engine/io/report/package-lock.json | cut -d' ' -f1)
+if [ "$(cat engine/io/report/node_modules/.sp-lock-sha256 2>/dev/null)" != "$lock_sum" ]; then
+  (cd engine/io/report && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" > engine/io/report/node_modules/.sp-lock-sha256
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0

@@ -94,6 +94,7 @@ class Checker {
   void style(const ast::Stmt& s, const Env& env);
   void custom_type(const ast::Stmt& s, const Env& env);
   void experiment(const ast::Stmt& s, const Env& env);
+  void figure(const ast::Stmt& s, const Env& env, spec::Experiment& x);
   QVal gain_value(const std::string& owner, const ast::Stmt& s, const Env& env);
 
   // ---- names and references (refs.cc) -------------------------------------------------

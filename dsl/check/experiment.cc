@@ -102,6 +102,10 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
       x.metrics.push_back(std::move(m));
       return true;
     }
+    if (st.kind == K::Decl && st.keyword == "figure") {
+      figure(st, e, x);
+      return true;
+    }
     if (st.kind == K::Sweep) {
       // The swept name as written (not its value), with `{var}` pieces resolved.
       std::optional<std::string> path = std::string();
@@ -159,6 +163,66 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
     return false;
   });
   if (x.step > x.duration) diags_.error(x.span, "experiment step is longer than its duration");
+  // A figure draws recorded data only: each of its signals must be in `record` (as itself,
+  // as an element of a recorded vector, or under a recorded `entity.*`).
+  for (const auto& fig : x.figures)
+    for (const auto& sig : fig.signals) {
+      bool recorded = false;
+      for (const auto& r : x.record) {
+        const bool all = r.size() > 2 && r.compare(r.size() - 2, 2, ".*") == 0;
+        if (r == sig || sig.rfind(r + "[", 0) == 0 || (all && sig.rfind(r.substr(0, r.size() - 1), 0) == 0)) recorded = true;
+      }
+      if (!recorded)
+        diags_.error(fig.span, "figure '" + fig.name + "' draws '" + sig + "', which the experiment does not record",
+                     {"add it to `record = [...]`"});
+    }
+}
+
+// figure NAME { title = "..."; signals = [a, b, ...]; differences = true }
+void Checker::figure(const ast::Stmt& s, const Env& env, spec::Experiment& x) {
+  auto n = resolve(s.name, env);
+  if (!n) return;
+  for (const auto& f : x.figures)
+    if (f.name == *n) {
+      diags_.error(s.name.span, "duplicate figure '" + *n + "'", {"first defined at " + at_text(f.span)});
+      return;
+    }
+  spec::Figure fig;
+  fig.name = *n;
+  fig.span = join(s.keyword_span, s.name.span);
+  if (s.value || !s.has_block) {
+    diags_.error(s.span, "a figure is written `figure " + *n + " { title = \"...\"; signals = [...] }`");
+    return;
+  }
+  Fields f;
+  f["title"] = {[&](const QVal& v) {
+                  if (v.k != QVal::K::Str) diags_.error(v.span, "'title' must be a string, not " + describe(v));
+                  else fig.title = v.text;
+                },
+                std::nullopt};
+  f["signals"] = {[&](const QVal& v) {
+                    std::vector<QVal> items = v.k == QVal::K::List ? v.items : std::vector<QVal>{v};
+                    for (const auto& i : items) {
+                      auto sig = name(i, "signals");
+                      if (!sig) continue;
+                      want_signal(*sig, i.span);
+                      fig.signals.push_back(*sig);
+                    }
+                  },
+                  std::nullopt};
+  f["differences"] = {[&](const QVal& v) {
+                        if (v.k != QVal::K::Bool) diags_.error(v.span, "'differences' must be true or false, not " + describe(v));
+                        else fig.differences = v.flag;
+                      },
+                      std::nullopt};
+  assign_block(s.block, env, "figure '" + *n + "'", f, "", nullptr);
+  if (fig.signals.empty()) {
+    diags_.error(fig.span, "figure '" + *n + "' has no signals", {"write `signals = [pg.phase, ...]`"});
+    return;
+  }
+  if (fig.differences && fig.signals.size() < 2)
+    diags_.error(fig.span, "figure '" + *n + "': differences need at least two signals (each is drawn minus the first)");
+  x.figures.push_back(std::move(fig));
 }
 
 }  // namespace sp::dsl

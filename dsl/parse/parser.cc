@@ -42,6 +42,7 @@ const std::map<std::string, DeclForm>& decl_keywords() {
       {"param", DeclForm::NameValueBlock},     {"point", DeclForm::NameValueBlock},
       {"contact", DeclForm::NameValueBlock},   {"state", DeclForm::NameValueBlock},
       {"output", DeclForm::NameValueBlock},    {"world", DeclForm::Block},
+      {"figure", DeclForm::NameValueBlock},
       {"ground", DeclForm::Block},             {"integrator", DeclForm::Block},
       {"template", DeclForm::NameParamsBlock}, {"oscillator_type", DeclForm::NameParamsBlock},
   };

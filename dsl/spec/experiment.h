@@ -29,6 +29,15 @@ struct StopRule {
   Span span;
 };
 
+/// A figure of the report (docs/report.md): signals drawn on one set of axes.
+struct Figure {
+  std::string name;
+  std::string title;                  ///< empty: the name
+  std::vector<std::string> signals;   ///< recorded signal names ("pg.phase", "robot.base.pos[0]")
+  bool differences = false;           ///< draw each signal minus the first, wrapped to [-pi, pi)
+  Span span;
+};
+
 struct Experiment {
   std::string name;
   double duration = 10.0;         ///< [s]
@@ -38,6 +47,7 @@ struct Experiment {
   std::vector<Metric> metrics;
   std::vector<Sweep> sweeps;
   std::vector<StopRule> fall;
+  std::vector<Figure> figures;    ///< the report's figures; empty: the report's defaults
   uint64_t seed = 1;
   Span span;
 };

@@ -1,179 +1,311 @@
 #include "engine/io/report.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <sys/stat.h>
 
 #include "engine/io/atomic_file.h"
+#include "engine/io/report_assets.h"
+#include "engine/io/report_info.h"
 
 namespace sp::io {
 namespace {
 
 using json = nlohmann::ordered_json;
 
-// Parses signals.csv (header row, then numbers) into columns; at most `max_rows` rows kept
-// by uniform striding so that the report stays small.
-bool parse_csv(const std::string& text, json* out, std::string* error, size_t max_rows = 4000) {
+// The replay draws at most this many frames per simulated second (interpolating between).
+constexpr double kReplayRate = 50.0;
+
+struct Table {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+};
+
+// Parses signals.csv (header row, then numbers) into columns.
+bool parse_csv(const std::string& text, Table* out, std::string* error) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line)) {
+  if (!std::getline(in, line) || line.empty()) {
     *error = "signals.csv is empty";
     return false;
   }
-  std::vector<std::string> names;
   {
     std::stringstream ss(line);
     std::string c;
-    while (std::getline(ss, c, ',')) names.push_back(c);
+    while (std::getline(ss, c, ',')) out->names.push_back(c);
   }
-  std::vector<std::vector<double>> cols(names.size());
+  if (out->names.empty() || out->names[0] != "t") {
+    *error = "signals.csv: the first column is not t";
+    return false;
+  }
+  out->cols.assign(out->names.size(), {});
   size_t row = 0;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string c;
+    const char* p = line.c_str();
     size_t i = 0;
-    while (std::getline(ss, c, ',') && i < cols.size()) {
+    for (; i < out->cols.size(); ++i) {
       char* end = nullptr;
-      double v = std::strtod(c.c_str(), &end);
-      if (end == c.c_str()) {
-        *error = "signals.csv: row " + std::to_string(row + 2) + " column " + std::to_string(i + 1) + " is not a number";
-        return false;
-      }
-      cols[i++].push_back(v);
+      double v = std::strtod(p, &end);
+      if (end == p) break;
+      out->cols[i].push_back(v);
+      p = end;
+      if (*p == ',') ++p;
+      else break;
     }
-    if (i != cols.size()) {
-      *error = "signals.csv: row " + std::to_string(row + 2) + " has " + std::to_string(i) + " fields, expected " +
-               std::to_string(cols.size());
+    if (i + 1 != out->cols.size() || *p != '\0') {
+      *error = "signals.csv: row " + std::to_string(row + 2) + " is not " + std::to_string(out->cols.size()) +
+               " numbers separated by commas";
       return false;
     }
     ++row;
   }
-  const size_t stride = row > max_rows ? (row + max_rows - 1) / max_rows : 1;
-  json j = json::object();
-  for (size_t c = 0; c < names.size(); ++c) {
-    json arr = json::array();
-    for (size_t r = 0; r < cols[c].size(); r += stride) {
-      double v = cols[c][r];
-      arr.push_back(std::isfinite(v) ? json(v) : json(nullptr));
-    }
-    j[names[c]] = std::move(arr);
-  }
-  *out = std::move(j);
   return true;
 }
 
-const char* kPage = R"HTML(<!doctype html>
-<html><head><meta charset="utf-8"><title>stylephase run report</title>
-<style>
-body{font:14px/1.4 system-ui,sans-serif;margin:24px;color:#222;max-width:1100px}
-h1{font-size:20px}h2{font-size:16px;margin-top:28px}
-table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}
-.ok{color:#070}.bad{color:#b00}canvas{border:1px solid #ddd;margin:6px 0}
-.legend span{display:inline-block;margin-right:12px}
-</style></head><body>
-<h1>stylephase run report</h1>
-<div id="summary"></div>
-<h2>Metrics</h2><div id="metrics"></div>
-<h2 id="replay-title" style="display:none">3D replay</h2>
-<div id="replay"></div>
-<h2>Signals</h2><div id="plots"></div>
-<h2>Manifest</h2><pre id="manifest"></pre>
-<script>
-const DATA = __DATA__;
-const COLORS=['#1f77b4','#d62728','#2ca02c','#ff7f0e','#9467bd','#8c564b','#e377c2','#7f7f7f','#bcbd22','#17becf'];
-const m=DATA.manifest, sig=DATA.signals, t=sig['t']||[];
-document.getElementById('summary').innerHTML=
- `<p>Outcome: <b class="${m.outcome==='completed'?'ok':'bad'}">${m.outcome_text||m.outcome}</b>`+
- (m.complete?'':' &mdash; the data covers only part of the experiment')+`</p>`+
- `<p>Experiment <b>${(m.experiment||{}).name||''}</b>: duration ${(m.experiment||{}).duration} s, step ${(m.experiment||{}).step} s, seed ${(m.experiment||{}).seed}; scene ${(m.scene_files||[]).map(f=>f.path).join(', ')}</p>`;
-const mt=Object.entries(DATA.metrics||{});
-document.getElementById('metrics').innerHTML=mt.length?'<table><tr><th>metric</th><th>value</th></tr>'+
- mt.map(([k,v])=>`<tr><td>${k}</td><td>${v===null?'undefined':v}</td></tr>`).join('')+'</table>':'<p>none</p>';
-document.getElementById('manifest').textContent=JSON.stringify(m,null,2);
-// Plots: one chart per signal (its elements [i] together), at most 10 series each, so that
-// quantities of different scales (a phase and a style) do not share an axis.
-const groups={};
-for(const k of Object.keys(sig)){ if(k==='t')continue; const g=k.replace(/\[\d+\]$/,''); (groups[g]=groups[g]||[]).push(k); }
-function plot(parent,title,names){
- const W=1000,H=220,L=60,R=10,T=20,B=30;
- const c=document.createElement('canvas'); c.width=W;c.height=H; const x=c.getContext('2d');
- let lo=Infinity,hi=-Infinity; for(const n of names)for(const v of sig[n])if(v!==null){lo=Math.min(lo,v);hi=Math.max(hi,v);}
- if(!isFinite(lo)){lo=0;hi=1;} if(hi-lo<1e-12){hi+=0.5;lo-=0.5;}
- const t0=t[0]||0,t1=t[t.length-1]||1, X=v=>L+(v-t0)/((t1-t0)||1)*(W-L-R), Y=v=>T+(hi-v)/(hi-lo)*(H-T-B);
- x.strokeStyle='#ccc';x.strokeRect(L,T,W-L-R,H-T-B);x.fillStyle='#444';x.font='11px sans-serif';
- x.fillText(hi.toPrecision(4),2,T+8);x.fillText(lo.toPrecision(4),2,H-B);x.fillText(t0.toFixed(2)+' s',L,H-10);x.fillText(t1.toFixed(2)+' s',W-R-50,H-10);
- x.font='bold 12px sans-serif';x.fillText(title,L+4,14);
- names.forEach((n,i)=>{x.strokeStyle=COLORS[i%10];x.beginPath();let s=false;const a=sig[n];
-  for(let k=0;k<a.length;k++){if(a[k]===null){s=false;continue;}const px=X(t[k]),py=Y(a[k]);if(s)x.lineTo(px,py);else{x.moveTo(px,py);s=true;}}x.stroke();});
- parent.appendChild(c);
- const lg=document.createElement('div');lg.className='legend';
- lg.innerHTML=names.map((n,i)=>`<span style="color:${COLORS[i%10]}">&#9632; ${n}</span>`).join('');parent.appendChild(lg);
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    uint32_t v = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
+    for (int s = 18; s >= 0; s -= 6) out += k[(v >> s) & 63];
+  }
+  if (i < bytes.size()) {
+    uint32_t v = uint8_t(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= uint8_t(bytes[i + 1]) << 8;
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? k[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
 }
-const P=document.getElementById('plots');
-for(const [g,names] of Object.entries(groups)) for(let i=0;i<names.length;i+=10) plot(P,g+(names.length>10?` (${i/10+1})`:''),names.slice(i,i+10));
-// 3D replay from recorded link positions "<body>.<link>.pos[0..2]" and the bodies' trees.
-const bodies=(m.bodies||[]).map(b=>({name:b.name,links:b.links.filter(l=>sig[`${b.name}.${l.name}.pos[0]`])})).filter(b=>b.links.length);
-if(bodies.length&&t.length){
- document.getElementById('replay-title').style.display='';
- const R=document.getElementById('replay');
- const c=document.createElement('canvas');c.width=700;c.height=420;R.appendChild(c);
- const s=document.createElement('input');s.type='range';s.min=0;s.max=t.length-1;s.value=0;s.style.width='700px';R.appendChild(document.createElement('br'));R.appendChild(s);
- const lab=document.createElement('span');R.appendChild(lab);
- const play=document.createElement('button');play.textContent='play';R.appendChild(play);
- const x=c.getContext('2d');let az=0.6,timer=null;
- c.onmousemove=e=>{if(e.buttons){az+=e.movementX*0.01;draw(+s.value);}};
- function P3(b,l,k){return [0,1,2].map(i=>sig[`${b}.${l}.pos[${i}]`][k]);}
- function draw(k){
-  x.clearRect(0,0,c.width,c.height);
-  let cx=0,cy=0,n=0;for(const b of bodies)for(const l of b.links){const p=P3(b.name,l.name,k);cx+=p[0];cy+=p[1];n++;}
-  cx/=n;cy/=n;const S=180;
-  const pr=p=>{const dx=p[0]-cx,dy=p[1]-cy;const u=Math.cos(az)*dx-Math.sin(az)*dy, d=Math.sin(az)*dx+Math.cos(az)*dy;return [350+S*u,380-S*p[2]+0.2*S*d];};
-  x.strokeStyle='#999';x.beginPath();const g0=pr([cx-1,cy,0]),g1=pr([cx+1,cy,0]),g2=pr([cx,cy-1,0]),g3=pr([cx,cy+1,0]);x.moveTo(...g0);x.lineTo(...g1);x.moveTo(...g2);x.lineTo(...g3);x.stroke();
-  bodies.forEach((b,bi)=>{x.strokeStyle=COLORS[bi%10];x.lineWidth=3;
-   for(const l of b.links){ if(!l.parent)continue; if(!sig[`${b.name}.${l.parent}.pos[0]`])continue;
-    const a=pr(P3(b.name,l.name,k)),q=pr(P3(b.name,l.parent,k));x.beginPath();x.moveTo(...a);x.lineTo(...q);x.stroke();}
-   for(const l of b.links){const a=pr(P3(b.name,l.name,k));x.fillStyle=COLORS[bi%10];x.fillRect(a[0]-2,a[1]-2,4,4);}});
-  lab.textContent=` t = ${t[k].toFixed(3)} s `;
- }
- s.oninput=()=>draw(+s.value);
- play.onclick=()=>{if(timer){clearInterval(timer);timer=null;play.textContent='play';return;}play.textContent='pause';
-  timer=setInterval(()=>{let k=(+s.value+1)%t.length;s.value=k;draw(k);},20);};
- draw(0);
+
+template <typename T>
+void put_le(std::string& out, T v) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  if constexpr (std::endian::native == std::endian::big) std::reverse(b, b + sizeof(T));
+  out.append(reinterpret_cast<const char*>(b), sizeof(T));
 }
-</script></body></html>
-)HTML";
+
+std::string f64_b64(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) put_le(s, x);
+  return base64(s);
+}
+
+std::string f32_b64(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) put_le(s, static_cast<float>(x));
+  return base64(s);
+}
+
+// int16 quantised over the column's range: value = lo + (q + 32767) * scale; q = -32768 is
+// a missing value. Resolution (range / 65534) is 0.05 mm for a 3.5 m walk.
+json q16(const std::vector<double>& v, size_t stride) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (size_t r = 0; r < v.size(); r += stride)
+    if (std::isfinite(v[r])) lo = std::min(lo, v[r]), hi = std::max(hi, v[r]);
+  if (!std::isfinite(lo)) lo = hi = 0.0;
+  const double scale = hi > lo ? (hi - lo) / 65534.0 : 1.0;
+  std::string s;
+  for (size_t r = 0; r < v.size(); r += stride) {
+    int16_t q = -32768;
+    if (std::isfinite(v[r])) q = static_cast<int16_t>(std::lround((v[r] - lo) / scale) - 32767);
+    put_le(s, q);
+  }
+  return {{"lo", lo}, {"scale", scale}, {"q", base64(s)}};
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A column of a body's link position or orientation or of its support polygon: the
+// replay's data, not a chart's.
+bool replay_only(const std::string& col, const json& bodies) {
+  const std::string base = col.substr(0, col.find('['));
+  for (const auto& b : bodies) {
+    const std::string bn = b.value("name", "");
+    if (base.rfind(bn + ".", 0) != 0) continue;
+    for (const auto& l : b["links"]) {
+      const std::string ln = bn + "." + l.value("name", "");
+      if (l.value("name", "") == "base") continue;   // robot.base.pos is a body signal (charted)
+      if (base == ln + ".pos" || base == ln + ".quat") return true;
+    }
+    if (base == bn + ".support.polygon") return true;   // geometry: drawn on the ground, not charted
+  }
+  return false;
+}
+
+// Columns the replay draws: link positions and orientations, CoP and support polygon.
+bool replay_wants(const std::string& col, const json& bodies) {
+  if (replay_only(col, bodies)) return true;
+  const std::string base = col.substr(0, col.find('['));
+  for (const auto& b : bodies) {
+    const std::string bn = b.value("name", "");
+    if (base == bn + ".cop" || base == bn + ".support.polygon" || base == bn + ".support.count" ||
+        base == bn + ".base.pos")
+      return true;
+  }
+  return false;
+}
+
+std::string escape_script(std::string s) {
+  // "</" inside JSON strings would end the script element.
+  for (size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3) s.replace(p, 2, "<\\/");
+  return s;
+}
+
+bool have_libraries(std::string* error) {
+  if (assets::kHaveLibraries) return true;
+  *error = "this build has no report libraries (engine/io/report/node_modules): run tools/setup.sh, which runs "
+           "`npm ci` there, and build again";
+  return false;
+}
+
+// Fills the template's markers, in the order they appear, each searched after the previous
+// insertion (so that text inside an inserted library is never taken for a marker).
+std::string page(const std::string& kind, const std::string& title, const json& data) {
+  const bool run = kind == "run";
+  const std::vector<std::pair<std::string, std::string>> parts = {
+      {"__TITLE__", title},
+      {"__UPLOT_CSS__", assets::kUplotCss},
+      {"__PAGE_CSS__", assets::kPageCss},
+      {"__THREE_JS__", run ? assets::kThreeJs : ""},
+      {"__DATA__", escape_script(data.dump())},
+      {"__UPLOT_JS__", assets::kUplotJs},
+      {"__REPLAY_JS__", run ? assets::kReplayJs : ""},
+      {"__PAGE_JS__", run ? assets::kPageJs : assets::kSweepJs}};
+  const std::string tpl = assets::kPageHtml;
+  std::string html;
+  size_t from = 0;
+  for (const auto& [key, value] : parts) {
+    const size_t p = tpl.find(key, from);
+    if (p == std::string::npos) continue;
+    html.append(tpl, from, p - from);
+    html += value;
+    from = p + key.size();
+  }
+  html.append(tpl, from, std::string::npos);
+  return html;
+}
+
+bool read_json(const std::string& path, json* out, std::string* error, bool optional = false) {
+  std::string text;
+  if (!read_file(path, &text, error)) {
+    if (!optional) return false;
+    *out = json(nullptr);
+    return true;
+  }
+  *out = json::parse(text, nullptr, false);
+  if (out->is_discarded()) {
+    *error = path + " is not valid JSON";
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
 bool make_html_report(const std::string& run_dir, std::string* html, std::string* error) {
-  std::string csv, manifest_text, metrics_text;
-  if (!read_file(run_dir + "/manifest.json", &manifest_text, error)) return false;
+  if (!have_libraries(error)) return false;
+  json manifest, metrics;
+  if (!read_json(run_dir + "/manifest.json", &manifest, error)) return false;
+  if (!read_json(run_dir + "/metrics.json", &metrics, error, true)) return false;
+  std::string csv;
   if (!read_file(run_dir + "/signals.csv", &csv, error)) return false;
-  if (!read_file(run_dir + "/metrics.json", &metrics_text, error)) metrics_text = "{}";
-  json data;
-  data["manifest"] = json::parse(manifest_text, nullptr, false);
-  if (data["manifest"].is_discarded()) {
-    *error = run_dir + "/manifest.json is not valid JSON";
-    return false;
-  }
-  data["metrics"] = json::parse(metrics_text, nullptr, false);
-  if (data["metrics"].is_discarded()) {
-    *error = run_dir + "/metrics.json is not valid JSON";
-    return false;
-  }
-  json sig;
-  if (!parse_csv(csv, &sig, error)) {
+  Table tab;
+  if (!parse_csv(csv, &tab, error)) {
     *error = run_dir + "/" + *error;
     return false;
   }
-  data["signals"] = std::move(sig);
-  std::string page = kPage;
-  // "</" inside JSON strings would end the script element.
-  std::string payload = data.dump();
-  for (size_t p = 0; (p = payload.find("</", p)) != std::string::npos; p += 3) payload.replace(p, 2, "<\\/");
-  page.replace(page.find("__DATA__"), 8, payload);
-  *html = std::move(page);
+  const json bodies = manifest.contains("bodies") ? manifest["bodies"] : json::array();
+  json report = manifest.contains("report") ? manifest["report"] : json::object();
+  if (!report.contains("units")) {   // a run directory written before the manifest had "report"
+    json units = json::object();
+    for (const auto& n : tab.names) units[n] = n == "t" ? "s" : signal_unit(n);
+    report["units"] = units;
+  }
+  const std::vector<double>& t = tab.cols[0];
+  json data;
+  data["manifest"] = manifest;
+  data["metrics"] = metrics;
+  data["report"] = report;
+  data["rows"] = t.size();
+  data["t"] = f64_b64(t);
+  json series = json::object();
+  for (size_t c = 1; c < tab.names.size(); ++c)
+    if (!replay_only(tab.names[c], bodies)) series[tab.names[c]] = f32_b64(tab.cols[c]);
+  data["series"] = series;
+  // The replay: every stride-th row, so that it holds at most kReplayRate frames per second.
+  const double dt = t.size() > 1 ? (t.back() - t.front()) / double(t.size() - 1) : 1.0;
+  const size_t stride = dt > 0 && dt < 1.0 / kReplayRate ? size_t(std::floor(1.0 / (kReplayRate * dt))) : 1;
+  std::vector<double> rt;
+  for (size_t r = 0; r < t.size(); r += stride) rt.push_back(t[r]);
+  json replay = {{"t", f64_b64(rt)}, {"rows", rt.size()}, {"cols", json::object()}};
+  for (size_t c = 1; c < tab.names.size(); ++c)
+    if (replay_wants(tab.names[c], bodies)) replay["cols"][tab.names[c]] = q16(tab.cols[c], stride);
+  data["replay"] = replay;
+  const std::string title = manifest.contains("experiment") ? manifest["experiment"].value("name", "run") : "run";
+  *html = page("run", "stylephase: " + title, data);
+  return true;
+}
+
+bool is_sweep_dir(const std::string& dir) {
+  struct stat st;
+  return ::stat((dir + "/sweep.json").c_str(), &st) == 0;
+}
+
+bool make_sweep_report(const std::string& dir, std::string* html, std::vector<std::string>* point_dirs,
+                       std::string* error) {
+  if (!have_libraries(error)) return false;
+  json sweep;
+  if (!read_json(dir + "/sweep.json", &sweep, error)) return false;
+  // Two formats: {"scene", "swept", "points": [...]} and (older) a bare array of points.
+  json points = sweep.is_array() ? sweep : sweep.value("points", json::array());
+  if (!points.is_array()) {
+    *error = dir + "/sweep.json: \"points\" is not a list";
+    return false;
+  }
+  json rows = json::array();
+  for (const auto& p : points) {
+    json row = p;
+    const std::string sub = p.value("dir", "");
+    if (!sub.empty()) {
+      json m;
+      std::string e2;
+      if (read_json(dir + "/" + sub + "/manifest.json", &m, &e2, true) && m.is_object()) {
+        if (!row.contains("outcome")) row["outcome"] = m.value("outcome", "");
+        if (!row.contains("complete")) row["complete"] = m.value("complete", false);
+        row["outcome_text"] = m.value("outcome_text", "");
+        if (m.contains("stopped_at")) row["stopped_at"] = m["stopped_at"];
+        // Where the data ends and the metrics' windows, so that the page can tell a window
+        // the run did not reach from a metric without a value.
+        row["end"] = m.contains("stopped_at") ? m["stopped_at"] : m["experiment"].value("duration", json(nullptr));
+        if (m.contains("report") && m["report"].contains("metrics")) row["windows"] = m["report"]["metrics"];
+        point_dirs->push_back(dir + "/" + sub);
+        row["report"] = sub + "/report.html";
+      }
+      if (!row.contains("metrics")) {
+        json mj;
+        if (read_json(dir + "/" + sub + "/metrics.json", &mj, &e2, true) && mj.is_object()) row["metrics"] = mj;
+      }
+    }
+    rows.push_back(row);
+  }
+  json data = {{"scene", sweep.is_object() ? sweep.value("scene", "") : ""},
+               {"swept", sweep.is_object() ? sweep.value("swept", json::array()) : json::array()},
+               {"points", rows}};
+  *html = page("sweep", "stylephase sweep: " + dir, data);
   return true;
 }
 

@@ -1,14 +1,27 @@
-// A self-contained HTML report of a run directory: outcome, manifest, metrics, plots of
-// every recorded signal (grouped by entity) and, when link positions were recorded, a 3D
-// replay of the bodies. One file, no external resources, viewable offline.
+// Self-contained HTML reports (docs/report.md). A run directory's page: outcome banner,
+// metrics with their windows ("not reached" for a window past the run's end), the
+// experiment's figures (uPlot: overlaid signals with SI units, events, zoom, linked time
+// cursor) and a 3D replay of the bodies (three.js, world frame) from recorded link
+// positions. A sweep directory's page: one row per point with outcome, metrics and a link
+// to the point's report, and each metric plotted against the swept values. One file each,
+// no external resources, viewable offline; the data is stored as float32 / int16 in the page.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace sp::io {
 
 /// Builds the report of `run_dir` (signals.csv, manifest.json, metrics.json).
 /// Returns false and *error naming the file on failure.
 bool make_html_report(const std::string& run_dir, std::string* html, std::string* error);
+
+/// True if `dir` holds a sweep (DIR/sweep.json).
+bool is_sweep_dir(const std::string& dir);
+
+/// Builds the index page of a sweep directory; *point_dirs receives the run directories of
+/// the points that have a manifest (their reports are linked as DIR/<point>/report.html).
+bool make_sweep_report(const std::string& dir, std::string* html, std::vector<std::string>* point_dirs,
+                       std::string* error);
 
 }  // namespace sp::io

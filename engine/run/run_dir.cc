@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/atomic_file.h"
+#include "engine/io/report_info.h"
 #include "engine/io/sha256.h"
 
 namespace sp::run {
@@ -62,6 +63,7 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
     bodies.push_back({{"name", b.name}, {"links", links}});
   }
   manifest["bodies"] = bodies;
+  manifest["report"] = io::report_info(sc, recorder.columns());   // figures, events, units (docs/report.md)
   manifest["versions"] = info.versions;
   manifest["command_line"] = info.command_line;
   // The only field that differs between two runs of the same scene, seed and build.

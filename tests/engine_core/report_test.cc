@@ -2,14 +2,30 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "engine/io/atomic_file.h"
+#include "engine/io/report_assets.h"
+#include "engine/io/report_info.h"
 
 namespace sp::io {
 namespace {
 
+// A build without engine/io/report/node_modules cannot write pages: a skip on a developer's
+// machine, a failure in CI (CI=true), where tools/setup.sh installs the libraries.
+#define REQUIRE_LIBRARIES()                                                                     \
+  do {                                                                                          \
+    if (assets::kHaveLibraries) break;                                                          \
+    const char* ci = std::getenv("CI");                                                         \
+    if (ci && std::string(ci) == "true") FAIL() << "built without engine/io/report/node_modules"; \
+    GTEST_SKIP() << "built without engine/io/report/node_modules (run tools/setup.sh)";         \
+  } while (0)
+
 namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
 
 class ReportTest : public ::testing::Test {
  protected:
@@ -22,35 +38,198 @@ class ReportTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   void write(const std::string& name, const std::string& text) {
     std::string err;
+    ASSERT_TRUE(make_dirs(fs::path(dir_ + "/" + name).parent_path().string(), &err)) << err;
     ASSERT_TRUE(write_file_atomic(dir_ + "/" + name, text, &err)) << err;
   }
   std::string dir_;
 };
 
-TEST_F(ReportTest, EmbedsDataAndEscapesScriptEnd) {
-  write("signals.csv", "t,pg.phase,robot.pelvis.pos[0]\n0,0.1,0\n0.5,1.2,0.1\n");
-  write("manifest.json", R"({"outcome":"completed","outcome_text":"completed </script>","complete":true})");
-  write("metrics.json", R"({"E":0.25})");
+// The page's DATA object (between "const DATA = " and ";</script>").
+json page_data(const std::string& html) {
+  const std::string key = "const DATA = ";
+  size_t a = html.find(key);
+  size_t b = html.find(";</script>", a);
+  if (a == std::string::npos || b == std::string::npos) return json();
+  return json::parse(html.substr(a + key.size(), b - a - key.size()), nullptr, false);
+}
+
+std::string unbase64(const std::string& s) {
+  std::string out;
+  int val = 0, bits = -8;
+  for (char c : s) {
+    const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const char* p = std::strchr(k, c);
+    if (c == '=' || !p) break;
+    val = (val << 6) | int(p - k);
+    bits += 6;
+    if (bits >= 0) {
+      out += char((val >> bits) & 0xff);
+      bits -= 8;
+    }
+  }
+  return out;
+}
+
+template <typename T>
+std::vector<T> decode(const std::string& b64) {
+  std::string bytes = unbase64(b64);
+  std::vector<T> v(bytes.size() / sizeof(T));
+  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
+  return v;
+}
+
+const char* kManifest = R"({"outcome":"fell","outcome_text":"fell at 0.5 s </script>","stopped_at":0.5,"complete":false,
+  "experiment":{"name":"e","duration":2},
+  "bodies":[{"name":"robot","links":[{"name":"pelvis","parent":null},{"name":"l_foot","parent":"pelvis"}]}]})";
+
+TEST_F(ReportTest, StoresChartsAsFloat32AndLinkPositionsOnlyForTheReplay) {
+  REQUIRE_LIBRARIES();
+  write("signals.csv",
+        "t,pg.phase,robot.pelvis.pos[0],robot.pelvis.pos[1],robot.pelvis.pos[2],robot.base.height\n"
+        "0,0.1,0,0,0.8,0.8\n0.25,1.2,0.1,0,0.8,0.79\n0.5,nan,3.5,-1,0.7,0.4\n");
+  write("manifest.json", kManifest);
+  write("metrics.json", R"({"E":0.25,"late":null})");
   std::string html, err;
   ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
-  EXPECT_NE(html.find("\"pg.phase\":[0.1,1.2]"), std::string::npos);
-  EXPECT_NE(html.find("\"E\":0.25"), std::string::npos);
-  EXPECT_EQ(html.find("completed </script>"), std::string::npos);
+  json d = page_data(html);
+  ASSERT_TRUE(d.is_object()) << "no parsable DATA in the page";
+  EXPECT_EQ(d["rows"], 3);
+  EXPECT_EQ(decode<double>(d["t"]), (std::vector<double>{0, 0.25, 0.5}));
+  auto phase = decode<float>(d["series"]["pg.phase"]);
+  ASSERT_EQ(phase.size(), 3u);
+  EXPECT_FLOAT_EQ(phase[1], 1.2f);
+  EXPECT_TRUE(std::isnan(phase[2])) << "a value that was not finite stays missing (a gap), not a number";
+  EXPECT_TRUE(d["series"].contains("robot.base.height"));
+  EXPECT_FALSE(d["series"].contains("robot.pelvis.pos[0]")) << "link positions feed the replay, not charts";
+  // int16 quantised over the column's range: exact to range / 65534
+  const json& q = d["replay"]["cols"]["robot.pelvis.pos[0]"];
+  auto raw = decode<int16_t>(q["q"]);
+  ASSERT_EQ(raw.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    double v = q["lo"].get<double>() + (raw[i] + 32767) * q["scale"].get<double>();
+    EXPECT_NEAR(v, (std::vector<double>{0, 0.1, 3.5})[i], 3.5 / 65534);
+  }
+  EXPECT_TRUE(d["metrics"]["late"].is_null()) << "a metric without a value stays null for the page";
+  EXPECT_EQ(d["report"]["units"]["pg.phase"], "rad");
+  EXPECT_EQ(d["report"]["units"]["robot.base.height"], "m");
+  EXPECT_EQ(html.find("fell at 0.5 s </script>"), std::string::npos) << "\"</\" inside the data must be escaped";
   EXPECT_EQ(html.find("__DATA__"), std::string::npos);
-  EXPECT_EQ(html.find("http"), std::string::npos) << "the report must be self-contained";
+  EXPECT_EQ(html.find("<script src"), std::string::npos) << "the report must be self-contained";
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_NE(html.find("uPlot"), std::string::npos);
+  EXPECT_NE(html.find("WebGLRenderer"), std::string::npos) << "three.js is embedded";
 }
 
 TEST_F(ReportTest, RejectsMalformedFilesNamingThem) {
+  REQUIRE_LIBRARIES();
   write("signals.csv", "t,a\n0,1\n0.5\n");
   write("manifest.json", "{}");
   std::string html, err;
   EXPECT_FALSE(make_html_report(dir_, &html, &err));
-  EXPECT_NE(err.find("signals.csv: row 3 has 1 fields, expected 2"), std::string::npos) << err;
+  EXPECT_NE(err.find("signals.csv: row 3 is not 2 numbers"), std::string::npos) << err;
+  write("signals.csv", "t,a\n0,1\n0.5,x\n");
+  EXPECT_FALSE(make_html_report(dir_, &html, &err));
+  EXPECT_NE(err.find("signals.csv: row 3"), std::string::npos) << err;
   write("manifest.json", "{not json");
   EXPECT_FALSE(make_html_report(dir_, &html, &err));
   EXPECT_NE(err.find("manifest.json is not valid JSON"), std::string::npos) << err;
   EXPECT_FALSE(make_html_report(dir_ + "/missing", &html, &err));
   EXPECT_NE(err.find("missing"), std::string::npos);
+}
+
+TEST_F(ReportTest, SweepPageReadsBothSweepFormatsAndLinksEachPoint) {
+  REQUIRE_LIBRARIES();
+  write("p1/manifest.json", R"({"outcome":"completed","complete":true,"experiment":{"duration":2},
+    "report":{"metrics":[{"name":"E","reducer":"mean","from":0,"to":null}]}})");
+  write("p2/manifest.json", R"({"outcome":"fell","complete":false,"stopped_at":1.5,"experiment":{"duration":2}})");
+  write("p2/metrics.json", R"({"E":null})");
+  // the older format: a bare list, swept values only in the point's name
+  write("sweep.json", R"([{"point":"k_h=10 /s","dir":"p1","metrics":{"E":0.5}},{"point":"k_h=100 /s","dir":"p2"}])");
+  ASSERT_TRUE(is_sweep_dir(dir_));
+  EXPECT_FALSE(is_sweep_dir(dir_ + "/p1"));
+  std::string html, err;
+  std::vector<std::string> points;
+  ASSERT_TRUE(make_sweep_report(dir_, &html, &points, &err)) << err;
+  EXPECT_EQ(points, (std::vector<std::string>{dir_ + "/p1", dir_ + "/p2"}));
+  json d = page_data(html);
+  ASSERT_EQ(d["points"].size(), 2u);
+  EXPECT_EQ(d["points"][0]["report"], "p1/report.html");
+  EXPECT_EQ(d["points"][1]["outcome"], "fell") << "outcome read from the point's manifest";
+  EXPECT_EQ(d["points"][1]["end"], 1.5);
+  EXPECT_TRUE(d["points"][1]["metrics"]["E"].is_null()) << "metrics read from the point's metrics.json";
+  EXPECT_EQ(d["points"][0]["windows"][0]["name"], "E");
+  // the current format: {"scene", "swept", "points": [... "params" ...]}
+  write("sweep.json", R"({"scene":"s.sps","swept":["k_h"],"points":[{"point":"k_h=10 /s","dir":"p1",
+    "params":{"k_h":{"value":10,"text":"10 /s"}},"outcome":"completed","complete":true,"metrics":{"E":0.5}}]})");
+  points.clear();
+  ASSERT_TRUE(make_sweep_report(dir_, &html, &points, &err)) << err;
+  d = page_data(html);
+  EXPECT_EQ(d["swept"], json::array({"k_h"}));
+  EXPECT_EQ(d["points"][0]["params"]["k_h"]["text"], "10 /s");
+  write("sweep.json", R"({"points": 3})");
+  EXPECT_FALSE(make_sweep_report(dir_, &html, &points, &err));
+  EXPECT_NE(err.find("\"points\" is not a list"), std::string::npos) << err;
+}
+
+TEST(SignalUnit, FromTheSignalName) {
+  EXPECT_EQ(signal_unit("pg.phase"), "rad");
+  EXPECT_EQ(signal_unit("robot.r_knee.angle"), "rad");
+  EXPECT_EQ(signal_unit("robot.joints.angle[3]"), "rad");
+  EXPECT_EQ(signal_unit("pg.omega"), "rad/s");
+  EXPECT_EQ(signal_unit("robot.base.linvel[0]"), "m/s");
+  EXPECT_EQ(signal_unit("robot.r_knee.velocity"), "rad/s");
+  EXPECT_EQ(signal_unit("robot.base.pos[2]"), "m");
+  EXPECT_EQ(signal_unit("robot.base.height"), "m");
+  EXPECT_EQ(signal_unit("robot.cop[1]"), "m");
+  EXPECT_EQ(signal_unit("robot.support.area"), "m^2");
+  EXPECT_EQ(signal_unit("robot.r_knee.torque"), "N m");
+  EXPECT_EQ(signal_unit("robot.l_foot.fz"), "N");
+  EXPECT_EQ(signal_unit("cuff.force[0]"), "N");
+  EXPECT_EQ(signal_unit("robot.mass"), "kg");
+  EXPECT_EQ(signal_unit("pg_style.w[1]"), "1");
+  EXPECT_EQ(signal_unit("user_motion.style[0]"), "1");
+  EXPECT_EQ(signal_unit("err.error"), "1");
+  EXPECT_EQ(signal_unit("pg_out.y[4]"), "") << "a name that does not say has no unit (labelled as unknown)";
+}
+
+TEST(ReportInfo, EventsFigureAndMetricWindows) {
+  spec::Scene sc;
+  sc.experiment.duration = 50;
+  spec::Node observed;
+  observed.name = "observed";
+  spec::Value sw;
+  sw.kind = spec::Value::Kind::Vector;
+  sw.numbers = {25, 37.5, 80};   // 80 s: after the end, not an event
+  sw.dim = spec::dims::time;
+  observed.params["switch_at"] = sw;
+  observed.params["blend"] = spec::Value::constant(0.5, spec::dims::time);   // a time, but not an event's name
+  observed.params["start"] = spec::Value::constant(3, spec::dims::none);     // an event's name, but not a time
+  sc.nodes.push_back(observed);
+  spec::Oscillator pg;
+  pg.name = "pg";
+  pg.params["t_on"] = spec::Value::constant(15, spec::dims::time);
+  sc.network.oscillators.push_back(pg);
+  spec::Metric m;
+  m.name = "E";
+  m.from = 5;
+  sc.experiment.metrics.push_back(m);
+  spec::Figure f;
+  f.name = "fig9";
+  f.signals = {"pg.phase", "observed.phase"};
+  f.differences = true;
+  sc.experiment.figures.push_back(f);
+  json info = report_info(sc, {{"pg.phase", 0, true}});
+  ASSERT_EQ(info["events"].size(), 3u) << info["events"].dump();
+  EXPECT_EQ(info["events"][0]["label"], "pg.t_on");
+  EXPECT_EQ(info["events"][0]["t"], 15.0);
+  EXPECT_EQ(info["events"][1]["label"], "observed.switch_at[0]");
+  EXPECT_EQ(info["events"][2]["t"], 37.5);
+  EXPECT_EQ(info["figures"][0]["title"], "fig9") << "a figure without a title is titled by its name";
+  EXPECT_EQ(info["figures"][0]["differences"], true);
+  EXPECT_EQ(info["metrics"][0]["from"], 5.0);
+  EXPECT_TRUE(info["metrics"][0]["to"].is_null()) << "to the end";
+  EXPECT_EQ(info["units"]["pg.phase"], "rad");
+  EXPECT_EQ(info["units"]["t"], "s");
 }
 
 }  // namespace

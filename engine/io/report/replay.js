@@ -1,0 +1,374 @@
+// The 3D replay (docs/report.md): three.js, world frame with z up. The ground grid is fixed
+// in the world; the camera follows the first body's base. Links are drawn from recorded
+// link positions (parent to child), feet from the bodies' contact points (oriented by the
+// foot link's recorded quaternion, else by the heading of the hips), the CoP and support
+// polygon when recorded, couplings (cuffs) as springs. Left links ("l_", "left") and right
+// links ("r_", "right") and each body have their own colour.
+'use strict';
+const BODY_COLORS = [  // [centre, left, right] per body
+  [0x4a4a4a, 0x1f77b4, 0xd62728], [0x8c564b, 0x17becf, 0xff7f0e], [0x2ca02c, 0x9467bd, 0xe377c2]];
+
+function side(name) {
+  if (/^(l_|left)/i.test(name)) return 1;
+  if (/^(r_|right)/i.test(name)) return 2;
+  return 0;
+}
+function hex(c) { return '#' + c.toString(16).padStart(6, '0'); }
+
+async function loadThree() {
+  const src = document.getElementById('three-src').textContent;
+  const url = URL.createObjectURL(new Blob([src], {type: 'text/javascript'}));
+  try { return await import(url); } finally { URL.revokeObjectURL(url); }
+}
+
+function decodeReplay(rp) {
+  const bytes = s => { const b = atob(s), o = new Uint8Array(b.length); for (let i = 0; i < b.length; i++) o[i] = b.charCodeAt(i); return o.buffer; };
+  const t = new Float64Array(bytes(rp.t)), cols = {};
+  for (const [k, c] of Object.entries(rp.cols)) {
+    const q = new Int16Array(bytes(c.q)), v = new Float32Array(q.length);
+    for (let i = 0; i < q.length; i++) v[i] = q[i] === -32768 ? NaN : c.lo + (q[i] + 32767) * c.scale;
+    cols[k] = v;
+  }
+  return {t, cols};
+}
+
+async function startReplay(box, DATA, EVENTS) {
+  const M = DATA.manifest || {}, R = DATA.report || {};
+  const {t: T, cols: C} = decodeReplay(DATA.replay);
+  const bodies = (M.bodies || []).map((b, bi) => ({
+    name: b.name, index: bi,
+    links: b.links.filter(l => C[`${b.name}.${l.name}.pos[0]`]),
+    all: b.links,
+  })).filter(b => b.links.length);
+  if (!bodies.length || T.length < 1) {
+    box.innerHTML = '<p class="muted">No link positions were recorded, so there is nothing to replay ' +
+      '(add e.g. <code>robot.pelvis.pos, robot.l_foot.pos, ...</code> to <code>record</code>).</p>';
+    return {time: () => null, frames: () => 0, hover() {}, setTime() {}, play() {}, pause() {}, playing: () => false, stats: {bodies: 0}};
+  }
+  const THREE = await loadThree();
+  const canvas = document.createElement('canvas');
+  box.appendChild(canvas);
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
+  } catch (e) {
+    throw new Error('WebGL is not available in this browser (' + (e.message || e) + ')');
+  }
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xf4f6f8);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x888888, 2.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+  sun.position.set(3, -4, 8);
+  scene.add(sun);
+  const camera = new THREE.PerspectiveCamera(40, 16 / 9, 0.05, 200);
+  camera.up.set(0, 0, 1);
+  const gz = R.ground_z || 0;
+  const V = (x, y, z) => new THREE.Vector3(x, y, z);
+  const get = (name, k) => C[name] ? C[name][k] : NaN;
+  const pos = (b, l, k) => V(get(`${b}.${l}.pos[0]`, k), get(`${b}.${l}.pos[1]`, k), get(`${b}.${l}.pos[2]`, k));
+  const quat = (b, l, k) => C[`${b}.${l}.quat[0]`]
+    ? new THREE.Quaternion(get(`${b}.${l}.quat[0]`, k), get(`${b}.${l}.quat[1]`, k), get(`${b}.${l}.quat[2]`, k), get(`${b}.${l}.quat[3]`, k))
+    : null;
+
+  // The ground: a grid fixed in the world (1 m and 0.25 m lines), the world axes at the origin.
+  const ext = {x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity};
+  for (const b of bodies) for (const l of b.links) for (let k = 0; k < T.length; k++) {
+    const p = pos(b.name, l.name, k);
+    if (!Number.isFinite(p.x)) continue;
+    ext.x0 = Math.min(ext.x0, p.x); ext.x1 = Math.max(ext.x1, p.x); ext.y0 = Math.min(ext.y0, p.y); ext.y1 = Math.max(ext.y1, p.y);
+  }
+  const half = Math.ceil(Math.max(4, Math.abs(ext.x0), Math.abs(ext.x1), Math.abs(ext.y0), Math.abs(ext.y1)) + 2);
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(2 * half, 2 * half), new THREE.MeshLambertMaterial({color: 0xe8eae6}));
+  plane.position.z = gz - 0.001;
+  scene.add(plane);
+  for (const [step, color] of [[0.25, 0xd4d7d2], [1, 0x9da39a]]) {
+    const g = new THREE.GridHelper(2 * half, Math.round(2 * half / step), color, color);
+    g.rotation.x = Math.PI / 2;
+    g.position.z = gz + (step === 1 ? 0.0008 : 0.0004);
+    scene.add(g);
+  }
+  const axes = new THREE.AxesHelper(0.5);
+  axes.position.z = gz + 0.002;
+  scene.add(axes);
+
+  // The first body's path on the ground (where it walked and turned).
+  const b0 = bodies[0];
+  const baseName = C[`${b0.name}.base.pos[0]`] ? null : b0.links[0].name;
+  const basePos = k => baseName === null ? V(get(`${b0.name}.base.pos[0]`, k), get(`${b0.name}.base.pos[1]`, k), get(`${b0.name}.base.pos[2]`, k))
+                                         : pos(b0.name, baseName, k);
+  {
+    const pts = [];
+    for (let k = 0; k < T.length; k++) { const p = basePos(k); if (Number.isFinite(p.x)) pts.push(V(p.x, p.y, gz + 0.003)); }
+    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), new THREE.LineBasicMaterial({color: 0x999999})));
+  }
+
+  // Links: a cylinder from each recorded link to its recorded parent, a sphere at each link.
+  const up = V(0, 1, 0);
+  const sphereG = new THREE.SphereGeometry(1, 12, 8), cylG = new THREE.CylinderGeometry(1, 1, 1, 10);
+  const drawn = [];
+  const legend = [];
+  for (const b of bodies) {
+    const pal = BODY_COLORS[b.index % BODY_COLORS.length];
+    const mats = pal.map(c => new THREE.MeshLambertMaterial({color: c}));
+    legend.push(`<span><i style="background:${hex(pal[0])}"></i>${b.name}</span><span><i style="background:${hex(pal[1])}"></i>${b.name} left</span>` +
+                `<span><i style="background:${hex(pal[2])}"></i>${b.name} right</span>`);
+    const byName = {};
+    for (const l of b.all) byName[l.name] = l;
+    for (const l of b.links) {
+      const s = new THREE.Mesh(sphereG, mats[side(l.name)]);
+      s.scale.setScalar(0.022);
+      scene.add(s);
+      drawn.push({kind: 'joint', body: b.name, link: l.name, mesh: s});
+      // the nearest recorded ancestor
+      let p = l.parent;
+      while (p && !C[`${b.name}.${p}.pos[0]`]) p = byName[p] ? byName[p].parent : null;
+      if (!p) continue;
+      const c = new THREE.Mesh(cylG, mats[side(l.name) || side(p)]);
+      scene.add(c);
+      drawn.push({kind: 'bone', body: b.name, link: l.name, parent: p, mesh: c});
+    }
+  }
+
+  // Feet: the contact points of each link that has them, a flat outline and a dot per point
+  // (filled when within 5 mm of the ground).
+  const feet = [];
+  for (const b of bodies) {
+    const pal = BODY_COLORS[b.index % BODY_COLORS.length];
+    const per = {};
+    for (const c of ((R.bodies || []).find(x => x.name === b.name) || {contacts: []}).contacts) {
+      if (!C[`${b.name}.${c.link}.pos[0]`]) continue;
+      (per[c.link] = per[c.link] || []).push(V(c.pos[0], c.pos[1], c.pos[2]));
+    }
+    for (const [link, pts] of Object.entries(per)) {
+      const color = pal[side(link)];
+      // outline in the order of the points' angle about their centre
+      const cen = pts.reduce((a, p) => a.add(p.clone()), V(0, 0, 0)).multiplyScalar(1 / pts.length);
+      const order = pts.slice().sort((a, q) => Math.atan2(a.y - cen.y, a.x - cen.x) - Math.atan2(q.y - cen.y, q.x - cen.x));
+      const geo = new THREE.BufferGeometry().setFromPoints(order.concat([order[0]]));
+      const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color}));
+      scene.add(line);
+      const dots = pts.map(() => { const m = new THREE.Mesh(sphereG, new THREE.MeshBasicMaterial({color})); m.scale.setScalar(0.012); scene.add(m); return m; });
+      feet.push({body: b.name, link, pts: order, local: pts, line, dots, color});
+    }
+  }
+  // The heading (yaw) of a body from its hips when the foot's orientation is not recorded.
+  function heading(b, k) {
+    const names = bodies.find(x => x.name === b).links.map(l => l.name);
+    const L = names.find(n => /^(l_|left).*hip/i.test(n)), Rr = names.find(n => /^(r_|right).*hip/i.test(n));
+    if (!L || !Rr) return 0;
+    const a = pos(b, L, k), c = pos(b, Rr, k);
+    return Math.atan2(a.y - c.y, a.x - c.x) - Math.PI / 2;
+  }
+
+  // CoP and support polygon (world x, y on the ground) when recorded.
+  const cops = [], polys = [];
+  for (const b of bodies) {
+    if (C[`${b.name}.cop[0]`]) {
+      const m = new THREE.Mesh(new THREE.CylinderGeometry(0.025, 0.025, 0.004, 20), new THREE.MeshBasicMaterial({color: 0xe6550d}));
+      m.rotation.x = Math.PI / 2;
+      scene.add(m);
+      cops.push({body: b.name, mesh: m});
+    }
+    if (C[`${b.name}.support.polygon[0]`]) {
+      const n = Object.keys(C).filter(k => k.startsWith(`${b.name}.support.polygon[`)).length / 2;
+      const geo = new THREE.BufferGeometry();
+      geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * (n + 1)), 3));
+      const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0xe6550d}));
+      scene.add(line);
+      polys.push({body: b.name, n, line});
+    }
+  }
+  const notes = [];
+  for (const b of bodies) {
+    const miss = [`${b.name}.cop`, `${b.name}.support.polygon`, `${b.name}.support.count`].filter(s => !C[s + '[0]'] && !C[s]);
+    if (miss.length) notes.push(`not recorded, so not drawn: ${miss.join(', ')}`);
+  }
+
+  // Couplings (cuffs): a helical spring between the two attachment points.
+  const springs = [];
+  const linkPoint = (b, l, p, k) => {
+    const o = pos(b, l, k), q = quat(b, l, k), v = V(p[0], p[1], p[2]);
+    if (q) v.applyQuaternion(q);
+    return o.add(v);
+  };
+  for (const c of R.couplings || []) {
+    if (!C[`${c.a.body}.${c.a.link}.pos[0]`] || !C[`${c.b.body}.${c.b.link}.pos[0]`]) {
+      notes.push(`coupling ${c.name}: ${c.a.body}.${c.a.link}.pos or ${c.b.body}.${c.b.link}.pos not recorded`);
+      continue;
+    }
+    const N = 120, geo = new THREE.BufferGeometry();
+    geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * N), 3));
+    const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x2b8c3e}));
+    scene.add(line);
+    springs.push({c, N, line});
+  }
+
+  // ---- controls ----
+  const ctl = document.createElement('div');
+  ctl.className = 'controls';
+  ctl.innerHTML = '<button id="rp-play">play</button><label>speed <select id="rp-speed">' +
+    [0.1, 0.25, 0.5, 1, 2, 4].map(s => `<option value="${s}"${s === 1 ? ' selected' : ''}>${s}\u00d7</option>`).join('') +
+    '</select></label><input id="rp-scrub" type="range" min="0" max="1000" value="0"><span id="rp-time" class="small"></span>' +
+    '<label class="small"><input type="checkbox" id="rp-follow" checked> camera follows</label>';
+  box.appendChild(ctl);
+  const evs = document.createElement('div');
+  evs.className = 'small muted';
+  evs.innerHTML = 'Events: ' + (EVENTS.length ? EVENTS.map(e => `<a href="#" data-t="${e.t}">${e.label} (${(+e.t).toFixed(2)} s)</a>`).join(', ') : 'none') +
+    '. Drag to orbit, wheel to zoom, right-drag to pan.';
+  box.appendChild(evs);
+  const lg = document.createElement('div');
+  lg.className = 'legend3d';
+  lg.innerHTML = legend.join('') + '<span><i style="background:#e6550d"></i>CoP, support polygon</span><span><i style="background:#2b8c3e"></i>couplings</span>' +
+    (notes.length ? `<div class="small muted">${notes.join('; ')}</div>` : '');
+  box.appendChild(lg);
+  const t0 = T[0], t1 = T[T.length - 1];
+  const scrub = ctl.querySelector('#rp-scrub'), label = ctl.querySelector('#rp-time'), playBtn = ctl.querySelector('#rp-play');
+  const speedSel = ctl.querySelector('#rp-speed'), follow = ctl.querySelector('#rp-follow');
+
+  // Orbit camera about a target that follows the base.
+  const orbit = {az: -Math.PI / 2 + 0.5, el: 0.35, dist: 3.2, pan: V(0, 0, 0)};
+  let drag = null;
+  canvas.addEventListener('contextmenu', e => e.preventDefault());
+  canvas.addEventListener('pointerdown', e => { drag = {x: e.clientX, y: e.clientY, b: e.button}; canvas.setPointerCapture(e.pointerId); });
+  canvas.addEventListener('pointerup', () => { drag = null; });
+  canvas.addEventListener('pointermove', e => {
+    if (!drag) return;
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    drag.x = e.clientX; drag.y = e.clientY;
+    if (drag.b === 2) {
+      const r = V(Math.sin(orbit.az), -Math.cos(orbit.az), 0);
+      orbit.pan.add(r.multiplyScalar(-dx * orbit.dist / 800)).add(V(0, 0, dy * orbit.dist / 800));
+    } else {
+      orbit.az -= dx * 0.006;
+      orbit.el = Math.min(1.5, Math.max(-0.1, orbit.el + dy * 0.006));
+    }
+    dirty = true;
+  });
+  canvas.addEventListener('wheel', e => { e.preventDefault(); orbit.dist = Math.min(60, Math.max(0.4, orbit.dist * (e.deltaY < 0 ? 0.9 : 1.1))); dirty = true; }, {passive: false});
+
+  let time = t0, playing = false, frames = 0, dirty = true, last = null, target = V(0, 0, gz + 0.5);
+
+  function frameAt(t) {   // index k and weight w: the state at t is (1-w) * row k + w * row k+1
+    let lo = 0, hi = T.length - 1;
+    if (t <= T[0]) return [0, 0];
+    if (t >= T[hi]) return [hi, 0];
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (T[m] <= t) lo = m; else hi = m; }
+    return [lo, (t - T[lo]) / (T[hi] - T[lo])];
+  }
+  const lerpV = (f, k, w) => { const a = f(k); if (w === 0 || k + 1 >= T.length) return a; return a.lerp(f(k + 1), w); };
+
+  function update() {
+    const [k, w] = frameAt(time);
+    for (const d of drawn) {
+      if (d.kind === 'joint') {
+        const p = lerpV(j => pos(d.body, d.link, j), k, w);
+        d.mesh.visible = Number.isFinite(p.x);
+        d.mesh.position.copy(p);
+      } else {
+        const a = lerpV(j => pos(d.body, d.link, j), k, w), b = lerpV(j => pos(d.body, d.parent, j), k, w);
+        const dir = b.clone().sub(a), len = dir.length();
+        d.mesh.visible = Number.isFinite(len) && len > 1e-6;
+        if (!d.mesh.visible) continue;
+        d.mesh.position.copy(a).add(b).multiplyScalar(0.5);
+        d.mesh.quaternion.setFromUnitVectors(up, dir.multiplyScalar(1 / len));
+        d.mesh.scale.set(0.014, len, 0.014);
+      }
+    }
+    for (const f of feet) {
+      const o = lerpV(j => pos(f.body, f.link, j), k, w);
+      let q = quat(f.body, f.link, k);
+      if (!q) q = new THREE.Quaternion().setFromAxisAngle(V(0, 0, 1), heading(f.body, k));
+      const world = p => p.clone().applyQuaternion(q).add(o);
+      const arr = f.line.geometry.attributes.position;
+      f.pts.concat([f.pts[0]]).forEach((p, i) => { const v = world(p); arr.setXYZ(i, v.x, v.y, v.z); });
+      arr.needsUpdate = true;
+      f.local.forEach((p, i) => {
+        const v = world(p);
+        f.dots[i].position.copy(v);
+        f.dots[i].material.color.set(v.z - gz < 0.005 ? f.color : 0xffffff);
+      });
+    }
+    for (const c of cops) {
+      const x = get(`${c.body}.cop[0]`, k), y = get(`${c.body}.cop[1]`, k);
+      const n = C[`${c.body}.support.count[0]`] || C[`${c.body}.support.count`];
+      c.mesh.visible = Number.isFinite(x) && (!n || n[k] > 0);
+      c.mesh.position.set(x, y, gz + 0.003);
+    }
+    for (const p of polys) {
+      const cnt = C[`${p.body}.support.count[0]`] || C[`${p.body}.support.count`];
+      const n = cnt ? Math.round(cnt[k]) : p.n;
+      const arr = p.line.geometry.attributes.position;
+      for (let i = 0; i <= p.n; i++) {
+        const j = i < n ? i : 0;
+        arr.setXYZ(i, get(`${p.body}.support.polygon[${2 * j}]`, k), get(`${p.body}.support.polygon[${2 * j + 1}]`, k), gz + 0.004);
+      }
+      arr.needsUpdate = true;
+      p.line.geometry.setDrawRange(0, n > 0 ? n + 1 : 0);
+    }
+    for (const s of springs) {
+      const a = lerpV(j => linkPoint(s.c.a.body, s.c.a.link, s.c.a.point, j), k, w);
+      const b = lerpV(j => linkPoint(s.c.b.body, s.c.b.link, s.c.b.point, j), k, w);
+      const ax = b.clone().sub(a), len = ax.length() || 1e-6;
+      ax.multiplyScalar(1 / len);
+      const u1 = Math.abs(ax.z) < 0.9 ? V(0, 0, 1).cross(ax).normalize() : V(1, 0, 0).cross(ax).normalize(), u2 = ax.clone().cross(u1);
+      const arr = s.line.geometry.attributes.position, turns = 8, r = 0.02;
+      for (let i = 0; i < s.N; i++) {
+        const f = i / (s.N - 1), ph = f * turns * 2 * Math.PI, rr = i < 4 || i > s.N - 5 ? 0 : r;
+        const v = a.clone().add(ax.clone().multiplyScalar(f * len)).add(u1.clone().multiplyScalar(rr * Math.cos(ph))).add(u2.clone().multiplyScalar(rr * Math.sin(ph)));
+        arr.setXYZ(i, v.x, v.y, v.z);
+      }
+      arr.needsUpdate = true;
+    }
+    if (follow.checked) { const b = lerpV(basePos, k, w); if (Number.isFinite(b.x)) target = V(b.x, b.y, gz + 0.6 * (b.z - gz)); }
+    const tgt = target.clone().add(orbit.pan);
+    camera.position.set(tgt.x + orbit.dist * Math.cos(orbit.el) * Math.cos(orbit.az),
+                        tgt.y + orbit.dist * Math.cos(orbit.el) * Math.sin(orbit.az),
+                        tgt.z + orbit.dist * Math.sin(orbit.el));
+    camera.lookAt(tgt);
+    label.textContent = `t = ${time.toFixed(3)} s of ${t1.toFixed(2)} s`;
+    scrub.value = String(Math.round((time - t0) / ((t1 - t0) || 1) * 1000));
+    if (window.SP && SP.showTime) SP.showTime(time);
+  }
+  function resize() {
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.round(w * renderer.getPixelRatio()) || canvas.height !== Math.round(h * renderer.getPixelRatio())) {
+      renderer.setSize(w, h, false);
+      camera.aspect = w / h;
+      camera.updateProjectionMatrix();
+      dirty = true;
+    }
+  }
+  function loop(now) {
+    if (playing) {
+      if (last !== null) time += (now - last) / 1000 * parseFloat(speedSel.value);
+      if (time >= t1) { time = t1; setPlaying(false); }
+      dirty = true;
+    }
+    last = now;
+    resize();
+    if (dirty) { update(); renderer.render(scene, camera); frames++; dirty = false; if (frames === 1) SP.timing.first_frame = performance.now(); }
+    requestAnimationFrame(loop);
+  }
+  function setPlaying(p) {
+    playing = p;
+    if (p && time >= t1) time = t0;
+    playBtn.textContent = p ? 'pause' : 'play';
+    last = null;
+  }
+  playBtn.onclick = () => setPlaying(!playing);
+  scrub.oninput = () => { time = t0 + (t1 - t0) * (+scrub.value) / 1000; dirty = true; };
+  speedSel.onchange = () => { last = null; };
+  follow.onchange = () => { dirty = true; };
+  evs.querySelectorAll('a[data-t]').forEach(a => a.onclick = e => { e.preventDefault(); time = +a.dataset.t; dirty = true; });
+  requestAnimationFrame(loop);
+  return {
+    time: () => time, frames: () => frames, playing: () => playing,
+    play() { setPlaying(true); }, pause() { setPlaying(false); },
+    setTime(t) { time = Math.min(t1, Math.max(t0, t)); dirty = true; },
+    hover(t) { if (!playing) { time = Math.min(t1, Math.max(t0, t)); dirty = true; } },
+    canvas,
+    stats: {bodies: bodies.length, links: drawn.filter(d => d.kind === 'joint').length, feet: feet.length,
+            cops: cops.length, polygons: polys.length, springs: springs.length},
+  };
+}
