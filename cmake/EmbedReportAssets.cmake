@@ -7,6 +7,7 @@ set(assets
   kPageJs ${SRC}/page.js
   kPageCss ${SRC}/page.css
   kSweepJs ${SRC}/sweep.js
+  kCommonJs ${SRC}/common.js
   kReplayJs ${SRC}/replay.js)
 if(HAVE_LIBS)
   list(APPEND assets

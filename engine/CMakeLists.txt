@@ -3,7 +3,7 @@ sp_add_library(stylephase_engine_core DIRS plugin expr io EXCLUDE "/node_modules
   DEPS stylephase_spec fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto)
 # The report page's assets and JavaScript libraries, embedded as string constants.
 set(SP_REPORT_SRC ${CMAKE_CURRENT_SOURCE_DIR}/io/report)
-set(SP_REPORT_ASSETS page.html page.js page.css sweep.js replay.js)
+set(SP_REPORT_ASSETS page.html page.js page.css sweep.js replay.js common.js)
 set(SP_REPORT_LIBS node_modules/uplot/dist/uPlot.iife.min.js node_modules/uplot/dist/uPlot.min.css
   node_modules/three/build/three.module.min.js)
 set(SP_REPORT_HAVE_LIBS ON)

@@ -95,6 +95,7 @@ class Checker {
   void custom_type(const ast::Stmt& s, const Env& env);
   void experiment(const ast::Stmt& s, const Env& env);
   void figure(const ast::Stmt& s, const Env& env, spec::Experiment& x);
+  Field signal_list(std::vector<std::string>* out, const std::string& what);
   QVal gain_value(const std::string& owner, const ast::Stmt& s, const Env& env);
 
   // ---- names and references (refs.cc) -------------------------------------------------

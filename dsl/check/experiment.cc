@@ -8,6 +8,20 @@
 
 namespace sp::dsl {
 
+// A setting that is a signal or a list of signals (each checked to exist), appended to *out.
+Field Checker::signal_list(std::vector<std::string>* out, const std::string& what) {
+  return {[this, out, what](const QVal& v) {
+            std::vector<QVal> items = v.k == QVal::K::List ? v.items : std::vector<QVal>{v};
+            for (const auto& i : items) {
+              auto sig = name(i, what);
+              if (!sig) continue;
+              want_signal(*sig, i.span);
+              out->push_back(*sig);
+            }
+          },
+          std::nullopt};
+}
+
 void Checker::experiment(const ast::Stmt& s, const Env& env) {
   auto [it, fresh] = seen_sections_.insert("experiment");
   if (!fresh) {
@@ -41,16 +55,7 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
                  else x.seed = static_cast<uint64_t>(*d);
                },
                spec::dims::none};
-  f["record"] = {[&](const QVal& v) {
-                   std::vector<QVal> items = v.k == QVal::K::List ? v.items : std::vector<QVal>{v};
-                   for (const auto& i : items) {
-                     auto sig = name(i, "record");
-                     if (!sig) continue;
-                     want_signal(*sig, i.span);
-                     x.record.push_back(*sig);
-                   }
-                 },
-                 std::nullopt};
+  f["record"] = signal_list(&x.record, "record");
   static const std::vector<std::string> reducers = {"mean", "rms", "max", "min", "final", "integral", "mean_abs"};
   assign_block(s.block, env, "experiment '" + *n + "'", f, "experiment", [&](const ast::Stmt& st, const Env& e) {
     using K = ast::Stmt::Kind;
@@ -200,16 +205,7 @@ void Checker::figure(const ast::Stmt& s, const Env& env, spec::Experiment& x) {
                   else fig.title = v.text;
                 },
                 std::nullopt};
-  f["signals"] = {[&](const QVal& v) {
-                    std::vector<QVal> items = v.k == QVal::K::List ? v.items : std::vector<QVal>{v};
-                    for (const auto& i : items) {
-                      auto sig = name(i, "signals");
-                      if (!sig) continue;
-                      want_signal(*sig, i.span);
-                      fig.signals.push_back(*sig);
-                    }
-                  },
-                  std::nullopt};
+  f["signals"] = signal_list(&fig.signals, "signals");
   f["differences"] = {[&](const QVal& v) {
                         if (v.k != QVal::K::Bool) diags_.error(v.span, "'differences' must be true or false, not " + describe(v));
                         else fig.differences = v.flag;

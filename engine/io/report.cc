@@ -183,6 +183,7 @@ std::string page(const std::string& kind, const std::string& title, const json& 
       {"__THREE_JS__", run ? assets::kThreeJs : ""},
       {"__DATA__", escape_script(data.dump())},
       {"__UPLOT_JS__", assets::kUplotJs},
+      {"__COMMON_JS__", assets::kCommonJs},
       {"__REPLAY_JS__", run ? assets::kReplayJs : ""},
       {"__PAGE_JS__", run ? assets::kPageJs : assets::kSweepJs}};
   const std::string tpl = assets::kPageHtml;

@@ -9,6 +9,7 @@ extern const char* const kPageHtml;
 extern const char* const kPageJs;
 extern const char* const kPageCss;
 extern const char* const kSweepJs;
+extern const char* const kCommonJs;
 extern const char* const kReplayJs;
 extern const char* const kUplotJs;
 extern const char* const kUplotCss;

@@ -102,7 +102,7 @@ try {
   const nullMetrics = await page.evaluate(() => Object.entries(DATA.metrics || {}).filter(([k, v]) => v === null).map(([k]) => k));
   for (const m of nullMetrics) {
     const txt = await page.$eval(`#metrics td[data-metric="${m}"]`, t => t.textContent);
-    check(`metric ${m} (null, its window after the 4 s run) reads not reached`, txt === 'not reached', txt);
+    check(`metric ${m} (null, its window after the end of the run) reads not reached`, txt === 'not reached', txt);
   }
   if (shotDir) {
     for (const c of info) {
@@ -127,11 +127,12 @@ try {
   // the test's sweep has metrics E_mean and height (values at every point) and late (its
   // window starts after the 1 s runs: null at every point, "not reached")
   const plotted = n => (sw.charts.find(c => c.name === n) || {n: -1}).n;
-  check('the sweep page plots each metric against the swept value', plotted('E_mean') === sw.points && plotted('height') === sw.points,
+  const testSweep = sw.charts.some(c => c.name === 'late');   // the test's own sweep (not a full one for docs/)
+  if (testSweep) check('the sweep page plots each metric against the swept value', plotted('E_mean') === sw.points && plotted('height') === sw.points,
         sw.charts.map(c => `${c.name}: ${c.n}`).join(', '));
   check('a sweep figure has the swept value and its unit on the x axis', /k_h \[\/s\]/.test(sw.charts[0].xlabel), sw.charts[0].xlabel);
   const late = await page.$$eval('#points td.nr', tds => tds.map(t => t.textContent));
-  check('a window that no point reached reads "not reached"', late.length === sw.points && late.every(t => t === 'not reached'), late.join(' | '));
+  if (testSweep) check('a window that no point reached reads "not reached"', late.length === sw.points && late.every(t => t === 'not reached'), late.join(' | '));
   check('every point links its report, and the file exists', sw.links.length === sw.points &&
         sw.links.every(l => fs.existsSync(path.join(path.dirname(sweepPage), l))), sw.links.join(' '));
   if (shotDir) {
@@ -149,6 +150,11 @@ try {
         st.bodies === 2 && st.links === 52 && st.feet === 4 && st.cops === 2 && st.polygons === 2 && st.springs === 4, JSON.stringify(st));
   const charted = await page.evaluate(() => Object.keys(DATA.series));
   check('neither link positions nor support polygons are charted', !charted.some(n => /\.(pelvis|l_foot|r_knee)\.pos|support\.polygon/.test(n)), charted.join(', '));
+  if (shotDir && !st.error) {
+    await page.evaluate(() => SP.replay.setTime(1.5));
+    await page.waitForTimeout(300);
+    await (await page.$('#replay')).screenshot({path: path.join(shotDir, 'report-two-body-replay.png')});
+  }
   check('the two-body report logs no console errors', errors.length === 0, errors.join(' | '));
 } finally {
   await browser.close();

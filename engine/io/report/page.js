@@ -4,31 +4,6 @@
 'use strict';
 const SP = window.SP = {charts: [], replay: null, errors: [], timing: {script: performance.now()}};
 const TAU = 2 * Math.PI;
-const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];
-
-function b64bytes(s) {
-  const bin = atob(s), out = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
-  return out.buffer;
-}
-function withGaps(a) {   // uPlot draws null as a gap; NaN (a value that was not finite) becomes null
-  const out = new Array(a.length);
-  for (let i = 0; i < a.length; i++) out[i] = Number.isFinite(a[i]) ? a[i] : null;
-  return out;
-}
-function esc(s) { return String(s).replace(/[&<>"]/g, c => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;'}[c])); }
-function fmt(v, d = 4) {
-  if (v === null || v === undefined) return '';
-  if (typeof v !== 'number') return esc(v);
-  const a = Math.abs(v);
-  return a !== 0 && (a < 1e-3 || a >= 1e5) ? v.toExponential(d - 1) : String(+v.toPrecision(d));
-}
-function el(tag, attrs = {}, html = '') {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (html) e.innerHTML = html;
-  return e;
-}
 
 const M = DATA.manifest || {}, R = DATA.report || {}, UNITS = R.units || {};
 const T = Array.from(new Float64Array(b64bytes(DATA.t)));
@@ -190,8 +165,13 @@ function wheelZoomPlugin() {
 function makeChart(fig, idx) {
   const box = el('div', {class: 'fig', 'data-figure': fig.name});
   figBox.appendChild(box);
-  let names = [];
-  for (const s of fig.signals) names.push(...expand(s));
+  // Colour per declared signal; the elements of a vector share it with a dash pattern each.
+  let names = [], style = {};
+  const DASH = [[], [7, 4], [2, 3], [10, 3, 2, 3]];
+  fig.signals.forEach((s, i) => expand(s).forEach((n, j, all) => {
+    names.push(n);
+    style[n] = {stroke: COLORS[(all.length > 1 ? i : names.length - 1) % COLORS.length], dash: all.length > 1 ? DASH[j % DASH.length] : []};
+  }));
   box.appendChild(el('h3', {}, esc(fig.title || fig.name)));
   if (!names.length) {
     box.appendChild(el('p', {class: 'nr'}, 'none of its signals is recorded: ' + esc(fig.signals.join(', '))));
@@ -214,10 +194,11 @@ function makeChart(fig, idx) {
     cursor: {sync: {key: 'sp-time', setSeries: false}, drag: {x: true, y: false, setScale: true}},
     scales: {x: {time: false}},
     axes: [{label: 't [s]', grid: {stroke: '#eee'}, ticks: {stroke: '#ccc'}},
-           {label: yLabel, grid: {stroke: '#eee'}, ticks: {stroke: '#ccc'}, size: 60}],
+           {label: yLabel, grid: {stroke: '#eee'}, ticks: {stroke: '#ccc'}, size: 64, values: tickValues}],
     series: [{label: 't [s]', value: (u, v) => v === null ? '' : v.toFixed(3)},
              ...labels.map((l, i) => ({label: l + (unitText(unitOf(names[fig.differences ? i + 1 : i])) ? ` [${unitOf(names[fig.differences ? i + 1 : i])}]` : ''),
-                                       stroke: COLORS[i % COLORS.length], width: 1.4, points: {show: false},
+                                       stroke: style[names[fig.differences ? i + 1 : i]].stroke, dash: style[names[fig.differences ? i + 1 : i]].dash,
+                                       width: 1.4, points: {show: false},
                                        value: (u, v) => v === null ? '\u2013' : fmt(v, 5)}))],
     hooks: {setScale: [onScale], setCursor: [u => { if (SP.replay && u.cursor.idx !== null && u.cursor.idx !== undefined) SP.replay.hover(T[u.cursor.idx]); }]},
     plugins: [eventsPlugin(), wheelZoomPlugin()],

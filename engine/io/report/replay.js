@@ -22,10 +22,9 @@ async function loadThree() {
 }
 
 function decodeReplay(rp) {
-  const bytes = s => { const b = atob(s), o = new Uint8Array(b.length); for (let i = 0; i < b.length; i++) o[i] = b.charCodeAt(i); return o.buffer; };
-  const t = new Float64Array(bytes(rp.t)), cols = {};
+  const t = new Float64Array(b64bytes(rp.t)), cols = {};
   for (const [k, c] of Object.entries(rp.cols)) {
-    const q = new Int16Array(bytes(c.q)), v = new Float32Array(q.length);
+    const q = new Int16Array(b64bytes(c.q)), v = new Float32Array(q.length);
     for (let i = 0; i < q.length; i++) v[i] = q[i] === -32768 ? NaN : c.lo + (q[i] + 32767) * c.scale;
     cols[k] = v;
   }
@@ -147,6 +146,7 @@ async function startReplay(box, DATA, EVENTS) {
       const order = pts.slice().sort((a, q) => Math.atan2(a.y - cen.y, a.x - cen.x) - Math.atan2(q.y - cen.y, q.x - cen.x));
       const geo = new THREE.BufferGeometry().setFromPoints(order.concat([order[0]]));
       const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color}));
+      line.frustumCulled = false;   // its vertices move every frame (the bounding sphere would be stale)
       scene.add(line);
       const dots = pts.map(() => { const m = new THREE.Mesh(sphereG, new THREE.MeshBasicMaterial({color})); m.scale.setScalar(0.012); scene.add(m); return m; });
       feet.push({body: b.name, link, pts: order, local: pts, line, dots, color});
@@ -175,6 +175,7 @@ async function startReplay(box, DATA, EVENTS) {
       const geo = new THREE.BufferGeometry();
       geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * (n + 1)), 3));
       const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0xe6550d}));
+      line.frustumCulled = false;
       scene.add(line);
       polys.push({body: b.name, n, line});
     }
@@ -200,6 +201,7 @@ async function startReplay(box, DATA, EVENTS) {
     const N = 120, geo = new THREE.BufferGeometry();
     geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * N), 3));
     const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x2b8c3e}));
+    line.frustumCulled = false;
     scene.add(line);
     springs.push({c, N, line});
   }
@@ -280,12 +282,14 @@ async function startReplay(box, DATA, EVENTS) {
       let q = quat(f.body, f.link, k);
       if (!q) q = new THREE.Quaternion().setFromAxisAngle(V(0, 0, 1), heading(f.body, k));
       const world = p => p.clone().applyQuaternion(q).add(o);
+      // A point pressed into the (spring-damper) ground is drawn on its surface.
+      const shown = v => V(v.x, v.y, Math.max(v.z, gz + 0.002));
       const arr = f.line.geometry.attributes.position;
-      f.pts.concat([f.pts[0]]).forEach((p, i) => { const v = world(p); arr.setXYZ(i, v.x, v.y, v.z); });
+      f.pts.concat([f.pts[0]]).forEach((p, i) => { const v = shown(world(p)); arr.setXYZ(i, v.x, v.y, v.z); });
       arr.needsUpdate = true;
       f.local.forEach((p, i) => {
         const v = world(p);
-        f.dots[i].position.copy(v);
+        f.dots[i].position.copy(shown(v));
         f.dots[i].material.color.set(v.z - gz < 0.005 ? f.color : 0xffffff);
       });
     }

@@ -4,20 +4,6 @@
 // outcome, complete, error?, metrics: {name: number|null}, report?}]}.
 'use strict';
 const SP = window.SP = {charts: [], errors: []};
-const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf'];
-function esc(s) { return String(s).replace(/[&<>"]/g, c => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;'}[c])); }
-function fmt(v, d = 4) {
-  if (v === null || v === undefined) return '';
-  const a = Math.abs(v);
-  return a !== 0 && (a < 1e-3 || a >= 1e5) ? v.toExponential(d - 1) : String(+v.toPrecision(d));
-}
-function el(tag, attrs = {}, html = '') {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (html) e.innerHTML = html;
-  return e;
-}
-
 // The swept values of a point: from "params" (the current sweep.json) or parsed from its
 // name "k_h=10 /s,k_r=40 /s" (the older one).
 function params(p) {
@@ -93,11 +79,11 @@ if (xName !== undefined && xs.length) {
       scales: {x: {time: false, distr: logX ? 3 : 1}},
       cursor: {drag: {x: true, y: false, setScale: true}},
       axes: [{label: `${xName}${xUnit ? ' [' + xUnit.trim() + ']' : ''}${logX ? ' (log scale)' : ''}`, grid: {stroke: '#eee'}},
-             {label: m, grid: {stroke: '#eee'}, size: 60}],
+             {label: m, grid: {stroke: '#eee'}, size: 64, values: tickValues}],
       series: [{label: xName, value: (u, v) => v === null ? '' : fmt(v)},
                ...groups.map((g, i) => ({label: g || m, stroke: COLORS[i % COLORS.length], width: 1.5, spanGaps: false,
                                          points: {show: true, size: 7, fill: COLORS[i % COLORS.length]},
-                                         value: (u, v) => v === null ? 'not reached / none' : fmt(v, 5)}))],
+                                         value: (u, v) => v === null ? '\u2013' : fmt(v, 5)}))],
       plugins: [marksPlugin()],
     }, data, box);
     SP.charts.push({name: m, u});
