@@ -39,7 +39,7 @@ std::string signal_unit(const std::string& column) {
   std::string n = column.substr(0, column.find('['));
   auto has = [&](const std::string& suffix) { return n == suffix || ends_with(n, "." + suffix); };
   // Body signals (engine/sensors/body_signals.cc) and the network's oscillators and styles.
-  if (has("phase") || has("angle") || has("rpy") || has("joints.angle")) return "rad";
+  if (has("phase") || has("phase_pred") || has("angle") || has("rpy") || has("joints.angle")) return "rad";
   if (has("omega") || has("angvel")) return "rad/s";
   if (has("linvel")) return "m/s";
   if (has("velocity")) return "rad/s";   // joint velocities (revolute joints)

@@ -173,6 +173,7 @@ TEST_F(ReportTest, SweepPageReadsBothSweepFormatsAndLinksEachPoint) {
 
 TEST(SignalUnit, FromTheSignalName) {
   EXPECT_EQ(signal_unit("pg.phase"), "rad");
+  EXPECT_EQ(signal_unit("user_est.phase_pred"), "rad");
   EXPECT_EQ(signal_unit("robot.r_knee.angle"), "rad");
   EXPECT_EQ(signal_unit("robot.joints.angle[3]"), "rad");
   EXPECT_EQ(signal_unit("pg.omega"), "rad/s");

@@ -67,7 +67,7 @@ app.appendChild(el('div', {id: 'metrics'}, Object.keys(DATA.metrics || {}).lengt
 // ---- figures ----
 function defaultFigures() {
   const names = Object.keys(SERIES), used = new Set(), figs = [];
-  const phases = names.filter(n => /\.phase(\[\d+\])?$/.test(n) && unitOf(n) === 'rad');
+  const phases = names.filter(n => /\.phase(_pred)?(\[\d+\])?$/.test(n) && unitOf(n) === 'rad');
   if (phases.length) {
     figs.push({name: 'phases', title: 'Phases', signals: phases});
     if (phases.length > 1) figs.push({name: 'phase_differences', title: `Phase differences (each minus ${phases[0]})`, signals: phases, differences: true});
