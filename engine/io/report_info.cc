@@ -95,6 +95,30 @@ json report_info(const spec::Scene& sc, const std::vector<Recorder::Column>& col
                          {"a", {{"body", c.body_a}, {"link", c.link_a}, {"point", vec3(c.point_a)}}},
                          {"b", {{"body", c.body_b}, {"link", c.link_b}, {"point", vec3(c.point_b)}}}});
   info["couplings"] = couplings;
+  // PD servos' references: element i of `target` is the reference of the servo's i-th joint.
+  json refs = json::array();
+  for (const auto& n : sc.nodes) {
+    const spec::Value* target = n.param("target");
+    const spec::Value* body = n.param("body");
+    if (n.kind != "pd" || !target || !body || target->str.empty()) continue;
+    const spec::Body* b = sc.find_body(body->str);
+    if (!b) continue;
+    std::vector<std::string> all;   // the body's 1-DOF joints in link order (B.joints.angle)
+    for (const auto& l : b->links)
+      if (l.parent >= 0 && (l.joint.type == spec::Joint::Type::Revolute || l.joint.type == spec::Joint::Type::Prismatic))
+        all.push_back(l.joint.name.empty() ? l.name : l.joint.name);
+    const spec::Value* jv = n.param("joints");
+    std::vector<std::string> joints;
+    if (jv) joints = jv->kind == spec::Value::Kind::SignalList ? jv->list : std::vector<std::string>{jv->str};
+    if (joints.empty() || (joints.size() == 1 && (joints[0] == "all" || joints[0].empty()))) joints = all;
+    json js = json::array();
+    for (const auto& j : joints) {
+      auto it = std::find(all.begin(), all.end(), j);
+      js.push_back({{"name", j}, {"index", it == all.end() ? json(nullptr) : json(it - all.begin())}});
+    }
+    refs.push_back({{"node", n.name}, {"body", b->name}, {"target", target->str}, {"joints", js}});
+  }
+  info["references"] = refs;
   info["ground_z"] = sc.ground.height;
   return info;
 }

@@ -19,7 +19,8 @@ namespace sp::io {
 std::string signal_unit(const std::string& column);
 
 /// The manifest's "report" object: {"figures", "metrics" (name, reducer, window), "events",
-/// "units", "bodies" (contact points), "couplings", "ground_z"}. Events are node or oscillator parameters of dimension time whose name is
+/// "units", "bodies" (contact points), "couplings", "references" (each PD servo's target
+/// signal and its joints, element i the reference of joint i), "ground_z"}. Events are node or oscillator parameters of dimension time whose name is
 /// `t_on`, `start` or ends in `_at` or `_start`, inside the experiment's duration.
 nlohmann::ordered_json report_info(const spec::Scene& scene, const std::vector<Recorder::Column>& columns);
 

@@ -34,7 +34,7 @@ import "$src/scenes/imitation_setup.sps"
 experiment short_sweep {
   duration = 1 s
   record_every = 10 ms
-  record = [pg.phase, err.error, robot.base.height]
+  record = [pg.phase, err.error, robot.base.height, robot.r_knee.angle, handover.y]
   fall when robot.base.height < 0.5 m
   metric E_mean = mean(err.error) from 0.2 s
   metric height = min(robot.base.height)

@@ -85,12 +85,14 @@ try {
     const shot1 = await box.screenshot();
     const r0 = await page.evaluate(() => ({t: SP.replay.time(), f: SP.replay.frames()}));
     await page.click('#rp-play');
-    await page.waitForTimeout(800);
+    // until it has played 0.3 s of simulated time over at least 3 new frames (software WebGL on
+    // a loaded machine draws a few frames a second)
+    await page.waitForFunction(r0 => SP.replay.time() > r0.t + 0.3 && SP.replay.frames() > r0.f + 3, r0, {timeout: 20000}).catch(() => {});
     const r1 = await page.evaluate(() => ({t: SP.replay.time(), f: SP.replay.frames(), playing: SP.replay.playing()}));
     await page.click('#rp-play');
     const shot2 = await box.screenshot();
-    check('the replay advances in simulated time', r1.t > r0.t + 0.2, `t ${r0.t.toFixed(3)} -> ${r1.t.toFixed(3)} s, ${r1.f - r0.f} frames`);
-    check('the replay redraws', r1.f > r0.f + 5 && !shot1.equals(shot2));
+    check('the replay advances in simulated time', r1.t > r0.t + 0.3, `t ${r0.t.toFixed(3)} -> ${r1.t.toFixed(3)} s, ${r1.f - r0.f} frames`);
+    check('the replay redraws', r1.f > r0.f + 3 && !shot1.equals(shot2), `${r1.f - r0.f} frames`);
     // the scrubber sets the simulated time
     await page.$eval('#rp-scrub', e => { e.value = '500'; e.dispatchEvent(new Event('input')); });
     await page.waitForTimeout(100);
@@ -135,6 +137,19 @@ try {
   if (testSweep) check('a window that no point reached reads "not reached"', late.length === sw.points && late.every(t => t === 'not reached'), late.join(' | '));
   check('every point links its report, and the file exists', sw.links.length === sw.points &&
         sw.links.every(l => fs.existsSync(path.join(path.dirname(sweepPage), l))), sw.links.join(' '));
+  // a point's report, through its link: the servo's reference is drawn with the joint angle
+  if (testSweep) {
+    await page.click('#points a');
+    await page.waitForFunction(() => window.SP && window.SP.ready && (window.SP.replay || window.SP.replayError), null, {timeout: 30000});
+    const ref = await page.evaluate(() => {
+      const c = SP.charts.find(c => c.name === 'reference_robot_r_knee');
+      return c ? {series: c.series, label: c.u.axes[1].label} : null;
+    });
+    check("a point's report draws robot.r_knee.angle against its PD reference handover.y[k]",
+          ref && ref.series.length === 2 && /handover\.y\[\d+\]/.test(ref.series[1]) && ref.label === '[rad]', JSON.stringify(ref));
+    await page.goBack();
+    await page.waitForFunction(() => window.SP && window.SP.ready, null, {timeout: 30000});
+  }
   if (shotDir) {
     const h = await page.$('.fig');
     if (h) await h.screenshot({path: path.join(shotDir, 'report-sweep.png')});

@@ -80,7 +80,16 @@ function defaultFigures() {
   for (const [i, s] of Object.entries(byIndex)) figs.push({name: 'style_' + i, title: `Style component ${+i + 1}`, signals: s});
   const errs = names.filter(n => /\.error(\[\d+\])?$/.test(n));
   if (errs.length) { figs.push({name: 'error', title: 'Tracking error E(t)', signals: errs}); errs.forEach(n => used.add(n)); }
-  const angles = names.filter(n => /\.angle$/.test(n));
+  // Joint angle against its PD reference (Fig. 16), where both are recorded.
+  for (const r of R.references || []) r.joints.forEach((j, i) => {
+    const ref = `${r.target}[${i}]`;
+    const angle = [`${r.body}.${j.name}.angle`, j.index === null ? null : `${r.body}.joints.angle[${j.index}]`].find(n => n && SERIES[n]);
+    if (!angle || !SERIES[ref]) return;
+    if (!unitOf(ref)) UNITS[ref] = unitOf(angle);   // a servo's reference is in its joint's unit
+    figs.push({name: `reference_${r.body}_${j.name}`, title: `${r.body}.${j.name}: angle and its reference (${r.node}.target = ${r.target})`, signals: [angle, ref]});
+    used.add(angle); used.add(ref);
+  });
+  const angles = names.filter(n => /\.angle$/.test(n) && !used.has(n));
   if (angles.length) { figs.push({name: 'joint_angles', title: 'Joint angles', signals: angles}); angles.forEach(n => used.add(n)); }
   // Everything else, one figure per signal (its elements together).
   const groups = {};
