@@ -167,6 +167,11 @@ try {
   check('neither link positions nor support polygons are charted', !charted.some(n => /\.(pelvis|l_foot|r_knee)\.pos|support\.polygon/.test(n)), charted.join(', '));
   if (shotDir && !st.error) {
     await page.evaluate(() => SP.replay.setTime(1.5));
+    const cvh = await page.$('#replay canvas');
+    await cvh.scrollIntoViewIfNeeded();
+    const cv = await cvh.boundingBox();
+    await page.mouse.move(cv.x + cv.width / 2, cv.y + cv.height / 2);
+    for (let i = 0; i < 9; i++) await page.mouse.wheel(0, -100);   // closer: the cuffs
     await page.waitForTimeout(300);
     await (await page.$('#replay')).screenshot({path: path.join(shotDir, 'report-two-body-replay.png')});
   }

@@ -165,7 +165,7 @@ async function startReplay(box, DATA, EVENTS) {
   const cops = [], polys = [];
   for (const b of bodies) {
     if (C[`${b.name}.cop[0]`]) {
-      const m = new THREE.Mesh(new THREE.CylinderGeometry(0.025, 0.025, 0.004, 20), new THREE.MeshBasicMaterial({color: 0xe6550d}));
+      const m = new THREE.Mesh(new THREE.CylinderGeometry(0.025, 0.025, 0.004, 20), new THREE.MeshBasicMaterial({color: 0x6a3d9a}));
       m.rotation.x = Math.PI / 2;
       scene.add(m);
       cops.push({body: b.name, mesh: m});
@@ -174,7 +174,7 @@ async function startReplay(box, DATA, EVENTS) {
       const n = Object.keys(C).filter(k => k.startsWith(`${b.name}.support.polygon[`)).length / 2;
       const geo = new THREE.BufferGeometry();
       geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * (n + 1)), 3));
-      const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0xe6550d}));
+      const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x6a3d9a}));
       line.frustumCulled = false;
       scene.add(line);
       polys.push({body: b.name, n, line});
@@ -200,7 +200,7 @@ async function startReplay(box, DATA, EVENTS) {
     }
     const N = 120, geo = new THREE.BufferGeometry();
     geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * N), 3));
-    const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x2b8c3e}));
+    const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x1b7a2e}));
     line.frustumCulled = false;
     scene.add(line);
     springs.push({c, N, line});
@@ -221,7 +221,7 @@ async function startReplay(box, DATA, EVENTS) {
   box.appendChild(evs);
   const lg = document.createElement('div');
   lg.className = 'legend3d';
-  lg.innerHTML = legend.join('') + '<span><i style="background:#e6550d"></i>CoP, support polygon</span><span><i style="background:#2b8c3e"></i>couplings</span>' +
+  lg.innerHTML = legend.join('') + '<span><i style="background:#6a3d9a"></i>CoP, support polygon</span><span><i style="background:#1b7a2e"></i>couplings</span>' +
     (notes.length ? `<div class="small muted">${notes.join('; ')}</div>` : '');
   box.appendChild(lg);
   const t0 = T[0], t1 = T[T.length - 1];
@@ -316,7 +316,7 @@ async function startReplay(box, DATA, EVENTS) {
       const ax = b.clone().sub(a), len = ax.length() || 1e-6;
       ax.multiplyScalar(1 / len);
       const u1 = Math.abs(ax.z) < 0.9 ? V(0, 0, 1).cross(ax).normalize() : V(1, 0, 0).cross(ax).normalize(), u2 = ax.clone().cross(u1);
-      const arr = s.line.geometry.attributes.position, turns = 8, r = 0.02;
+      const arr = s.line.geometry.attributes.position, turns = 8, r = 0.03;
       for (let i = 0; i < s.N; i++) {
         const f = i / (s.N - 1), ph = f * turns * 2 * Math.PI, rr = i < 4 || i > s.N - 5 ? 0 : r;
         const v = a.clone().add(ax.clone().multiplyScalar(f * len)).add(u1.clone().multiplyScalar(rr * Math.cos(ph))).add(u2.clone().multiplyScalar(rr * Math.sin(ph)));
