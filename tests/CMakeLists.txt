@@ -22,3 +22,5 @@ foreach(t ${cli_tests})
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:stylephase> ${PROJECT_SOURCE_DIR})
 endforeach()
 set_tests_properties(cli.report_browser PROPERTIES SKIP_RETURN_CODE 77)
+# Exit 77: Slurm is not installed (outside CI only; under CI=true the test fails instead).
+set_tests_properties(cli.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -17,6 +17,9 @@ PACKAGES=(
   # The HTML report: node (npm ci of engine/io/report's uPlot, three.js and playwright-core)
   # and the browser its test drives (tests/cli/report_browser.sh).
   nodejs chromium
+  # A real single-node Slurm for the job-array test (tests/cli/slurm_array.sh starts and stops
+  # munged, slurmctld and slurmd itself).
+  slurm-wlm munge
 )
 
 need=()
@@ -27,8 +30,17 @@ if ((${#need[@]})); then
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   export DEBIAN_FRONTEND=noninteractive
+  # Packages with daemons (slurm-wlm, munge) must not start them while installing: a
+  # policy-rc.d that says "no" for the duration of the install (kept if one was there).
+  own_policy=""
+  if [ ! -e /usr/sbin/policy-rc.d ]; then
+    printf '#!/bin/sh\nexit 101\n' | $SUDO tee /usr/sbin/policy-rc.d > /dev/null
+    $SUDO chmod +x /usr/sbin/policy-rc.d
+    own_policy=1
+  fi
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+  [ -z "$own_policy" ] || $SUDO rm -f /usr/sbin/policy-rc.d
 fi
 
 # npm: Debian's package, unless a node installation already provides the command.
