@@ -108,6 +108,8 @@ class Checker {
   void style(const ast::Stmt& s, const Env& env);
   void custom_type(const ast::Stmt& s, const Env& env);
   void experiment(const ast::Stmt& s, const Env& env);
+  void figure(const ast::Stmt& s, const Env& env, spec::Experiment& x);
+  Field signal_list(std::vector<std::string>* out, const std::string& what);
   QVal gain_value(const std::string& owner, const ast::Stmt& s, const Env& env);
   /// Reports a gain name used twice in one oscillator or style (false then, or when unresolved).
   bool unique_gain_name(const ast::Stmt& x, const Env& env, std::set<std::string>& seen, const std::string& owner);

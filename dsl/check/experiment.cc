@@ -32,6 +32,20 @@ std::optional<double> whole_steps(double length, double step) {
 }
 }  // namespace
 
+// A setting that is a signal or a list of signals (each checked to exist), appended to *out.
+Field Checker::signal_list(std::vector<std::string>* out, const std::string& what) {
+  return {[this, out, what](const QVal& v) {
+            std::vector<QVal> items = v.k == QVal::K::List ? v.items : std::vector<QVal>{v};
+            for (const auto& i : items) {
+              auto sig = name(i, what);
+              if (!sig) continue;
+              want_signal(*sig, i.span);
+              out->push_back(*sig);
+            }
+          },
+          std::nullopt};
+}
+
 void Checker::experiment(const ast::Stmt& s, const Env& env) {
   auto [it, fresh] = seen_sections_.insert("experiment");
   if (!fresh) {
@@ -67,16 +81,7 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
                  else x.seed = static_cast<uint64_t>(*d);
                },
                spec::dims::none};
-  f["record"] = {[&](const QVal& v) {
-                   std::vector<QVal> items = v.k == QVal::K::List ? v.items : std::vector<QVal>{v};
-                   for (const auto& i : items) {
-                     auto sig = name(i, "record");
-                     if (!sig) continue;
-                     want_signal(*sig, i.span);
-                     x.record.push_back(*sig);
-                   }
-                 },
-                 std::nullopt};
+  f["record"] = signal_list(&x.record, "record");
   static const std::vector<std::string> reducers = {"mean", "rms", "max", "min", "final", "integral", "mean_abs"};
   assign_block(s.block, env, "experiment '" + *n + "'", f, "experiment", [&](const ast::Stmt& st, const Env& e) {
     using K = ast::Stmt::Kind;
@@ -131,6 +136,10 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
         return true;
       }
       x.metrics.push_back(std::move(m));
+      return true;
+    }
+    if (st.kind == K::Decl && st.keyword == "figure") {
+      figure(st, e, x);
       return true;
     }
     if (st.kind == K::Sweep) {
@@ -218,6 +227,57 @@ void Checker::experiment(const ast::Stmt& s, const Env& env) {
   else if (x.record_every > 0 && !whole_steps(x.record_every, x.step))
     diags_.error(where("record_every"), "record_every (" + number_text(x.record_every, 15) +
                                             " s) is not a multiple of step (" + number_text(x.step, 15) + " s)");
+  // A figure draws recorded data only: each of its signals must be in `record` (as itself,
+  // as an element of a recorded vector, or under a recorded `entity.*`).
+  for (const auto& fig : x.figures)
+    for (const auto& sig : fig.signals) {
+      bool recorded = false;
+      for (const auto& r : x.record) {
+        const bool all = r.size() > 2 && r.compare(r.size() - 2, 2, ".*") == 0;
+        if (r == sig || sig.rfind(r + "[", 0) == 0 || (all && sig.rfind(r.substr(0, r.size() - 1), 0) == 0)) recorded = true;
+      }
+      if (!recorded)
+        diags_.error(fig.span, "figure '" + fig.name + "' draws '" + sig + "', which the experiment does not record",
+                     {"add it to `record = [...]`"});
+    }
+}
+
+// figure NAME { title = "..."; signals = [a, b, ...]; differences = true }
+void Checker::figure(const ast::Stmt& s, const Env& env, spec::Experiment& x) {
+  auto n = resolve(s.name, env);
+  if (!n) return;
+  for (const auto& f : x.figures)
+    if (f.name == *n) {
+      diags_.error(s.name.span, "duplicate figure '" + *n + "'", {"first defined at " + at_text(f.span)});
+      return;
+    }
+  spec::Figure fig;
+  fig.name = *n;
+  fig.span = join(s.keyword_span, s.name.span);
+  if (s.value || !s.has_block) {
+    diags_.error(s.span, "a figure is written `figure " + *n + " { title = \"...\"; signals = [...] }`");
+    return;
+  }
+  Fields f;
+  f["title"] = {[&](const QVal& v) {
+                  if (v.k != QVal::K::Str) diags_.error(v.span, "'title' must be a string, not " + describe(v));
+                  else fig.title = v.text;
+                },
+                std::nullopt};
+  f["signals"] = signal_list(&fig.signals, "signals");
+  f["differences"] = {[&](const QVal& v) {
+                        if (v.k != QVal::K::Bool) diags_.error(v.span, "'differences' must be true or false, not " + describe(v));
+                        else fig.differences = v.flag;
+                      },
+                      std::nullopt};
+  assign_block(s.block, env, "figure '" + *n + "'", f, "", nullptr);
+  if (fig.signals.empty()) {
+    diags_.error(fig.span, "figure '" + *n + "' has no signals", {"write `signals = [pg.phase, ...]`"});
+    return;
+  }
+  if (fig.differences && fig.signals.size() < 2)
+    diags_.error(fig.span, "figure '" + *n + "': differences need at least two signals (each is drawn minus the first)");
+  x.figures.push_back(std::move(fig));
 }
 
 }  // namespace sp::dsl
