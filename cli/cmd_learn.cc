@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <regex>
 #include <filesystem>
+#include <new>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "controllers/pattern/holdout.h"
 #include "controllers/pattern/learn.h"
 #include "controllers/pattern/model_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace sp::cli {
 namespace {
@@ -110,12 +112,32 @@ int run_holdout(const LearnArgs& a, const std::vector<pattern::Sequence>& data) 
   return 0;
 }
 
+void warn(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::fprintf(stderr, "stylephase learn: warning: %s\n", w.c_str());
+}
+
 void run_learn(const LearnArgs& a, int* exit_code) {
   std::string err;
+  if (!a.output.empty()) {
+    std::string in = io::input_named_by(a.output, a.data);
+    if (!in.empty()) {
+      std::fprintf(stderr, "stylephase learn: -o %s is the input %s; writing there would destroy it "
+                   "(choose another output)\n", a.output.c_str(), in.c_str());
+      *exit_code = 2;
+      return;
+    }
+  }
   std::vector<pattern::Sequence> data;
   if (!pattern::load_sequences(a.data, a.opt, &data, &err)) {
     std::fprintf(stderr, "stylephase learn: %s\n", err.c_str());
     *exit_code = 1;
+    return;
+  }
+  for (const auto& s : data) warn(s.warnings);
+  if (a.opt.styles > static_cast<int>(data.size())) {
+    std::fprintf(stderr, "stylephase learn: --styles %d asks for more styles than the %zu demonstrations "
+                 "can give (at most one per demonstration)\n", a.opt.styles, data.size());
+    *exit_code = 2;
     return;
   }
   if (!a.holdout.empty()) {
@@ -134,6 +156,7 @@ void run_learn(const LearnArgs& a, int* exit_code) {
     *exit_code = 1;
     return;
   }
+  warn(report.warnings);
   print_report(report, data, a.opt);
   if (!pattern::save_model(*model, a.output, &err)) {
     std::fprintf(stderr, "stylephase learn: %s\n", err.c_str());
@@ -156,22 +179,31 @@ void add_learn_command(CLI::App& app, int* exit_code) {
                   "evaluate leave-one-group-out instead of writing a model; the group of a file is "
                   "the first match of this regex in its name (e.g. 'RBDS[0-9]+')");
   auto* energy = sub->add_option("--energy", args->opt.energy, "share of squared singular values to keep (default 0.98)")
-                     ->check(CLI::Range(1e-9, 1.0));
+                     ->check(number_in(0, 1.0, true));
   sub->add_option("--styles", args->opt.styles, "number of styles J (instead of --energy)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000))
       ->excludes(energy);
   sub->add_option("--columns", args->opt.columns, "joint columns to use, comma-separated")->delimiter(',');
   sub->add_option("--event", args->opt.event_column, "event column (e.g. r_hs): phase 0 at its first event");
   sub->add_option("--units", args->opt.units, "units of the joint columns when the file does not say")
       ->check(CLI::IsMember({"deg", "rad"}));
   sub->add_option("--samples", args->opt.samples, "phases per cycle C (default: the shortest period)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--restarts", args->opt.restarts, "GP hyperparameter restarts (default 4)")->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(8, pattern::LearnOptions::kMaxSamples));
+  sub->add_option("--restarts", args->opt.restarts, "GP hyperparameter restarts (default 4)")->check(CLI::Range(0, 100));
   sub->add_flag("--average-cycles", args->opt.average_cycles,
                 "average every whole period of a sequence instead of taking one (extension of Eq. 20)");
   sub->add_option("--table-points", args->opt.table_points, "phases of the fast table (default 1024)")
       ->check(CLI::Range(4, 1 << 20));
-  sub->callback([args, exit_code] { run_learn(*args, exit_code); });
+  sub->callback([args, exit_code] {
+    try {
+      run_learn(*args, exit_code);
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr,
+                   "stylephase learn: out of memory reading or learning the demonstrations (a recording "
+                   "of L rows and D channels needs about 8 (D + 2) L bytes while it is read)\n");
+      *exit_code = 1;
+    }
+  });
 }
 
 }  // namespace sp::cli

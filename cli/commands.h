@@ -4,7 +4,30 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
 namespace sp::cli {
+
+/// An option validator: a finite decimal number in [lo, hi] (or (lo, hi] with lo_open).
+/// CLI::Range lets NaN through and strtod reads "0x1A"; this refuses both (exit code 2).
+inline CLI::Validator number_in(double lo, double hi, bool lo_open = false) {
+  auto text = [](double v) { return (std::ostringstream() << v).str(); };
+  std::string range = (lo_open ? "(" : "[") + text(lo) + ", " + text(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || end != s.c_str() + s.size() || s.find_first_of("xXpP") != std::string::npos)
+          return "'" + s + "' is not a decimal number";
+        if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
+          return "'" + s + "' is outside " + range;
+        return {};
+      },
+      "NUMBER in " + range);
+}
 
 void add_check_command(CLI::App& app, int* exit_code);
 void add_fmt_command(CLI::App& app, int* exit_code);

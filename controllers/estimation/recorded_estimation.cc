@@ -38,10 +38,14 @@ void run_em(const pattern::ObservationModel& model, const pattern::Sequence& seq
   const int L = static_cast<int>(seq.y.rows());
   out->style.resize(L, model.styles());
   Eigen::VectorXd y(model.channels());
+  out->gate = cfg.gate_sigma > 0 ? em.gate_threshold() : 0.0;
   for (int i = 0; i < L; ++i) {
     y = seq.y.row(i).transpose();
     EmOutput o;
     if (!em.update(s, y, seq.dt, ws, &o)) o = em.output(s);
+    if (o.rejected) out->rejected.push_back(i);
+    else out->max_nis = std::max(out->max_nis, o.nis);
+    if (o.reacquired) out->reacquired.push_back(i);
     out->phase.push_back(o.phase);
     out->omega.push_back(o.omega);
     out->phase_pred.push_back(o.phase_pred);
@@ -131,22 +135,57 @@ bool estimate_recorded(const pattern::ObservationModel& model, const pattern::Se
     *error = e.what();
     return false;
   }
+  // Never a NaN or an infinity in a result: name the first row that has one.
+  const long J = r.style.cols();
+  for (size_t i = 0; i < r.t.size(); ++i) {
+    bool ok = std::isfinite(r.phase[i]) && std::isfinite(r.omega[i]) && std::isfinite(r.phase_pred[i]);
+    for (long j = 0; ok && j < J && static_cast<long>(i) < r.style.rows(); ++j)
+      ok = std::isfinite(r.style(static_cast<long>(i), j));
+    if (!ok) {
+      *error = seq.source + (i < seq.lines.size() ? ":" + std::to_string(seq.lines[i]) : std::string()) +
+               ": the " + method_name(opt.method) + " estimate is not finite at row " + std::to_string(i + 1) +
+               " (t = " + std::to_string(r.t[i]) + " s): the data or the options overflow the estimator "
+               "(values far outside the model's range?)";
+      return false;
+    }
+  }
   *out = std::move(r);
   return true;
 }
 
+bool check_truth_events(const pattern::Sequence& seq, std::string* error) {
+  if (seq.events.size() >= 2) return true;
+  *error = seq.source + ": need at least two events for a true phase (found " +
+           std::to_string(seq.events.size()) + ")";
+  return false;
+}
+
 bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est, double predict,
                        double from, RecordedAccuracy* out, std::string* error) {
-  if (seq.events.size() < 2) {
-    *error = seq.source + ": need at least two events for a true phase";
-    return false;
-  }
+  if (!check_truth_events(seq, error)) return false;
   std::vector<double> flags(est.t.size(), 0.0);
   for (int e : seq.events)
     if (e >= 0 && e < static_cast<int>(flags.size())) flags[e] = 1.0;
   std::vector<double> truth = phase_from_events(est.t, flags);
+  // A missed heel strike makes one "cycle" twice as long and its interpolated phase wrong
+  // everywhere in it: leave such cycles out rather than score the estimator against them.
+  const double med = pattern::median_event_interval(seq);
+  int skipped = 0;
+  for (size_t k = 1; k < seq.events.size(); ++k) {
+    const int a = seq.events[k - 1], b = seq.events[k];
+    if (std::abs((b - a) - med) <= 0.4 * med) continue;
+    ++skipped;
+    for (int i = a; i < b && i < static_cast<int>(truth.size()); ++i) truth[i] = NAN;
+  }
   if (from < 0) from = seq.events.size() > 2 ? est.t[seq.events[2]] : est.t[seq.events.back()];
   PhaseAccuracy a = phase_accuracy(est.t, est.phase, truth, from);
+  if (a.samples < std::max(2.0, med)) {
+    *error = seq.source + ": only " + std::to_string(a.samples) + " samples with a true phase after " +
+             std::to_string(from) + " s (the recording has " + std::to_string(est.t.size()) +
+             " samples up to " + std::to_string(est.t.empty() ? 0.0 : est.t.back()) +
+             " s): too few for an accuracy figure (need one cycle; check --from and the events)";
+    return false;
+  }
   RecordedAccuracy r;
   r.rmse_percent = a.rmse_percent;
   r.max_percent = a.max_percent;
@@ -154,6 +193,7 @@ bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est
   r.samples = a.samples;
   r.converge_time = a.converge_time;
   r.from = from;
+  r.skipped_cycles = skipped;
   // Prediction: phase_pred at sample i against the truth at sample i + shift.
   const int shift = static_cast<int>(std::lround(predict / seq.dt));
   std::vector<double> t2, pred2, truth2;

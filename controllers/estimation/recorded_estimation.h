@@ -36,10 +36,15 @@ struct RecordedEstimate {
   std::vector<double> t, phase, omega, phase_pred;
   Eigen::MatrixXd style;
   int omega_at_guard = 0;      ///< samples with omega on the guard band (frequency out of range)
+  std::vector<int> rejected;   ///< EM: rows rejected by the outlier gate (EmConfig::gate_sigma)
+  std::vector<int> reacquired; ///< EM: rows where it re-acquired after a run of rejected rows
+  double max_nis = 0.0;        ///< EM: largest normalised innovation squared of an accepted row
+  double gate = 0.0;           ///< EM: the gate's threshold on it (0: no gate)
 };
 
 /// Runs the chosen method; the time-based one uses the sequence's events (heel strikes).
-/// False + *error for a channel mismatch or bad options (message names the channel).
+/// False + *error for a channel mismatch or bad options (message names the channel), and
+/// when any estimate is not finite (naming the row): a result is never NaN.
 bool estimate_recorded(const pattern::ObservationModel& model, const pattern::Sequence& seq,
                        const RecordedOptions& opt, RecordedEstimate* out, std::string* error);
 
@@ -50,10 +55,17 @@ struct RecordedAccuracy {
   double from = 0.0;                ///< start of the compared stretch [s]
   int samples = 0;
   std::optional<double> converge_time;   ///< |error| < 10 % from then on [s]
+  int skipped_cycles = 0;           ///< event intervals left out as irregular
 };
 
+/// Checks the truth events of a sequence before anything is written: at least two.
+bool check_truth_events(const pattern::Sequence& seq, std::string* error);
+
 /// Accuracy against the events of `seq` from `from` on (< 0: the third event, i.e. after
-/// the first two cycles). False + *error when there are fewer than 2 events.
+/// the first two cycles). Cycles whose length is off the median event interval by more than
+/// 40 % (a missed or an extra event) have no true phase and are left out (counted in
+/// `skipped_cycles`). False + *error when there are fewer than 2 events, or fewer than
+/// one median cycle of compared samples after `from`.
 bool recorded_accuracy(const pattern::Sequence& seq, const RecordedEstimate& est, double predict,
                        double from, RecordedAccuracy* out, std::string* error);
 

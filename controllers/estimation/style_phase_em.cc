@@ -40,7 +40,8 @@ EmLayout::EmLayout(int channels, int styles, int hypotheses) : D(channels), J(st
   prev_y = has_prev + 1;
   prev_yhat = prev_y + D;
   prev_h = prev_yhat + D;
-  size = prev_h + D;
+  rejected_time = prev_h + D;
+  size = rejected_time + 1;
 }
 
 void EmWorkspace::resize(int D, int J) {
@@ -55,7 +56,9 @@ void EmWorkspace::resize(int D, int J) {
   v.resize(D);
   b.resize(J);
   w.resize(J);
-  llt = Eigen::LLT<Eigen::MatrixXd>(J);
+  // Allocate the factorisation once (compute sets its status; the LLT(J) constructor leaves
+  // m_info uninitialised, which a move-assignment then reads: UBSan, issue 16).
+  llt.compute(Eigen::MatrixXd::Identity(J, J));
 }
 
 StylePhaseEm::StylePhaseEm(const pattern::ObservationModel& model, EmConfig cfg)
@@ -72,6 +75,8 @@ StylePhaseEm::StylePhaseEm(const pattern::ObservationModel& model, EmConfig cfg)
   require(cfg.sd_phi0 > 0 && cfg.sd_omega0 > 0, "initial standard deviations must be > 0");
   require(cfg.hypotheses >= 2 && cfg.check_every >= 1, "hypotheses >= 2 and check_every >= 1");
   require(cfg.max_phase_step > 0, "max_phase_step must be > 0");
+  require(cfg.gate_sigma >= 0 && std::isfinite(cfg.gate_sigma), "gate_sigma must be >= 0");
+  require(cfg.gate_reset_time > 0 && std::isfinite(cfg.gate_reset_time), "gate_reset_time must be > 0");
   mean_style_ = model.mean_style();
   omega0_ = cfg.omega0_from_model ? initial_frequency(model, cfg.omega0, cfg.omega_min, cfg.omega_max)
                                   : cfg.omega0;
@@ -99,17 +104,47 @@ bool StylePhaseEm::update(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   if (y.size() != model_.channels() || !finite(y) || !(dt > 0) || !std::isfinite(dt)) return false;
   ws.resize(model_.channels(), model_.styles());
   const EmLayout& L = layout_;
+  // Rejected for gate_reset_time: the data has changed, not glitched; start over on it.
+  bool reacquire = s[L.rejected_time] >= cfg_.gate_reset_time;
+  if (reacquire) {
+    s[L.init] = 0.0;
+    s[L.p11] = cfg_.sd_omega0 * cfg_.sd_omega0;
+    s[L.p01] = 0.0;
+    for (int j = 0; j < L.J; ++j) s[L.w + j] = mean_style_[j];
+    s[L.eta] = 0.0;
+    s[L.has_prev] = 0.0;
+  }
   if (cfg_.acquire && s[L.init] == 0.0) acquire_initial_phase(s, y, ws);
   s[L.init] = 1.0;
-  e_step(s, y, dt, ws);
-  m_step(s, y, dt, ws);
-  remember(s, y, ws);
-  if (cfg_.acquire) check_hypotheses(s, y, dt, ws);
+  double nis = 0.0;
+  const bool accepted = e_step(s, y, dt, ws, cfg_.gate_sigma > 0 && !reacquire, &nis);
+  if (accepted) {
+    s[L.rejected_time] = 0.0;
+    m_step(s, y, dt, ws);
+    remember(s, y, ws);
+    if (cfg_.acquire) check_hypotheses(s, y, dt, ws);
+  } else {
+    s[L.rejected_time] += dt;
+    s[L.has_prev] = 0.0;   // the next whitened difference would span the outlier
+    s[L.steps] += 1;       // keep the hypothesis check on its schedule
+  }
   s[L.time] += dt;
   bool fits = !cfg_.acquire || s[L.checks] == 0 || s[L.res] < cfg_.converge_residual;
-  s[L.converged] = s[L.p00] < cfg_.converge_sd * cfg_.converge_sd && fits ? 1.0 : 0.0;
-  if (out) *out = output(s);
+  s[L.converged] = accepted && s[L.p00] < cfg_.converge_sd * cfg_.converge_sd && fits ? 1.0 : 0.0;
+  if (out) {
+    *out = output(s);
+    out->nis = nis;
+    out->rejected = !accepted;
+    out->reacquired = reacquire;
+  }
   return true;
+}
+
+double StylePhaseEm::gate_threshold() const {
+  // Wilson-Hilferty: the chi-square(k) quantile at z standard deviations.
+  const double k = model_.channels(), z = cfg_.gate_sigma;
+  const double c = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - c + z * std::sqrt(c), 3);
 }
 
 void StylePhaseEm::acquire_initial_phase(std::span<double> s,
@@ -127,8 +162,8 @@ void StylePhaseEm::acquire_initial_phase(std::span<double> s,
   s[layout_.has_prev] = 0.0;
 }
 
-void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
-                          double dt, EmWorkspace& ws) const {
+bool StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                          double dt, EmWorkspace& ws, bool gate, double* nis) const {
   const EmLayout& L = layout_;
   Eigen::Map<const Eigen::VectorXd> w(&s[L.w], L.J);
   // Prediction (Eqs. 25-26) with A = [[1, dt], [0, 1]] and Q * dt.
@@ -149,7 +184,7 @@ void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   //    y_k - a y_{k-1} has white noise u_k, var(u) = r (1 - a^2) / (2 error_time), and is
   //    predicted by F(phi) w - a F(phi_{k-1}) w with phi_{k-1} = phi - omega dt, so
   //    h0 = dF(phi) w - a h_prev and h1 = a dt h_prev (h_prev = dF(phi_{k-1}) w).
-  double g00, g01 = 0.0, g11 = 0.0, z0, z1 = 0.0;
+  double g00, g01 = 0.0, g11 = 0.0, z0, z1 = 0.0, nu2;   // nu2 = |nu|^2 / rk
   if (cfg_.error_time > 0 && s[L.has_prev] != 0.0) {
     Eigen::Map<const Eigen::VectorXd> prev_y(&s[L.prev_y], L.D), prev_yhat(&s[L.prev_yhat], L.D),
         prev_h(&s[L.prev_h], L.D);
@@ -163,10 +198,12 @@ void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::Vec
     g11 = c * c * prev_h.squaredNorm() * inv_r;
     z0 = ws.u.dot(ws.v) * inv_r;
     z1 = c * prev_h.dot(ws.v) * inv_r;
+    nu2 = ws.v.squaredNorm() * inv_r;
   } else {
     const double inv_r = dt / cfg_.r;
     g00 = ws.h.squaredNorm() * inv_r;
     z0 = ws.h.dot(ws.e) * inv_r;
+    nu2 = ws.e.squaredNorm() * inv_r;
   }
   // M = I + P G; posterior covariance M^-1 P, correction M^-1 P z (z = H' nu / rk).
   const double m00 = 1.0 + p00 * g00 + p01 * g01, m01 = p00 * g01 + p01 * g11;
@@ -174,6 +211,19 @@ void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   const double det = m00 * m11 - m01 * m10;   // >= 1: det(I + P G) with P, G >= 0
   const double c0 = p00 * z0 + p01 * z1, c1 = p01 * z0 + p11 * z1;
   double dphi = (m11 * c0 - m01 * c1) / det, domega = (m00 * c1 - m10 * c0) / det;
+  // Normalised innovation squared nu^T S^-1 nu, S = H P H^T + rk I. By the matrix inversion
+  // lemma S^-1 = (I - H M^-1 P H^T / rk) / rk, so it is |nu|^2 / rk - z^T (dphi, domega): no
+  // D x D matrix. Non-finite (an overflowing sample) counts as failing the gate.
+  *nis = nu2 - (z0 * dphi + z1 * domega);
+  if (gate && !(*nis <= gate_threshold())) {
+    s[L.phi] = phi;   // prediction only
+    s[L.omega] = std::clamp(omega, cfg_.omega_min, cfg_.omega_max);
+    s[L.p00] = p00;
+    s[L.p01] = p01;
+    s[L.p11] = p11;
+    if (!std::isfinite(*nis)) *nis = INFINITY;
+    return false;
+  }
   double limit = cfg_.max_phase_step;
   if (std::abs(dphi) > limit) {
     double scale = limit / std::abs(dphi);
@@ -200,6 +250,7 @@ void StylePhaseEm::e_step(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   // M-step and the next whitened update (fast path: no second evaluation of the model).
   ws.F += dphi * ws.dF;
   ws.yhat += dphi * ws.h;
+  return true;
 }
 
 void StylePhaseEm::remember(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,

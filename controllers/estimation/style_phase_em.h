@@ -70,6 +70,18 @@ struct EmConfig {
   /// at the current phase below converge_residual times that of the worst phase offset.
   double converge_sd = 0.3;
   double converge_residual = 0.25;
+  /// Outlier gate (innovation gating): a sample whose normalised innovation squared
+  /// nu^T S^-1 nu (S = H P H^T + R, the predicted covariance of the innovation nu) exceeds
+  /// the chi-square quantile of D degrees of freedom at gate_sigma standard normal deviations
+  /// (Wilson-Hilferty; 6 sigma, a tail of 1e-9: 72 for D = 13) is rejected: the filter only
+  /// predicts, the style, the previous-sample memory and the phase hypotheses do not see it.
+  /// A sensor glitch (a -999999 sentinel, a 1e10 spike) so costs one sample instead of the
+  /// trial. 0 switches the gate off.
+  double gate_sigma = 6.0;
+  /// After this long with every sample rejected [s] the data is taken as changed, not
+  /// glitched: the estimator re-acquires (phase search, mean style, wide covariance) on the
+  /// next sample and accepts it.
+  double gate_reset_time = 0.5;
 };
 
 /// Offsets of every quantity in the flat state block of one estimator.
@@ -81,6 +93,8 @@ struct EmLayout {
   /// The previous sample for the whitened (AR(1)) update: a flag, y_{k-1}, the prediction
   /// F(phi_{k-1}) w and its phase derivative dF(phi_{k-1}) w at the corrected phase.
   int has_prev = 0, prev_y = 0, prev_yhat = 0, prev_h = 0;
+  /// Time since the last accepted sample while samples are being rejected by the gate [s].
+  int rejected_time = 0;
   EmLayout(int channels, int styles, int hypotheses);
 };
 
@@ -91,6 +105,9 @@ struct EmOutput {
   double phase_pred = 0.0;     ///< phase + omega * horizon, unwrapped [rad]
   double var_phase = 0.0, var_omega = 0.0, cov_phase_omega = 0.0;
   bool converged = false;
+  double nis = 0.0;            ///< normalised innovation squared of this sample (see gate_sigma)
+  bool rejected = false;       ///< this sample was rejected as an outlier (the state only predicted)
+  bool reacquired = false;     ///< re-acquired after gate_reset_time of rejected samples
 };
 
 /// Scratch matrices for one update; reused so that updates do not allocate.
@@ -112,11 +129,14 @@ class StylePhaseEm {
   double initial_omega() const { return omega0_; }
   const pattern::ObservationModel& model() const { return model_; }
   int state_size() const { return layout_.size; }
+  /// The outlier gate's threshold on the normalised innovation squared (EmConfig::gate_sigma).
+  double gate_threshold() const;
 
   /// Writes the initial state (phi0, omega0, mean style, empty sums).
   void init(std::span<double> state) const;
   /// One E-step + M-step with observation y (size D, finite) after a step dt > 0 [s].
-  /// Never produces NaN: a non-finite y or dt is rejected with false and the state is kept.
+  /// Never produces NaN: a non-finite y or dt is rejected with false and the state is kept;
+  /// an outlier (EmConfig::gate_sigma) returns true with out->rejected set.
   bool update(std::span<double> state, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
               EmWorkspace& ws, EmOutput* out = nullptr) const;
   /// Reads the current output from a state block.
@@ -133,8 +153,9 @@ class StylePhaseEm {
                              EmWorkspace& ws) const;
   void check_hypotheses(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,
                         double dt, EmWorkspace& ws) const;
-  void e_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
-              EmWorkspace& ws) const;
+  /// False (state only predicted) when `gate` and the sample fails the outlier gate.
+  bool e_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
+              EmWorkspace& ws, bool gate, double* nis) const;
   void m_step(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y, double dt,
               EmWorkspace& ws) const;
   void remember(std::span<double> s, const Eigen::Ref<const Eigen::VectorXd>& y,

@@ -1,6 +1,7 @@
 #include "controllers/pattern/alignment.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "controllers/pattern/period.h"
 
@@ -65,9 +66,26 @@ bool align(const std::vector<Sequence>& data, int samples, bool use_events, Alig
   for (const auto& s : data) {
     double T;
     std::string why;
-    if (!estimate_period(s.y, &T, &why)) {
+    const double hint = use_events && s.events.size() >= 3 ? median_event_interval(s) : 0.0;
+    if (!estimate_period(s.y, &T, &why, hint)) {
       *error = s.source + ": " + why;
       return false;
+    }
+    char buf[400];
+    if (hint > 0 && std::abs(T - hint) > 0.03 * hint) {
+      std::snprintf(buf, sizeof buf,
+                    "%s: the period by autocorrelation, %.1f samples, differs from the median "
+                    "interval between events, %.1f samples, by %.0f %% (irregular events or gait?)",
+                    s.source.c_str(), T, hint, 100 * std::abs(T - hint) / hint);
+      a.warnings.push_back(buf);
+    }
+    const double seconds = T * s.dt;
+    if (seconds < 0.2 || seconds > 5.0) {
+      std::snprintf(buf, sizeof buf,
+                    "%s: the period is %.4g s (%.1f samples of %.4g s): a human gait cycle lasts "
+                    "0.3 to 3 s; is the time column in seconds?",
+                    s.source.c_str(), seconds, T, s.dt);
+      a.warnings.push_back(buf);
     }
     a.periods.push_back(T);
   }

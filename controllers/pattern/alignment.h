@@ -17,6 +17,9 @@ struct AlignedData {
   std::vector<double> periods;          ///< T^s [samples]
   std::vector<double> offsets;          ///< h^s [samples], fractional
   std::vector<Eigen::MatrixXd> cycles;  ///< per sequence, C x D
+  /// Plausibility warnings naming the file: a period that disagrees with the events by more
+  /// than 3 %, a period outside 0.2-5 s (not a human gait cycle: time base?).
+  std::vector<std::string> warnings;
 };
 
 /// Samples y (L x D) at the fractional indices start + c * period / C, c = 0..C-1, by linear
@@ -34,7 +37,9 @@ double best_offset(const Eigen::MatrixXd& y, double period, const Eigen::MatrixX
 /// At most this many phases per cycle unless asked for more (GP cost grows as C^3).
 inline constexpr int kMaxDefaultSamples = 200;
 
-/// Aligns every sequence. `samples` = 0 takes C = round(T^b) (NOTES.md item 7), capped at
+/// Aligns every sequence. With `use_events` and at least three events, a sequence's period
+/// is the autocorrelation peak within [0.7, 1.4] x its median event interval (the events
+/// bound the period: a long recording cannot be given a multiple). `samples` = 0 takes C = round(T^b) (NOTES.md item 7), capped at
 /// kMaxDefaultSamples for finely sampled data. Uses each sequence's first
 /// event (Sequence::events) as its offset when `use_events`. With `average_cycles`, each row
 /// is the mean over all whole periods from the offset on (an extension; the paper takes one).

@@ -1,5 +1,6 @@
 #include "controllers/pattern/csv.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -58,11 +59,19 @@ bool parse_number(const std::string& cell, double* v) {
     *v = std::numeric_limits<double>::quiet_NaN();
     return true;
   }
+  // Decimal only: strtod would also read "0x1A" as 26.
+  if (c.find_first_of("xXpP") != std::string::npos) return false;
   const char* b = c.c_str();
   char* end = nullptr;
   errno = 0;
   *v = std::strtod(b, &end);
   return end == b + c.size() && errno != ERANGE;
+}
+
+std::string unquote(const std::string& s) {
+  std::string t = trim(s);
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') return t.substr(1, t.size() - 2);
+  return t;
 }
 
 std::string where(const std::string& path, int line, int col) {
@@ -82,16 +91,18 @@ std::string CsvTable::unit_of(int i) const {
   return file_units;
 }
 
-bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
-               std::string* error) {
+namespace {
+
+bool parse_stream(std::istream& in, const std::string& path, const std::vector<std::string>& keep,
+                  CsvTable* out, std::string* error) {
   *out = CsvTable{};
   out->path = path;
-  std::istringstream in(text);
   std::string line;
   int lineno = 0;
   bool have_header = false;
   std::vector<std::string> cells;
   std::vector<int> cols;
+  std::vector<char> stored;
   while (std::getline(in, line)) {
     ++lineno;
     std::string t = trim(line);
@@ -103,9 +114,17 @@ bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
     }
     split_cells(line, &cells, &cols);
     if (!have_header) {
+      if (cells.size() == 1)
+        for (auto [sep, name] : {std::pair{';', "';'"}, std::pair{'\t', "tabs"}})
+          if (line.find(sep) != std::string::npos) {
+            *error = where(path, lineno, 1) + "the header has no comma but " + name +
+                     ": this reader wants comma-separated values (convert the file, e.g. "
+                     "tr '" + (sep == ';' ? std::string(";") : std::string("\\t")) + "' ',')";
+            return false;
+          }
       for (const auto& c : cells) {
         std::string name, unit;
-        split_unit(c, &name, &unit);
+        split_unit(unquote(c), &name, &unit);
         if (name.empty()) {
           *error = where(path, lineno, cols[out->names.size()]) + "empty column name in the header";
           return false;
@@ -116,6 +135,8 @@ bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
         }
         out->names.push_back(name);
         out->units.push_back(unit);
+        stored.push_back(keep.empty() || stored.empty() ||
+                         std::find(keep.begin(), keep.end(), name) != keep.end());
       }
       out->columns.assign(out->names.size(), {});
       have_header = true;
@@ -133,9 +154,13 @@ bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
                  trim(cells[i]) + "' is not a number";
         return false;
       }
-      out->columns[i].push_back(v);
+      if (stored[i]) out->columns[i].push_back(v);
     }
     out->lines.push_back(lineno);
+  }
+  if (in.bad()) {
+    *error = path + ": read error after line " + std::to_string(lineno);
+    return false;
   }
   if (!have_header) {
     *error = path + ": no header row (the file is empty)";
@@ -144,15 +169,26 @@ bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
   return true;
 }
 
+}  // namespace
+
+bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
+               std::string* error) {
+  std::istringstream in(text);
+  return parse_stream(in, path, {}, out, error);
+}
+
 bool read_csv(const std::string& path, CsvTable* out, std::string* error) {
+  return read_csv(path, {}, out, error);
+}
+
+bool read_csv(const std::string& path, const std::vector<std::string>& keep, CsvTable* out,
+              std::string* error) {
   std::ifstream f(path, std::ios::binary);
   if (!f) {
     *error = path + ": cannot open the file";
     return false;
   }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_csv(ss.str(), path, out, error);
+  return parse_stream(f, path, keep, out, error);
 }
 
 }  // namespace sp::pattern

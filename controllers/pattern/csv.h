@@ -3,7 +3,9 @@
 // Units may be stated per column in the header ("r_knee[deg]" or "r_knee (deg)") or for the
 // whole file in a comment line before the header ("# units: deg"); lines starting with '#'
 // are comments. Cells "nan"/"NaN"/empty read as NaN, so that callers can report them by
-// column and row; any other non-number is an error naming file:line:col.
+// column and row; any other non-number (hexadecimal "0x1A" included) is an error naming
+// file:line:col. Header names may be double-quoted. A header that holds ';' or a tab but no
+// comma gets a hint that the reader wants commas.
 #pragma once
 
 #include <string>
@@ -21,7 +23,7 @@ struct CsvTable {
   std::vector<int> lines;                    ///< 1-based file line of every data row
 
   /// Number of data rows.
-  int rows() const { return columns.empty() ? 0 : static_cast<int>(columns[0].size()); }
+  int rows() const { return static_cast<int>(lines.size()); }
   /// Index of a column by name, -1 if absent.
   int find(const std::string& name) const;
   /// The unit of column i: its own, else the file's, else "".
@@ -32,7 +34,14 @@ struct CsvTable {
 bool parse_csv(const std::string& text, const std::string& path, CsvTable* out,
                std::string* error);
 
-/// Reads and parses a CSV file. False + *error ("path: cannot open ...") on failure.
+/// Reads and parses a CSV file line by line (the text is never held whole). False + *error
+/// ("path: cannot open ...") on failure.
 bool read_csv(const std::string& path, CsvTable* out, std::string* error);
+
+/// As read_csv, but stores only the columns named in `keep` (and the first column, time);
+/// the other columns are checked for structure only and their vectors stay empty. An
+/// empty `keep` stores every column. Saves memory on wide, long recordings.
+bool read_csv(const std::string& path, const std::vector<std::string>& keep, CsvTable* out,
+              std::string* error);
 
 }  // namespace sp::pattern

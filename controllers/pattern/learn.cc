@@ -51,6 +51,16 @@ std::optional<LearnedModel> learn(const std::vector<Sequence>& data, const Learn
         *error = s.source + ": no events in column '" + opt.event_column + "'";
         return std::nullopt;
       }
+  if (opt.styles > static_cast<int>(data.size())) {
+    *error = "--styles " + std::to_string(opt.styles) + " asks for more styles than the " +
+             std::to_string(data.size()) + " demonstrations can give (at most one per demonstration)";
+    return std::nullopt;
+  }
+  if (opt.samples < 0 || opt.samples > LearnOptions::kMaxSamples) {
+    *error = "--samples " + std::to_string(opt.samples) + " is out of range (1 to " +
+             std::to_string(LearnOptions::kMaxSamples) + ")";
+    return std::nullopt;
+  }
   AlignedData a;
   if (!align(data, opt.samples, use_events, &a, error, opt.average_cycles)) return std::nullopt;
   StyleFactorization f = factorize(a.cycles, opt.energy, opt.styles);
@@ -64,6 +74,7 @@ std::optional<LearnedModel> learn(const std::vector<Sequence>& data, const Learn
   rep.styles = J;
   rep.energy = f.energy;
   rep.energy_kept = f.energy_kept;
+  rep.warnings = a.warnings;
   std::vector<GpBasis> bases;
   ModelInfo info;
   for (int j = 0; j < J; ++j) {

@@ -21,7 +21,8 @@ struct LearnOptions {
   std::string units;                  ///< "deg"/"rad"; empty: as stated in the file
   std::string event_column;           ///< phase 0 at this column's first event (e.g. "r_hs")
   int restarts = 4;                   ///< GP hyperparameter restarts besides the first start
-  int samples = 0;                    ///< C; 0 = the shortest period, rounded (NOTES.md item 7)
+  int samples = 0;                    ///< C; 0 = the shortest period, rounded (NOTES.md item 7); <= kMaxSamples
+  static constexpr int kMaxSamples = 2000;  ///< GP cost grows as C^3: 2000 takes about a minute
   int table_points = 1024;            ///< phases of the fast table
   bool average_cycles = false;        ///< mean over all whole periods instead of one (extension)
   uint64_t seed = 1;                  ///< restart points
@@ -46,6 +47,7 @@ struct LearnReport {
   double energy_kept = 0.0;
   std::vector<GpFitResult> hyper;     ///< per basis
   std::vector<SequenceReport> sequences;
+  std::vector<std::string> warnings;  ///< plausibility warnings of the alignment (file named)
 };
 
 /// Reads demonstration files or run directories with the options' columns, units and event.

@@ -1,8 +1,5 @@
 #include "controllers/pattern/model_file.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -10,8 +7,11 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "engine/io/atomic_file.h"
 
 namespace sp::pattern {
 namespace {
@@ -22,7 +22,13 @@ std::vector<double> to_vec(const Eigen::MatrixXd& m) {  // column-major
   return std::vector<double>(m.data(), m.data() + m.size());
 }
 
-// Reads a numeric array of exactly n finite values from j[key]; throws a message.
+// Largest magnitude accepted in a model's arrays: the values are angles in rad and styles
+// of order one; anything near this is a damaged or foreign file, and would overflow the
+// estimators' sums of squares into infinities.
+constexpr double kMaxModelValue = 1e6;
+
+// Reads a numeric array of exactly n finite values, |v| <= kMaxModelValue, from j[key];
+// throws a message.
 std::vector<double> numbers(const json& j, const char* key, size_t n) {
   if (!j.contains(key) || !j[key].is_array()) throw std::runtime_error(std::string("missing array '") + key + "'");
   const json& a = j[key];
@@ -35,15 +41,23 @@ std::vector<double> numbers(const json& j, const char* key, size_t n) {
     if (!x.is_number()) throw std::runtime_error(std::string("array '") + key + "' holds a non-number");
     double d = x.get<double>();
     if (!std::isfinite(d)) throw std::runtime_error(std::string("array '") + key + "' holds a non-finite value");
+    if (std::abs(d) > kMaxModelValue)
+      throw std::runtime_error(std::string("array '") + key + "' holds " + std::to_string(d) +
+                               " (magnitude above 1e6: not a model of angles in rad)");
     v.push_back(d);
   }
   return v;
 }
 
-int positive_int(const json& j, const char* key) {
-  if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<int>() <= 0)
-    throw std::runtime_error(std::string("missing or non-positive integer '") + key + "'");
-  return j[key].get<int>();
+// A positive integer of at most `max` (read as 64 bits, so 2^32 + 6 does not wrap to 6).
+int positive_int(const json& j, const char* key, int64_t max = 1 << 24) {
+  if (!j.contains(key) || !j[key].is_number_integer())
+    throw std::runtime_error(std::string("missing or non-integer '") + key + "'");
+  if (j[key].is_number_unsigned() ? (j[key].get<uint64_t>() == 0 || j[key].get<uint64_t>() > static_cast<uint64_t>(max))
+                                  : (j[key].get<int64_t>() <= 0 || j[key].get<int64_t>() > max))
+    throw std::runtime_error(std::string("'") + key + "' = " + j[key].dump() + " is out of range (1 to " +
+                             std::to_string(max) + ")");
+  return static_cast<int>(j[key].get<int64_t>());
 }
 
 std::shared_ptr<const LearnedModel> from_json(const json& j) {
@@ -67,6 +81,10 @@ std::shared_ptr<const LearnedModel> from_json(const json& j) {
   info.provenance_json = j.contains("provenance") ? j["provenance"].dump() : "{}";
   std::vector<double> ph = numbers(j, "phases", C);
   Eigen::VectorXd phases = Eigen::Map<Eigen::VectorXd>(ph.data(), C);
+  for (int c = 0; c < C; ++c)
+    if (ph[c] < 0 || ph[c] >= 2 * std::numbers::pi || (c > 0 && !(ph[c] > ph[c - 1])))
+      throw std::runtime_error("'phases' must increase strictly within [0, 2 pi); value " + std::to_string(c + 1) +
+                               " is " + std::to_string(ph[c]));
   if (!j.contains("bases") || !j["bases"].is_array() || static_cast<int>(j["bases"].size()) != J)
     throw std::runtime_error("'bases' must hold " + std::to_string(J) + " entries");
   std::vector<GpBasis> bases;
@@ -191,30 +209,10 @@ std::shared_ptr<const LearnedModel> parse_model(const std::string& text, const s
 }
 
 bool save_model(const LearnedModel& m, const std::string& path, std::string* error) {
-  // A temporary name of our own, so that concurrent writers never share one.
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) {
-      *error = path + ": cannot write the model file";
-      return false;
-    }
-    f << serialize_model(m);
-    if (!f.flush()) {
-      *error = path + ": write failed";
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    *error = path + ": cannot rename the temporary file: " + ec.message();
-    return false;
-  }
-  return true;
+  std::string why;
+  if (io::write_file_atomic(path, serialize_model(m), &why)) return true;
+  *error = path + ": cannot write the model file: " + why;
+  return false;
 }
 
 std::shared_ptr<const LearnedModel> load_model(const std::string& path, std::string* error) {

@@ -1,6 +1,9 @@
 #include "controllers/pattern/period.h"
 
+#include <unsupported/Eigen/FFT>
+
 #include <cmath>
+#include <complex>
 #include <vector>
 
 namespace sp::pattern {
@@ -33,35 +36,55 @@ double refine_peak(const Eigen::VectorXd& r, int p, int w) {
 
 }  // namespace
 
+namespace {
+
+constexpr int kDirectMaxRows = 4096;
+
+// sum_d sum_n x_d[n] x_d[n + j] for j = 0..max_lag by FFT (zero-padded to a power of two
+// >= 2 L, so there is no wrap-around), one channel at a time to bound memory: two buffers of
+// N doubles and the summed power spectrum.
+Eigen::VectorXd lagged_sums_fft(const Eigen::MatrixXd& x, int max_lag) {
+  const Eigen::Index L = x.rows();
+  Eigen::Index N = 2;
+  while (N < 2 * L) N *= 2;
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<double> buf(static_cast<size_t>(N));
+  std::vector<std::complex<double>> spec(static_cast<size_t>(N / 2 + 1));
+  std::vector<double> power(spec.size(), 0.0);
+  for (Eigen::Index d = 0; d < x.cols(); ++d) {
+    std::fill(buf.begin(), buf.end(), 0.0);
+    for (Eigen::Index n = 0; n < L; ++n) buf[n] = x(n, d);
+    fft.fwd(spec.data(), buf.data(), N);
+    for (size_t k = 0; k < spec.size(); ++k) power[k] += std::norm(spec[k]);
+  }
+  for (size_t k = 0; k < spec.size(); ++k) spec[k] = power[k];
+  fft.inv(buf.data(), spec.data(), N);
+  return Eigen::Map<Eigen::VectorXd>(buf.data(), max_lag + 1);
+}
+
+}  // namespace
+
 Eigen::VectorXd autocorrelation(const Eigen::MatrixXd& y, int max_lag) {
   const int L = static_cast<int>(y.rows());
   Eigen::MatrixXd x = y.rowwise() - y.colwise().mean();
   Eigen::VectorXd r(max_lag + 1);
-  for (int j = 0; j <= max_lag; ++j) {
-    const int n = L - j;
-    double acc = 0.0;
-    for (int d = 0; d < x.cols(); ++d) acc += x.col(d).head(n).dot(x.col(d).segment(j, n));
-    r[j] = acc / n;
+  if (L > kDirectMaxRows) {
+    r = lagged_sums_fft(x, max_lag);
+    for (int j = 0; j <= max_lag; ++j) r[j] /= L - j;
+  } else {
+    for (int j = 0; j <= max_lag; ++j) {
+      const int n = L - j;
+      double acc = 0.0;
+      for (int d = 0; d < x.cols(); ++d) acc += x.col(d).head(n).dot(x.col(d).segment(j, n));
+      r[j] = acc / n;
+    }
   }
   if (r[0] > 0) r /= r[0];
   return r;
 }
 
-bool estimate_period(const Eigen::MatrixXd& y_in, double* period, std::string* error) {
-  // Long recordings (e.g. every 0.5 ms step of a run) are block-averaged to at most
-  // kMaxSamples rows first: the autocorrelation costs O(L^2 D), and block means keep the
-  // period (in blocks) while low-passing. The result is scaled back to input samples.
-  constexpr int kMaxSamples = 4096;
-  const int q = static_cast<int>((y_in.rows() + kMaxSamples - 1) / kMaxSamples);
-  if (q > 1) {
-    const Eigen::Index n = y_in.rows() / q;
-    Eigen::MatrixXd blocks(n, y_in.cols());
-    for (Eigen::Index i = 0; i < n; ++i) blocks.row(i) = y_in.middleRows(i * q, q).colwise().mean();
-    if (!estimate_period(blocks, period, error)) return false;
-    *period *= q;
-    return true;
-  }
-  const Eigen::MatrixXd& y = y_in;
+bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* error, double hint) {
   const int L = static_cast<int>(y.rows());
   if (L < 8) {
     *error = "too short for two periods (" + std::to_string(L) + " samples)";
@@ -89,18 +112,27 @@ bool estimate_period(const Eigen::MatrixXd& y_in, double* period, std::string* e
              "(too short for two periods, or not periodic)";
     return false;
   }
-  int p = peaks.front();
-  for (int j : peaks)
-    if (r[j] >= 0.85 * best) {
-      p = j;
-      break;
-    }
+  int p = -1;
+  if (hint > 0)
+    for (int j : peaks)
+      if (j >= 0.7 * hint && j <= 1.4 * hint && (p < 0 || r[j] > r[p])) p = j;
+  if (p < 0) {
+    p = peaks.front();
+    for (int j : peaks)
+      if (r[j] >= 0.85 * best) {
+        p = j;
+        break;
+      }
+  }
   const int w = std::max(1, p / 10);  // a tenth of a period each side
   const double t1 = refine_peak(r, p, w);
-  // Least squares through the peaks near k * t1, weighted by the overlap (L - lag).
+  // Least squares through the peaks near k * T, weighted by the overlap (L - lag); each
+  // peak is looked for near k times the estimate so far, so that a small error of t1 does
+  // not walk the search off the peaks of a long recording (at most 64 peaks).
   double num = 0.0, den = 0.0;
-  for (int k = 1;; ++k) {
-    int c = static_cast<int>(std::lround(k * t1));
+  for (int k = 1; k <= 64; ++k) {
+    const double t_now = den > 0 ? num / den : t1;
+    int c = static_cast<int>(std::lround(k * t_now));
     if (c + 3 > max_lag) break;
     int q = c;
     for (int j = std::max(1, c - 2); j <= c + 2; ++j)

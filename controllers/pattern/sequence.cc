@@ -37,7 +37,9 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
     run_dir = true;
   }
   CsvTable t;
-  if (!read_csv(path, &t, error)) return false;
+  std::vector<std::string> keep = opt.columns;
+  if (!keep.empty() && !opt.event_column.empty()) keep.push_back(opt.event_column);
+  if (!read_csv(path, keep, &t, error)) return false;
   if (t.names.size() < 2) {
     *error = path + ": needs a time column and at least one joint column";
     return false;
@@ -47,25 +49,39 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
     *error = path + ": only " + std::to_string(L) + " rows; too short for two periods";
     return false;
   }
-  // Time column: uniform and increasing.
+  // Time column: uniform and increasing. Each step is compared with the median step, so a
+  // gap is reported at its own line.
   const auto& time = t.columns[0];
+  std::vector<double> steps(L - 1);
+  for (int i = 1; i < L; ++i) steps[i - 1] = time[i] - time[i - 1];
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double median_step = steps[steps.size() / 2];
+  std::vector<double>().swap(steps);
   const double dt = (time[L - 1] - time[0]) / (L - 1);
-  if (!(dt > 0.0) || !std::isfinite(dt)) {
+  if (!(median_step > 0.0) || !std::isfinite(median_step) || !(dt > 0.0) || !std::isfinite(dt)) {
     *error = path + ": column '" + t.names[0] + "' (time) does not increase";
     return false;
   }
   for (int i = 1; i < L; ++i) {
     double step = time[i] - time[i - 1];
-    if (!std::isfinite(step) || std::abs(step - dt) > 0.01 * dt + 1e-9) {
+    if (!std::isfinite(step) || std::abs(step - median_step) > 0.01 * median_step + 1e-9) {
       *error = path + ":" + std::to_string(t.lines[i]) + ": column '" + t.names[0] +
                "' (time) is not uniformly sampled (step " + std::to_string(step) +
-               " s, mean " + std::to_string(dt) + " s)";
+               " s after the previous row, the usual step is " + std::to_string(median_step) + " s)";
       return false;
     }
   }
+  Sequence s;
+  s.source = path_in;
+  s.dt = dt;
+  if (dt >= 0.1)
+    s.warnings.push_back(path + ": column '" + t.names[0] + "' (time) steps by " + std::to_string(dt) +
+                         " per row: if it holds frame numbers or milliseconds, convert it to seconds "
+                         "(a motion recording samples at 10 Hz or faster)");
   // Channels.
   std::vector<int> idx;
-  if (!opt.columns.empty()) {
+  const bool picked = opt.columns.empty();
+  if (!picked) {
     for (const auto& c : opt.columns) {
       int i = t.find(c);
       if (i < 0) {
@@ -82,10 +98,9 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
       return false;
     }
   }
-  Sequence s;
-  s.source = path_in;
-  s.dt = dt;
   s.y.resize(L, static_cast<int>(idx.size()));
+  std::vector<double> range_deg(idx.size(), 0.0);
+  std::vector<bool> in_deg(idx.size(), false);
   for (size_t k = 0; k < idx.size(); ++k) {
     const int i = idx[k];
     const std::string& name = t.names[i];
@@ -106,14 +121,34 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
       *error = path + ": column '" + name + "': unit '" + unit + "' is not an angle (deg or rad)";
       return false;
     }
+    double lo = INFINITY, hi = -INFINITY;
+    int worst = 0;
     for (int r = 0; r < L; ++r) {
       double v = t.columns[i][r];
       if (!std::isfinite(v)) {
         *error = path + ":" + std::to_string(t.lines[r]) + ": column '" + name + "' is NaN";
         return false;
       }
-      s.y(r, static_cast<int>(k)) = v * scale;
+      const double a = v * scale;
+      if (r == 0 || std::abs(a) > std::abs(s.y(worst, static_cast<int>(k)))) worst = r;
+      s.y(r, static_cast<int>(k)) = a;
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
     }
+    const double peak = std::abs(s.y(worst, static_cast<int>(k)));
+    if (peak > 2 * std::numbers::pi) {
+      std::string what = path + ":" + std::to_string(t.lines[worst]) + ": column '" + name + "' reaches " +
+                         std::to_string(t.columns[i][worst]) + " " + unit + ", more than a full turn: not a joint angle";
+      if (picked) {
+        *error = what + " (a force or a position?); choose the angle columns with --columns" +
+                 (unit == "rad" ? ", or check the units (deg read as rad?)" : "");
+        return false;
+      }
+      s.warnings.push_back(what + (unit == "rad" ? " (is it in deg, read as rad?)" : ""));
+    }
+    range_deg[k] = (hi - lo) * 180.0 / std::numbers::pi;
+    in_deg[k] = unit == "deg";
+    if (!t.columns[i].empty()) std::vector<double>().swap(t.columns[i]);  // free as we go
     s.columns.push_back(name);
   }
   // A joint held still in a demonstration (an arm in a walking style, say) is data, not an
@@ -123,6 +158,20 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
     *error = path + ": every column is constant (nothing moves in this demonstration)";
     return false;
   }
+  // Units: a column in rad read as deg moves 57 times less than it should.
+  double widest = 0.0;
+  for (size_t k = 0; k < idx.size(); ++k) widest = std::max(widest, range_deg[k]);
+  if (widest < 2.0 && std::all_of(in_deg.begin(), in_deg.end(), [](bool d) { return d; })) {
+    s.warnings.push_back(path + ": every column moves less than 2 deg peak to peak (widest: '" +
+                         s.columns[std::max_element(range_deg.begin(), range_deg.end()) - range_deg.begin()] +
+                         "', " + std::to_string(widest) + " deg): is the file in rad, read as deg?");
+  } else if (widest > 10.0) {
+    for (size_t k = 0; k < idx.size(); ++k)
+      if (in_deg[k] && !held[k] && range_deg[k] < 1.0)
+        s.warnings.push_back(path + ": column '" + s.columns[k] + "' moves only " + std::to_string(range_deg[k]) +
+                             " deg peak to peak while others move up to " + std::to_string(widest) +
+                             " deg: is it in rad, read as deg?");
+  }
   if (!opt.event_column.empty()) {
     int e = t.find(opt.event_column);
     if (e < 0) {
@@ -130,14 +179,45 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
       return false;
     }
     for (int r = 0; r < L; ++r)
-      if (t.columns[e][r] != 0.0 && std::isfinite(t.columns[e][r])) s.events.push_back(r);
+      if (t.columns[e][r] != 0.0 && std::isfinite(t.columns[e][r])) {
+        if (!s.events.empty() && s.events.back() == r - 1) {
+          *error = path + ":" + std::to_string(t.lines[r]) + ": event column '" + opt.event_column +
+                   "' is nonzero on adjacent rows (lines " + std::to_string(t.lines[r - 1]) + " and " +
+                   std::to_string(t.lines[r]) + "): an event marks one sample; is it a contact flag?";
+          return false;
+        }
+        s.events.push_back(r);
+      }
     if (s.events.empty()) {
       *error = path + ": event column '" + opt.event_column + "' has no events";
       return false;
     }
   }
+  s.lines = std::move(t.lines);
+  const double med = median_event_interval(s);
+  int odd = 0;
+  for (size_t k = 1; k < s.events.size(); ++k) {
+    const double gap = s.events[k] - s.events[k - 1];
+    if (std::abs(gap - med) <= 0.4 * med) continue;
+    if (++odd <= 3)
+      s.warnings.push_back(path + ":" + std::to_string(s.lines[s.events[k]]) + ": event column '" +
+                           opt.event_column + "': " + std::to_string(static_cast<int>(gap)) +
+                           " samples since the previous event (line " + std::to_string(s.lines[s.events[k - 1]]) +
+                           "), the median is " + std::to_string(med) + (gap > med ? ": a missed event?" : ": an extra event?"));
+  }
+  if (odd > 3)
+    s.warnings.push_back(path + ": event column '" + opt.event_column + "': " + std::to_string(odd) +
+                         " intervals off the median by more than 40 % in all");
   *out = std::move(s);
   return true;
+}
+
+double median_event_interval(const Sequence& s) {
+  if (s.events.size() < 2) return 0.0;
+  std::vector<double> gaps;
+  for (size_t k = 1; k < s.events.size(); ++k) gaps.push_back(s.events[k] - s.events[k - 1]);
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  return gaps[gaps.size() / 2];
 }
 
 std::vector<bool> constant_channels(const Sequence& s) {
