@@ -28,7 +28,7 @@ struct EstimateArgs {
   std::vector<std::string> columns;
   int styles = 0;
   double R = -1, lambda = -1, forget_time = -1, pull = -1, error_time = -1, predict = 0.0, from = -1.0;
-  double omega0 = -1, phi0 = 0.0;
+  double omega0 = -1, phi0 = 0.0, gate = -1;
   bool no_acquire = false, no_tune = false;
 };
 
@@ -75,6 +75,7 @@ bool apply_overrides(const EstimateArgs& a, estimation::RecordedOptions* ro, std
     ro->em.omega0_from_model = ro->afo_omega0_from_model = false;
   }
   ro->em.phi0 = a.phi0;
+  if (a.gate >= 0) ro->em.gate_sigma = a.gate;
   ro->em.acquire = !a.no_acquire;
   return true;
 }
@@ -255,6 +256,9 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--initial-phase", a->phi0, "initial phase [rad] (used with --no-acquire)")
       ->check(number_in(-1e6, 1e6));
   sub->add_flag("--no-acquire", a->no_acquire, "no global phase search / re-lock");
+  sub->add_option("--gate", a->gate,
+                  "outlier gate [standard deviations of the innovation statistic] (default 6; 0: off)")
+      ->check(number_in(0, 100));
   sub->add_option("--units", a->units, "deg | rad, when the file does not state them")
       ->check(CLI::IsMember({"deg", "rad"}));
   sub->add_option("--truth", a->truth, "event (heel-strike) column: print the phase RMSE");
@@ -284,6 +288,7 @@ void add_estimate_command(CLI::App& app, int* exit_code) {
         if (a->error_time >= 0) cmd += " --error-time " + num(a->error_time);
         if (a->forget_time > 0) cmd += " --forget-time " + num(a->forget_time);
         if (a->lambda >= 0) cmd += " --lambda " + num(a->lambda);
+        if (a->gate >= 0) cmd += " --gate " + num(a->gate);
         if (!a->output.empty()) cmd += " -o " + a->output;
         *exit_code = run_table(*a, cmd);
       } else {

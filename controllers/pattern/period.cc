@@ -126,12 +126,13 @@ bool estimate_period(const Eigen::MatrixXd& y, double* period, std::string* erro
   }
   const int w = std::max(1, p / 10);  // a tenth of a period each side
   const double t1 = refine_peak(r, p, w);
-  // Least squares through the peaks near k * T, weighted by the overlap (L - lag); each
-  // peak is looked for near k times the estimate so far, so that a small error of t1 does
-  // not walk the search off the peaks of a long recording (at most 64 peaks).
+  // Least squares through the peaks near k * T, weighted by the overlap (L - lag). Past the
+  // 16th peak (long recordings only) each is looked for near k times the estimate so far,
+  // so that a small error of t1 does not walk the +-2 sample search off the peaks; at most
+  // 64 peaks.
   double num = 0.0, den = 0.0;
   for (int k = 1; k <= 64; ++k) {
-    const double t_now = den > 0 ? num / den : t1;
+    const double t_now = k > 16 && den > 0 ? num / den : t1;
     int c = static_cast<int>(std::lround(k * t_now));
     if (c + 3 > max_lag) break;
     int q = c;

@@ -91,6 +91,49 @@ TEST(ModelFile, ColumnsThatDoNotMatchTheSceneAreNamed) {
   EXPECT_THAT(err, HasSubstr("3 channels"));
 }
 
+// The model text with one edit of its payload and a checksum that matches again (a file
+// that is intact as bytes but wrong as a model).
+std::string edited(const std::string& from, const std::string& to, size_t count = 1) {
+  std::string t = text();
+  size_t nl2 = t.find('\n', t.find('\n') + 1);
+  std::string payload = t.substr(nl2 + 1);
+  size_t at = payload.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return t;
+  payload.replace(at, from.size() * count, to);
+  char head[128];
+  std::snprintf(head, sizeof head, "%s %d\npayload %zu fnv1a64 %016llx\n", kModelMagic, kModelFormatVersion,
+                payload.size(), static_cast<unsigned long long>(fnv1a64(payload)));
+  return head + payload;
+}
+
+TEST(ModelFile, ContentOutOfRangeIsRefusedThoughTheChecksumMatches) {
+  std::string err;
+  ASSERT_TRUE(parse_model(edited("\"channels\": 3", "\"channels\": 3"), "same.model", &err)) << err;
+  // 2^32 + 3 channels read as int would wrap to 3.
+  EXPECT_FALSE(parse_model(edited("\"channels\": 3", "\"channels\": 4294967299"), "wrap.model", &err));
+  EXPECT_THAT(err, HasSubstr("'channels' = 4294967299 is out of range"));
+  EXPECT_FALSE(parse_model(edited("\"styles\": 2", "\"styles\": -2"), "neg.model", &err));
+  EXPECT_THAT(err, HasSubstr("'styles' = -2 is out of range"));
+  // Every phase 0 (the phase grid lost).
+  {
+    std::string t = text();
+    size_t a = t.find("\"phases\": [") + 10, b = t.find(']', a);
+    const int C = small_model().info().samples;
+    std::string zeros = "[0";
+    for (int c = 1; c < C; ++c) zeros += ",0";
+    EXPECT_FALSE(parse_model(edited(t.substr(a, b - a + 1), zeros + "]"), "zero.model", &err));
+    EXPECT_THAT(err, HasSubstr("'phases' must increase strictly"));
+  }
+  // A huge but finite value: the estimators' sums of squares would overflow into NaN.
+  {
+    std::string t = text();
+    size_t a = t.find("\"values\":["), b = t.find(',', a);
+    EXPECT_FALSE(parse_model(edited(t.substr(a, b - a), "\"values\":[1e300"), "huge.model", &err));
+  }
+  EXPECT_THAT(err, HasSubstr("magnitude above 1e6"));
+}
+
 TEST(ModelFile, SaveLoadAndCacheShareOneModel) {
   const std::string path = testing::temp_path("sp_model_file_test.model");
   std::string err;
