@@ -104,10 +104,13 @@ bool StylePhaseEm::update(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   if (y.size() != model_.channels() || !finite(y) || !(dt > 0) || !std::isfinite(dt)) return false;
   ws.resize(model_.channels(), model_.styles());
   const EmLayout& L = layout_;
-  // Rejected for gate_reset_time: the data has changed, not glitched; start over on it.
-  bool reacquire = s[L.rejected_time] >= cfg_.gate_reset_time;
-  if (reacquire) {
+  // Rejected for gate_reset_time: the data may have changed rather than glitched. Start over
+  // (phase search, mean style, wide covariance) at every sample until one passes the gate
+  // against the restarted state; a sentinel that goes on fits no phase and stays rejected.
+  const bool resetting = cfg_.gate_sigma > 0 && s[L.rejected_time] >= cfg_.gate_reset_time;
+  if (resetting) {
     s[L.init] = 0.0;
+    s[L.p00] = cfg_.sd_phi0 * cfg_.sd_phi0;
     s[L.p11] = cfg_.sd_omega0 * cfg_.sd_omega0;
     s[L.p01] = 0.0;
     for (int j = 0; j < L.J; ++j) s[L.w + j] = mean_style_[j];
@@ -117,7 +120,7 @@ bool StylePhaseEm::update(std::span<double> s, const Eigen::Ref<const Eigen::Vec
   if (cfg_.acquire && s[L.init] == 0.0) acquire_initial_phase(s, y, ws);
   s[L.init] = 1.0;
   double nis = 0.0;
-  const bool accepted = e_step(s, y, dt, ws, cfg_.gate_sigma > 0 && !reacquire, &nis);
+  const bool accepted = e_step(s, y, dt, ws, cfg_.gate_sigma > 0, &nis);
   if (accepted) {
     s[L.rejected_time] = 0.0;
     m_step(s, y, dt, ws);
@@ -135,7 +138,7 @@ bool StylePhaseEm::update(std::span<double> s, const Eigen::Ref<const Eigen::Vec
     *out = output(s);
     out->nis = nis;
     out->rejected = !accepted;
-    out->reacquired = reacquire;
+    out->reacquired = resetting && accepted;
   }
   return true;
 }

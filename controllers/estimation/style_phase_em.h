@@ -78,9 +78,10 @@ struct EmConfig {
   /// A sensor glitch (a -999999 sentinel, a 1e10 spike) so costs one sample instead of the
   /// trial. 0 switches the gate off.
   double gate_sigma = 6.0;
-  /// After this long with every sample rejected [s] the data is taken as changed, not
-  /// glitched: the estimator re-acquires (phase search, mean style, wide covariance) on the
-  /// next sample and accepts it.
+  /// After this long with every sample rejected [s] the data may have changed rather than
+  /// glitched: the estimator restarts (phase search, mean style, wide covariance) at every
+  /// sample until one passes the gate against the restarted state, so a lasting change is
+  /// followed while a sentinel that goes on (a dropout) stays rejected.
   double gate_reset_time = 0.5;
 };
 

@@ -167,7 +167,7 @@ bool load_sequence(const std::string& path_in, const SequenceOptions& opt, Seque
                          "', " + std::to_string(widest) + " deg): is the file in rad, read as deg?");
   } else if (widest > 10.0) {
     for (size_t k = 0; k < idx.size(); ++k)
-      if (in_deg[k] && !held[k] && range_deg[k] < 1.0)
+      if (in_deg[k] && !held[k] && range_deg[k] < 2.5)
         s.warnings.push_back(path + ": column '" + s.columns[k] + "' moves only " + std::to_string(range_deg[k]) +
                              " deg peak to peak while others move up to " + std::to_string(widest) +
                              " deg: is it in rad, read as deg?");

@@ -42,7 +42,7 @@ struct SequenceOptions {
 /// not an event), and, for columns picked automatically (no `columns`), values beyond a full
 /// turn (2 pi rad: not a joint angle, e.g. a force). A single constant column is kept (a
 /// joint held still is part of a style; see constant_channels). Warnings (Sequence::warnings)
-/// for: a named column beyond a full turn, a column in deg that moves less than 1 deg while
+/// for: a named column beyond a full turn, a column in deg that moves less than 2.5 deg while
 /// another moves more than 10 (or every column less than 2 deg: rad read as deg?), a sampling
 /// interval of 0.1 s or more (frame numbers or milliseconds as time?), and event intervals
 /// off the median by more than 40 % (a missed or extra event).

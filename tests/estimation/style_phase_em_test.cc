@@ -337,6 +337,61 @@ TEST(StylePhaseEm, StaysFiniteOnIllConditionedModelAndHugeInputs) {
   EXPECT_LE(o.omega, em.config().omega_max);
 }
 
+// Issue 18: one sensor glitch pinned omega at its guard for the rest of a trial. The
+// outlier gate rejects it (the filter only predicts there) and flags that one sample.
+struct GatedRun {
+  Trace tr;
+  std::vector<int> rejected, reacquired;
+};
+GatedRun run_gated(const StylePhaseEm& em, const testing::SyntheticGait& g, double dt) {
+  std::vector<double> s(em.state_size());
+  em.init(s);
+  EmWorkspace ws;
+  GatedRun r;
+  for (size_t i = 0; i < g.t.size(); ++i) {
+    EmOutput o;
+    EXPECT_TRUE(em.update(s, g.y[i], dt, ws, &o));
+    for (double v : s) EXPECT_TRUE(std::isfinite(v)) << "row " << i;
+    r.tr.phase.push_back(o.phase);
+    if (o.rejected) r.rejected.push_back(static_cast<int>(i));
+    if (o.reacquired) r.reacquired.push_back(static_cast<int>(i));
+  }
+  return r;
+}
+
+TEST(StylePhaseEm, AGlitchIsRejectedAndCostsOneSample) {
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  for (double glitch : {-999999.0, 1e10, 1e300}) {
+    auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi)}}, {{0}, {style_a(m)}}, 0.05);
+    g.y[1000](2) = glitch;   // t = 10 s, one channel
+    EmConfig cfg;
+    GatedRun gated = run_gated(StylePhaseEm(m, cfg), g, dt);
+    EXPECT_EQ(gated.rejected, std::vector<int>{1000}) << glitch;
+    EXPECT_TRUE(gated.reacquired.empty());
+    EXPECT_LT(max_error(g, gated.tr, 5.0, 20.0), 3.0) << glitch;
+    if (glitch > 1e20) continue;   // without the gate this one overflows
+    cfg.gate_sigma = 0.0;          // the same data without the gate
+    GatedRun plain = run_gated(StylePhaseEm(m, cfg), g, dt);
+    EXPECT_TRUE(plain.rejected.empty());
+    EXPECT_GT(max_error(g, plain.tr, 10.0, 20.0), 3 * max_error(g, gated.tr, 10.0, 20.0)) << glitch;
+  }
+}
+
+TEST(StylePhaseEm, ALastingDropoutReacquiresAndRecovers) {
+  // 0.8 s of a -999999 sentinel on every channel (a sensor unplugged), then data again.
+  FourierModel m(8, 3);
+  const double dt = 0.01;
+  auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi)}}, {{0}, {style_a(m)}}, 0.05);
+  for (int i = 1000; i < 1080; ++i) g.y[i].setConstant(-999999.0);
+  GatedRun r = run_gated(StylePhaseEm(m, {}), g, dt);
+  ASSERT_FALSE(r.rejected.empty());
+  EXPECT_EQ(r.rejected.front(), 1000);
+  EXPECT_LT(r.rejected.back(), 1080);
+  EXPECT_GE(r.reacquired.size(), 1u);   // after gate_reset_time (0.5 s) of rejections
+  EXPECT_LT(max_error(g, r.tr, 12.0, 20.0), 3.0);
+}
+
 TEST(StylePhaseEm, OmegaGuardHoldsWhenTheSignalStops) {
   FourierModel m(6, 2);
   EmConfig cfg;

@@ -5,10 +5,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "controllers/pattern/learn.h"
+#include "engine/io/atomic_file.h"
 #include "tests/pattern/synthetic.h"
 
 namespace sp::pattern {
@@ -132,6 +138,40 @@ TEST(ModelFile, ContentOutOfRangeIsRefusedThoughTheChecksumMatches) {
     EXPECT_FALSE(parse_model(edited(t.substr(a, b - a), "\"values\":[1e300"), "huge.model", &err));
   }
   EXPECT_THAT(err, HasSubstr("magnitude above 1e6"));
+}
+
+TEST(ModelFile, ATerminatedWriteLeavesNoTemporaryFile) {
+  // Issue 18: a SIGTERM during a large write left OUT.csv.tmp.PID forever. The child is
+  // terminated in the middle of writing (the writer sends the signal itself).
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::temp_path("sigterm_dir"));
+  fs::create_directories(dir);
+  const std::string out = (dir / "out.csv").string();
+  pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::string err;
+    io::write_file_atomic(out, [](std::FILE* f) {
+      std::fputs("t,phase\n0,0\n", f);
+      std::fflush(f);
+      ::kill(::getpid(), SIGTERM);
+      return true;
+    }, &err);
+    ::_exit(0);   // not reached: SIGTERM ends the child
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the child should end by the signal";
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(dir)) ADD_FAILURE() << "left behind: " << e.path();
+  // save_model writes through the same function: a finished write leaves only the model.
+  std::string err;
+  ASSERT_TRUE(save_model(small_model(), out, &err)) << err;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path() == out;
+  EXPECT_EQ(files, 1);
+  fs::remove_all(dir);
 }
 
 TEST(ModelFile, SaveLoadAndCacheShareOneModel) {
