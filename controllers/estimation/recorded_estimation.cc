@@ -110,7 +110,9 @@ bool estimate_recorded(const pattern::ObservationModel& model, const pattern::Se
     return false;
   }
   RecordedEstimate r;
-  for (int i = 0; i < seq.y.rows(); ++i) r.t.push_back(i * seq.dt);
+  const size_t L = static_cast<size_t>(seq.y.rows());
+  for (auto* v : {&r.t, &r.phase, &r.omega, &r.phase_pred}) v->reserve(L);
+  for (size_t i = 0; i < L; ++i) r.t.push_back(static_cast<double>(i) * seq.dt);
   try {
     switch (opt.method) {
       case Method::Em: run_em(model, seq, opt, &r); break;

@@ -93,8 +93,21 @@ std::string CsvTable::unit_of(int i) const {
 
 namespace {
 
+// Lines in a file (a fast pre-pass, so the columns are allocated once at their size instead of
+// growing by doubling: a wide, long recording would otherwise briefly need twice its memory).
+size_t count_lines(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::vector<char> buf(1 << 20);
+  size_t n = 0;
+  while (f) {
+    f.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    n += static_cast<size_t>(std::count(buf.data(), buf.data() + f.gcount(), '\n'));
+  }
+  return n + 1;
+}
+
 bool parse_stream(std::istream& in, const std::string& path, const std::vector<std::string>& keep,
-                  CsvTable* out, std::string* error) {
+                  CsvTable* out, std::string* error, size_t rows_hint = 0) {
   *out = CsvTable{};
   out->path = path;
   std::string line;
@@ -139,6 +152,9 @@ bool parse_stream(std::istream& in, const std::string& path, const std::vector<s
                          std::find(keep.begin(), keep.end(), name) != keep.end());
       }
       out->columns.assign(out->names.size(), {});
+      for (size_t i = 0; i < stored.size(); ++i)
+        if (stored[i]) out->columns[i].reserve(rows_hint);
+      out->lines.reserve(rows_hint);
       have_header = true;
       continue;
     }
@@ -188,7 +204,7 @@ bool read_csv(const std::string& path, const std::vector<std::string>& keep, Csv
     *error = path + ": cannot open the file";
     return false;
   }
-  return parse_stream(f, path, keep, out, error);
+  return parse_stream(f, path, keep, out, error, count_lines(path));
 }
 
 }  // namespace sp::pattern

@@ -22,7 +22,7 @@ struct LearnOptions {
   std::string event_column;           ///< phase 0 at this column's first event (e.g. "r_hs")
   int restarts = 4;                   ///< GP hyperparameter restarts besides the first start
   int samples = 0;                    ///< C; 0 = the shortest period, rounded (NOTES.md item 7); <= kMaxSamples
-  static constexpr int kMaxSamples = 2000;  ///< GP cost grows as C^3: 2000 takes about a minute
+  static constexpr int kMaxSamples = 1000;  ///< the GP fit costs O(C^3) per evaluation
   int table_points = 1024;            ///< phases of the fast table
   bool average_cycles = false;        ///< mean over all whole periods instead of one (extension)
   uint64_t seed = 1;                  ///< restart points

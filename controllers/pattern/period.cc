@@ -40,11 +40,11 @@ namespace {
 
 constexpr int kDirectMaxRows = 4096;
 
-// sum_d sum_n x_d[n] x_d[n + j] for j = 0..max_lag by FFT (zero-padded to a power of two
+// sum_d sum_n x_d[n] x_d[n + j] (x = y - mean) for j = 0..max_lag by FFT (zero-padded to a power of two
 // >= 2 L, so there is no wrap-around), one channel at a time to bound memory: two buffers of
 // N doubles and the summed power spectrum.
-Eigen::VectorXd lagged_sums_fft(const Eigen::MatrixXd& x, int max_lag) {
-  const Eigen::Index L = x.rows();
+Eigen::VectorXd lagged_sums_fft(const Eigen::MatrixXd& y, const Eigen::RowVectorXd& mean, int max_lag) {
+  const Eigen::Index L = y.rows();
   Eigen::Index N = 2;
   while (N < 2 * L) N *= 2;
   Eigen::FFT<double> fft;
@@ -52,9 +52,9 @@ Eigen::VectorXd lagged_sums_fft(const Eigen::MatrixXd& x, int max_lag) {
   std::vector<double> buf(static_cast<size_t>(N));
   std::vector<std::complex<double>> spec(static_cast<size_t>(N / 2 + 1));
   std::vector<double> power(spec.size(), 0.0);
-  for (Eigen::Index d = 0; d < x.cols(); ++d) {
+  for (Eigen::Index d = 0; d < y.cols(); ++d) {
     std::fill(buf.begin(), buf.end(), 0.0);
-    for (Eigen::Index n = 0; n < L; ++n) buf[n] = x(n, d);
+    for (Eigen::Index n = 0; n < L; ++n) buf[n] = y(n, d) - mean[d];   // mean removed here: no copy of y
     fft.fwd(spec.data(), buf.data(), N);
     for (size_t k = 0; k < spec.size(); ++k) power[k] += std::norm(spec[k]);
   }
@@ -67,12 +67,13 @@ Eigen::VectorXd lagged_sums_fft(const Eigen::MatrixXd& x, int max_lag) {
 
 Eigen::VectorXd autocorrelation(const Eigen::MatrixXd& y, int max_lag) {
   const int L = static_cast<int>(y.rows());
-  Eigen::MatrixXd x = y.rowwise() - y.colwise().mean();
+  const Eigen::RowVectorXd mean = y.colwise().mean();
   Eigen::VectorXd r(max_lag + 1);
   if (L > kDirectMaxRows) {
-    r = lagged_sums_fft(x, max_lag);
+    r = lagged_sums_fft(y, mean, max_lag);
     for (int j = 0; j <= max_lag; ++j) r[j] /= L - j;
   } else {
+    Eigen::MatrixXd x = y.rowwise() - mean;
     for (int j = 0; j <= max_lag; ++j) {
       const int n = L - j;
       double acc = 0.0;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -25,6 +26,8 @@ constexpr double kPi = std::numbers::pi;
 struct Trace {
   std::vector<double> phase, omega, style_err, sd_phase;
   std::vector<bool> converged;
+  std::vector<int> rejected, reacquired;   // rows flagged by the outlier gate
+  int nonfinite_states = 0;
 };
 
 Trace run(const StylePhaseEm& em, const testing::SyntheticGait& g, double dt) {
@@ -40,6 +43,9 @@ Trace run(const StylePhaseEm& em, const testing::SyntheticGait& g, double dt) {
     tr.style_err.push_back((em.style(s) - g.w[i]).norm() / g.w[i].norm());
     tr.converged.push_back(o.converged);
     tr.sd_phase.push_back(std::sqrt(o.var_phase));
+    if (o.rejected) tr.rejected.push_back(static_cast<int>(i));
+    if (o.reacquired) tr.reacquired.push_back(static_cast<int>(i));
+    tr.nonfinite_states += !std::all_of(s.begin(), s.end(), [](double v) { return std::isfinite(v); });
   }
   return tr;
 }
@@ -339,26 +345,8 @@ TEST(StylePhaseEm, StaysFiniteOnIllConditionedModelAndHugeInputs) {
 
 // Issue 18: one sensor glitch pinned omega at its guard for the rest of a trial. The
 // outlier gate rejects it (the filter only predicts there) and flags that one sample.
-struct GatedRun {
-  Trace tr;
-  std::vector<int> rejected, reacquired;
-};
-GatedRun run_gated(const StylePhaseEm& em, const testing::SyntheticGait& g, double dt) {
-  std::vector<double> s(em.state_size());
-  em.init(s);
-  EmWorkspace ws;
-  GatedRun r;
-  for (size_t i = 0; i < g.t.size(); ++i) {
-    EmOutput o;
-    EXPECT_TRUE(em.update(s, g.y[i], dt, ws, &o));
-    for (double v : s) EXPECT_TRUE(std::isfinite(v)) << "row " << i;
-    r.tr.phase.push_back(o.phase);
-    if (o.rejected) r.rejected.push_back(static_cast<int>(i));
-    if (o.reacquired) r.reacquired.push_back(static_cast<int>(i));
-  }
-  return r;
-}
-
+// Issue 18: one sensor glitch pinned omega at its guard for the rest of a trial. The
+// outlier gate rejects it (the filter only predicts there) and flags that one sample.
 TEST(StylePhaseEm, AGlitchIsRejectedAndCostsOneSample) {
   FourierModel m(8, 3);
   const double dt = 0.01;
@@ -366,15 +354,16 @@ TEST(StylePhaseEm, AGlitchIsRejectedAndCostsOneSample) {
     auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi)}}, {{0}, {style_a(m)}}, 0.05);
     g.y[1000](2) = glitch;   // t = 10 s, one channel
     EmConfig cfg;
-    GatedRun gated = run_gated(StylePhaseEm(m, cfg), g, dt);
+    Trace gated = run(StylePhaseEm(m, cfg), g, dt);
+    EXPECT_EQ(gated.nonfinite_states, 0);
     EXPECT_EQ(gated.rejected, std::vector<int>{1000}) << glitch;
     EXPECT_TRUE(gated.reacquired.empty());
-    EXPECT_LT(max_error(g, gated.tr, 5.0, 20.0), 3.0) << glitch;
+    EXPECT_LT(max_error(g, gated, 5.0, 20.0), 3.0) << glitch;
     if (glitch > 1e20) continue;   // without the gate this one overflows
     cfg.gate_sigma = 0.0;          // the same data without the gate
-    GatedRun plain = run_gated(StylePhaseEm(m, cfg), g, dt);
+    Trace plain = run(StylePhaseEm(m, cfg), g, dt);
     EXPECT_TRUE(plain.rejected.empty());
-    EXPECT_GT(max_error(g, plain.tr, 10.0, 20.0), 3 * max_error(g, gated.tr, 10.0, 20.0)) << glitch;
+    EXPECT_GT(max_error(g, plain, 10.0, 20.0), 3 * max_error(g, gated, 10.0, 20.0)) << glitch;
   }
 }
 
@@ -384,12 +373,13 @@ TEST(StylePhaseEm, ALastingDropoutReacquiresAndRecovers) {
   const double dt = 0.01;
   auto g = make_gait(m, 20.0, dt, {{0}, {scalar(2 * kPi)}}, {{0}, {style_a(m)}}, 0.05);
   for (int i = 1000; i < 1080; ++i) g.y[i].setConstant(-999999.0);
-  GatedRun r = run_gated(StylePhaseEm(m, {}), g, dt);
+  Trace r = run(StylePhaseEm(m, {}), g, dt);
+  EXPECT_EQ(r.nonfinite_states, 0);
   ASSERT_FALSE(r.rejected.empty());
   EXPECT_EQ(r.rejected.front(), 1000);
   EXPECT_LT(r.rejected.back(), 1080);
   EXPECT_GE(r.reacquired.size(), 1u);   // after gate_reset_time (0.5 s) of rejections
-  EXPECT_LT(max_error(g, r.tr, 12.0, 20.0), 3.0);
+  EXPECT_LT(max_error(g, r, 12.0, 20.0), 3.0);
 }
 
 TEST(StylePhaseEm, OmegaGuardHoldsWhenTheSignalStops) {

@@ -61,19 +61,24 @@ TEST(Learn, MismatchedColumnsNameTheFile) {
   EXPECT_NE(err.find("other"), std::string::npos) << err;
 }
 
+// Quick options with phase 0 at the events.
+LearnOptions event_options() {
+  LearnOptions opt;
+  opt.restarts = 0;
+  opt.styles = 2;
+  opt.event_column = "hs";
+  return opt;
+}
+
 TEST(Learn, ALongRecordingIsLearnedAtItsPeriod) {
   // Issue 18: 60000 rows (6.7 min at 150 Hz) of a 97.3-sample gait was learned at 194.6
   // samples without a word. Three long walks, events at each cycle start.
   std::vector<Sequence> data;
   for (int s = 0; s < 3; ++s)
     data.push_back(make_sequence(60000, 97.3 + 4 * s, 2.0 * s, 4, 0.5 + 0.2 * s, 0.2, 0.01, s, "long" + std::to_string(s)));
-  LearnOptions opt;
-  opt.restarts = 0;
-  opt.styles = 2;
-  opt.event_column = "hs";
   LearnReport rep;
   std::string err;
-  ASSERT_TRUE(learn(data, opt, &rep, &err)) << err;
+  ASSERT_TRUE(learn(data, event_options(), &rep, &err)) << err;
   for (int s = 0; s < 3; ++s)
     EXPECT_NEAR(rep.sequences[s].period_samples, 97.3 + 4 * s, 0.003 * 97.3) << s;
   EXPECT_EQ(rep.samples, 97);
@@ -85,13 +90,9 @@ TEST(Learn, APeriodThatDisagreesWithTheEventsIsAWarning) {
   auto data = synthetic_set();
   for (int& e : data[2].events) e = static_cast<int>(std::lround(e * 1.2));   // every 1.2 T
   while (!data[2].events.empty() && data[2].events.back() >= data[2].y.rows()) data[2].events.pop_back();
-  LearnOptions opt;
-  opt.restarts = 0;
-  opt.styles = 2;
-  opt.event_column = "hs";
   LearnReport rep;
   std::string err;
-  ASSERT_TRUE(learn(data, opt, &rep, &err)) << err;
+  ASSERT_TRUE(learn(data, event_options(), &rep, &err)) << err;
   ASSERT_EQ(rep.warnings.size(), 1u);
   EXPECT_NE(rep.warnings[0].find("syn2: the period by autocorrelation"), std::string::npos) << rep.warnings[0];
   EXPECT_NE(rep.warnings[0].find("differs from the median interval between events"), std::string::npos);
