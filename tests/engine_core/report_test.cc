@@ -1,6 +1,7 @@
 #include "engine/io/report.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -30,7 +31,10 @@ using json = nlohmann::ordered_json;
 class ReportTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = (fs::temp_directory_path() / "sp_report_test").string();
+    // One folder per test process and test: ctest -j runs the cases as parallel processes.
+    dir_ = (fs::temp_directory_path() / ("sp_report_test_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+               .string();
     fs::remove_all(dir_);
     std::string err;
     ASSERT_TRUE(make_dirs(dir_, &err)) << err;
