@@ -40,13 +40,8 @@ class AnkleBalanceNode : public engine::Node {
 std::unique_ptr<engine::Node> make_ankle_balance(const spec::Node& n, engine::BuildContext& ctx) {
   controllers::NodeParams r(n, ctx);
   BodyJoints body;
-  if (!body_joints(r, "body", &body)) return nullptr;
   WalkerJoints joints;
-  std::string missing;
-  if (!find_walker_joints(body.names, &joints, &missing)) {
-    r.error("body", "body '" + r.text("body") + "' has no joint named '" + missing + "' (docs/walking.md)");
-    return nullptr;
-  }
+  if (!walker_body(r, &body, &joints)) return nullptr;
   const std::string target = r.signal("target");
   const std::string rpy = r.text("base_rpy"), angvel = r.text("base_angvel");
   const BalanceGains g = read_balance_gains(r);

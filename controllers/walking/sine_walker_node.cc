@@ -120,16 +120,21 @@ bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p) {
   return r.ok();
 }
 
+bool walker_body(controllers::NodeParams& r, BodyJoints* body, WalkerJoints* joints) {
+  if (!body_joints(r, "body", body)) return false;
+  std::string missing;
+  if (!find_walker_joints(body->names, joints, &missing)) {
+    r.error("body", "body '" + r.text("body") + "' has no joint named '" + missing + "' (docs/walking.md lists the joints the pattern drives)");
+    return false;
+  }
+  return true;
+}
+
 std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::BuildContext& ctx) {
   controllers::NodeParams r(n, ctx);
   BodyJoints body;
-  if (!body_joints(r, "body", &body)) return nullptr;
   WalkerJoints joints;
-  std::string missing;
-  if (!find_walker_joints(body.names, &joints, &missing)) {
-    r.error("body", "body '" + r.text("body") + "' has no joint named '" + missing + "' (docs/walking.md lists the joints the pattern drives)");
-    return nullptr;
-  }
+  if (!walker_body(r, &body, &joints)) return nullptr;
   SinePatternParams p;
   if (!read_sine_pattern(r, &p)) return nullptr;
   PhaseSource src;

@@ -5,10 +5,14 @@
 
 #include "controllers/common/node_params.h"
 #include "controllers/walking/balance.h"
+#include "controllers/walking/body_joints.h"
 #include "controllers/walking/sine_pattern.h"
 #include "engine/plugin/node.h"
 
 namespace sp::walking {
+
+/// The node's `body` and the walker's joints in it; false after an error at `body`.
+bool walker_body(controllers::NodeParams& r, BodyJoints* body, WalkerJoints* joints);
 
 /// Reads balance_roll, balance_roll_rate, balance_pitch, balance_pitch_rate (default 0).
 BalanceGains read_balance_gains(controllers::NodeParams& r);

@@ -25,6 +25,18 @@ ParamSchema vector_param(const std::string& name, Dim dim, const std::string& do
   return make_param(name, Value::Kind::Vector, dim, false, doc);
 }
 
+// The ankle-strategy balance feedback's parameters (controllers/walking/balance.h), shared by
+// sine_walker and ankle_balance.
+void append_balance_params(NodeSchema* s) {
+  for (ParamSchema p : {name_param("base_rpy", Value::Kind::Signal, false, "balance feedback: the body's base.rpy"),
+                        name_param("base_angvel", Value::Kind::Signal, false, "balance feedback: the body's base.angvel"),
+                        number("balance_roll", dims::none, 0.0, "ankle roll target per rad of base roll [rad/rad]"),
+                        number("balance_roll_rate", dims::time, 0.0, "ankle roll target per rad/s of base roll rate [s]"),
+                        number("balance_pitch", dims::none, 0.0, "ankle pitch target per rad of base pitch [rad/rad]"),
+                        number("balance_pitch_rate", dims::time, 0.0, "ankle pitch target per rad/s of base pitch rate [s]")})
+    s->params.push_back(std::move(p));
+}
+
 NodeSchema sine_walker_schema() {
   NodeSchema s;
   s.kind = "sine_walker";
@@ -54,13 +66,8 @@ NodeSchema sine_walker_schema() {
       number("shoulder_roll_bias", dims::none, 0.0, "arm abduction (positive)"),
       number("elbow_bias", dims::none, 0.0, "elbow angle"),
       number("lift_threshold", dims::none, 0.0, "a leg lifts while +-sin(phi + lift_offset) exceeds it (0: the whole half-wave)"),
-      name_param("base_rpy", Value::Kind::Signal, false, "balance feedback: the body's base.rpy"),
-      name_param("base_angvel", Value::Kind::Signal, false, "balance feedback: the body's base.angvel"),
-      number("balance_roll", dims::none, 0.0, "ankle roll target per rad of base roll [rad/rad]"),
-      number("balance_roll_rate", dims::time, 0.0, "ankle roll target per rad/s of base roll rate [s]"),
-      number("balance_pitch", dims::none, 0.0, "ankle pitch target per rad of base pitch [rad/rad]"),
-      number("balance_pitch_rate", dims::time, 0.0, "ankle pitch target per rad/s of base pitch rate [s]"),
   };
+  append_balance_params(&s);
   for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
                                    std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
     s.params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
@@ -132,14 +139,9 @@ NodeSchema ankle_balance_schema() {
   s.doc = "Joint targets plus the ankle-strategy balance feedback of the base's roll and pitch (as sine_walker's)";
   s.params = {name_param("body", Value::Kind::String, true, "the body whose ankles balance"),
               name_param("target", Value::Kind::Signal, true, "joint targets, one per 1-DOF joint of the body"),
-              name_param("base_rpy", Value::Kind::Signal, false, "the body's base.rpy"),
-              name_param("base_angvel", Value::Kind::Signal, false, "the body's base.angvel"),
-              number("balance_roll", dims::none, 0.0, "ankle roll target per rad of base roll [rad/rad]"),
-              number("balance_roll_rate", dims::time, 0.0, "ankle roll target per rad/s of base roll rate [s]"),
-              number("balance_pitch", dims::none, 0.0, "ankle pitch target per rad of base pitch [rad/rad]"),
-              number("balance_pitch_rate", dims::time, 0.0, "ankle pitch target per rad/s of base pitch rate [s]"),
               number("start", dims::time, 0.0, "the feedback ramps in from here"),
               number("ramp", dims::time, 0.0, "over this long")};
+  append_balance_params(&s);
   s.outputs = {{"y", -1, "target plus the feedback [rad]"}};
   return s;
 }
