@@ -21,7 +21,19 @@ experiment fig12a {
             user.torque_total, exo.torque_total, user_track.error,
             cuff_pelvis.force, cuff_l_thigh.force, cuff_r_thigh.force, cuff_l_shank.force, cuff_r_shank.force,
             cuff_l_foot.force, cuff_r_foot.force, cuff_l_upper_arm.force, cuff_r_upper_arm.force,
-            cuff_l_forearm.force, cuff_r_forearm.force]
+            cuff_l_forearm.force, cuff_r_forearm.force,
+            # link origins, feet and CoP for the report's 3D replay of both bodies
+            user.pelvis.pos, user.waist_yaw.pos, user.waist_pitch.pos, user.head.pos, user.l_hip_yaw.pos, user.l_hip_roll.pos,
+            user.l_hip_pitch.pos, user.l_knee.pos, user.l_ankle_pitch.pos, user.l_ankle_roll.pos, user.l_foot.pos, user.l_shoulder_pitch.pos,
+            user.l_shoulder_roll.pos, user.l_shoulder_yaw.pos, user.l_elbow.pos, user.r_hip_yaw.pos, user.r_hip_roll.pos, user.r_hip_pitch.pos,
+            user.r_knee.pos, user.r_ankle_pitch.pos, user.r_ankle_roll.pos, user.r_foot.pos, user.r_shoulder_pitch.pos, user.r_shoulder_roll.pos,
+            user.r_shoulder_yaw.pos, user.r_elbow.pos,
+            exo.pelvis.pos, exo.waist_yaw.pos, exo.waist_pitch.pos, exo.head.pos, exo.l_hip_yaw.pos, exo.l_hip_roll.pos,
+            exo.l_hip_pitch.pos, exo.l_knee.pos, exo.l_ankle_pitch.pos, exo.l_ankle_roll.pos, exo.l_foot.pos, exo.l_shoulder_pitch.pos,
+            exo.l_shoulder_roll.pos, exo.l_shoulder_yaw.pos, exo.l_elbow.pos, exo.r_hip_yaw.pos, exo.r_hip_roll.pos, exo.r_hip_pitch.pos,
+            exo.r_knee.pos, exo.r_ankle_pitch.pos, exo.r_ankle_roll.pos, exo.r_foot.pos, exo.r_shoulder_pitch.pos, exo.r_shoulder_roll.pos,
+            exo.r_shoulder_yaw.pos, exo.r_elbow.pos,
+            user.l_foot.quat, user.r_foot.quat, exo.l_foot.quat, exo.r_foot.quat, user.cop, exo.cop]
   fall when user.base.height < 0.5 m || exo.base.height < 0.5 m
   metric user_torque = mean(user.torque_total) from 20 s
   metric exo_torque = mean(exo.torque_total) from 20 s
