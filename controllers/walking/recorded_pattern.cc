@@ -33,7 +33,6 @@ bool CyclePattern::from_recording(const pattern::CsvTable& table, const Recordin
   std::vector<std::vector<double>> sum(nb, std::vector<double>(nj, 0.0));
   std::vector<int> count(nb, 0);
   std::vector<double> phase_sum(nb, 0.0);   // of each sample's phase within the cycle
-  double first_phase = NAN, last_phase = NAN;
   for (int r = 0; r < table.rows(); ++r) {
     const double t = table.columns[it][r];
     if (!(t >= sel.from && t <= sel.to)) continue;
@@ -42,8 +41,6 @@ bool CyclePattern::from_recording(const pattern::CsvTable& table, const Recordin
       *error = file + ":" + std::to_string(table.lines[r]) + ": phase '" + sel.phase_column + "' is not finite";
       return false;
     }
-    if (std::isnan(first_phase)) first_phase = phi;
-    last_phase = phi;
     double u = std::fmod(phi, two_pi);
     if (u < 0) u += two_pi;
     const int k = std::min(nb - 1, static_cast<int>(u / two_pi * nb));
@@ -82,14 +79,10 @@ bool CyclePattern::from_recording(const pattern::CsvTable& table, const Recordin
   sum = std::move(centred);
   out->joints_ = nj;
   out->values_ = std::move(sum);
-  // The phase column may be wrapped (the recorder wraps phases): count cycles by the bins'
-  // coverage when it is, by the unwrapped span when it is not.
-  const double span = last_phase - first_phase;
-  out->cycles_ = span > two_pi ? static_cast<int>(span / two_pi) : 1;
   return true;
 }
 
-void CyclePattern::eval(double phi, double* y) const {
+CyclePattern::Stencil CyclePattern::stencil(double phi) const {
   const int nb = bins();
   const double two_pi = 2 * std::numbers::pi;
   double u = std::fmod(phi, two_pi);
@@ -99,13 +92,25 @@ void CyclePattern::eval(double phi, double* y) const {
   const double fl = std::floor(x);
   const double s = x - fl;
   const int k1 = ((static_cast<int>(fl) % nb) + nb) % nb;
-  const int k0 = (k1 + nb - 1) % nb, k2 = (k1 + 1) % nb, k3 = (k1 + 2) % nb;
   const double s2 = s * s, s3 = s2 * s;
   // Catmull-Rom weights.
-  const double w0 = -0.5 * s3 + s2 - 0.5 * s, w1 = 1.5 * s3 - 2.5 * s2 + 1.0;
-  const double w2 = -1.5 * s3 + 2.0 * s2 + 0.5 * s, w3 = 0.5 * s3 - 0.5 * s2;
-  const std::vector<double>&a = values_[k0], &b = values_[k1], &c = values_[k2], &d = values_[k3];
-  for (int j = 0; j < joints_; ++j) y[j] = w0 * a[j] + w1 * b[j] + w2 * c[j] + w3 * d[j];
+  return {{(k1 + nb - 1) % nb, k1, (k1 + 1) % nb, (k1 + 2) % nb},
+          {-0.5 * s3 + s2 - 0.5 * s, 1.5 * s3 - 2.5 * s2 + 1.0, -1.5 * s3 + 2.0 * s2 + 0.5 * s, 0.5 * s3 - 0.5 * s2}};
+}
+
+double CyclePattern::value(const Stencil& st, int j) const {
+  return st.w[0] * values_[st.k[0]][j] + st.w[1] * values_[st.k[1]][j] + st.w[2] * values_[st.k[2]][j] +
+         st.w[3] * values_[st.k[3]][j];
+}
+
+void CyclePattern::eval(double phi, double* y) const {
+  const Stencil st = stencil(phi);
+  for (int j = 0; j < joints_; ++j) y[j] = value(st, j);
+}
+
+void CyclePattern::eval_blend(double phi, const CyclePattern& from, double g, double* y) const {
+  const Stencil st = stencil(phi);
+  for (int j = 0; j < joints_; ++j) y[j] = (1.0 - g) * from.value(st, j) + g * value(st, j);
 }
 
 }  // namespace sp::walking

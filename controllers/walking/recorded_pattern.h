@@ -31,14 +31,21 @@ class CyclePattern {
                              CyclePattern* out, std::string* error);
   int size() const { return joints_; }
   int bins() const { return static_cast<int>(values_.size()); }
-  int cycles_used() const { return cycles_; }
   /// The pattern at phase phi (any real number; 2 pi periodic) into y (size() values).
   void eval(double phi, double* y) const;
-  const std::vector<double>& bin(int k) const { return values_[k]; }
+  /// y = (1 - g) from(phi) + g this(phi), without a buffer; `from` has the same size and bins.
+  void eval_blend(double phi, const CyclePattern& from, double g, double* y) const;
 
  private:
+  /// The four bins and Catmull-Rom weights of phase phi.
+  struct Stencil {
+    int k[4];
+    double w[4];
+  };
+  Stencil stencil(double phi) const;
+  double value(const Stencil& st, int j) const;
+
   int joints_ = 0;
-  int cycles_ = 0;
   std::vector<std::vector<double>> values_;
 };
 

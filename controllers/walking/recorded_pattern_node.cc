@@ -30,7 +30,7 @@ class RecordedPatternNode : public engine::Node {
                       engine::InputId phase, double offset, engine::SignalSlot y, engine::SignalSlot phase_out,
                       engine::SignalSlot segment_out)
       : cycles_(std::move(c)), seq_(std::move(seq)), phase_(phase), offset_(offset), y_(y),
-        phase_out_(phase_out), segment_out_(segment_out), scratch_(cycles_[0]->size()) {}
+        phase_out_(phase_out), segment_out_(segment_out) {}
   engine::Stage stage() const override { return engine::Stage::Controller; }
   engine::StepStatus step(const engine::StepContext& ctx) const override {
     const double phi = ctx.in1(phase_) + offset_;
@@ -40,13 +40,10 @@ class RecordedPatternNode : public engine::Node {
     // The last segment that has started, blended over the one before it while its ramp runs.
     size_t k = 0;
     while (k + 1 < seq_.size() && ctx.t >= seq_[k + 1].in.start) ++k;
-    cycles_[seq_[k].recording]->eval(phi, y.data());
     const double g = k > 0 ? seq_[k].in.at(ctx.t) : 1.0;
-    if (g < 1.0) {
-      std::vector<double>& prev = scratch_;
-      cycles_[seq_[k - 1].recording]->eval(phi, prev.data());
-      for (size_t j = 0; j < y.size(); ++j) y[j] = (1.0 - g) * prev[j] + g * y[j];
-    }
+    const CyclePattern& now = *cycles_[seq_[k].recording];
+    if (g < 1.0) now.eval_blend(phi, *cycles_[seq_[k - 1].recording], g, y.data());
+    else now.eval(phi, y.data());
     ctx.signals[segment_out_.offset] = static_cast<double>(k) - 1.0 + g;
     return engine::StepStatus::fine();
   }
@@ -57,7 +54,6 @@ class RecordedPatternNode : public engine::Node {
   engine::InputId phase_;
   double offset_;
   engine::SignalSlot y_, phase_out_, segment_out_;
-  mutable std::vector<double> scratch_;   // the run loop steps one node at a time
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -128,7 +124,6 @@ std::unique_ptr<engine::Node> make_recorded_pattern(const spec::Node& n, engine:
   }
   std::vector<std::shared_ptr<const CyclePattern>> cycles;
   for (const std::string& f : files) {
-    std::error_code ec;
     const std::string path =
         std::filesystem::path(f).is_absolute() ? f : ctx.resolve_path(f, r.span("recordings"));
     pattern::CsvTable table;
