@@ -6,21 +6,7 @@
 # ones scenes/user_model.sps uses; the assisted walk completes with the pattern generator at the
 # predicted user phase, byte-identical when run twice; a missing recording is a scene error.
 # Usage: human.sh <path-to-stylephase> <source-dir>
-set -u
-exe=$1
-cd "$2" || exit 2
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad() { echo "FAIL: $*"; fail=1; }
-metric() { sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$tmp/$1/metrics.json"; }
-outcome() { sed -n 's/^ *"outcome": *"\([a-z]*\)".*/\1/p' "$tmp/$1/manifest.json"; }
-run() {
-  local name=$1 scene=$2
-  shift 2
-  "$exe" run "scenes/$scene" -q --no-sweep -o "$tmp/$name" "$@" >"$tmp/$name.out" 2>&1 || bad "$name: exit $?: $(tail -3 "$tmp/$name.out")"
-}
-is() { awk -v a="$1" -v b="$3" "BEGIN { exit !(a $2 b) }"; }
+source "$(dirname "${BASH_SOURCE[0]}")/scene_runs.bash" "$@"
 
 # The user alone: high gains walk 60 s; low gains fall or track at least twice as badly.
 run alone_high user_alone.sps &

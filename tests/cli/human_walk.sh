@@ -5,30 +5,16 @@
 # locked to its CoP phase; with the "low" gains (Kp 800, Kd 5) it falls or tracks at least
 # twice as badly (the paper's Fig. 15b); every walk of scenes/training/human_styles.txt checks.
 # Usage: human_walk.sh <path-to-stylephase> <source-dir>
-set -u
-exe=$1
-cd "$2" || exit 2
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad() { echo "FAIL: $*"; fail=1; }
-metric() { sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$tmp/$1/metrics.json"; }
-outcome() { sed -n 's/^ *"outcome": *"\([a-z]*\)".*/\1/p' "$tmp/$1/manifest.json"; }
-run() {
-  local name=$1
-  shift 1
-  "$exe" run scenes/human_walk.sps -q --no-sweep -o "$tmp/$name" "$@" >"$tmp/$name.out" 2>&1 || bad "$name: exit $?: $(tail -3 "$tmp/$name.out")"
-}
-is() { awk -v a="$1" -v b="$3" "BEGIN { exit !(a $2 b) }"; }
+source "$(dirname "${BASH_SOURCE[0]}")/scene_runs.bash" "$@"
 
-run high
+run high human_walk.sps
 [ "$(outcome high)" = completed ] || bad "human_walk.sps: $(outcome high)"
 is "$(metric high forward)" ">" 3.0 || bad "forward $(metric high forward) m <= 3 m"
 gait=$(awk -v a="$(metric high phase30)" -v b="$(metric high phase60)" 'BEGIN { print (b - a) / 30 }')
 is "$gait" ">" 4.05 && is "$gait" "<" 4.35 || bad "gait $gait rad/s is not the scene's omega_h 4.2 rad/s"
 is "$(metric high lock)" "<" 0.2 || bad "CoP phase lock $(metric high lock) rad >= 0.2"
 
-run low --set "kp=800N*m/rad" --set "kd=5N*m*s/rad"
+run low human_walk.sps --set "kp=800N*m/rad" --set "kd=5N*m*s/rad"
 if [ "$(outcome low)" = completed ]; then
   is "$(metric low rmse)" ">=" "$(awk -v x="$(metric high rmse)" 'BEGIN { print 2 * x }')" ||
     bad "low gains completed with RMSE $(metric low rmse) rad < 2 x $(metric high rmse)"

@@ -7,21 +7,7 @@
 # ablation (observed second style at 17 rad/s, beyond what the robot walks) falls, and the same
 # run with the CoP coupling (k_r = 80) completes.
 # Usage: walking.sh <path-to-stylephase> <source-dir>
-set -u
-exe=$1
-cd "$2" || exit 2
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad() { echo "FAIL: $*"; fail=1; }
-metric() { sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$tmp/$1/metrics.json"; }
-outcome() { sed -n 's/^ *"outcome": *"\([a-z]*\)".*/\1/p' "$tmp/$1/manifest.json"; }
-run() {  # run NAME SCENE [--set ...]: exit status 0 expected (completed or fell)
-  local name=$1 scene=$2
-  shift 2
-  "$exe" run "scenes/$scene" -q --no-sweep -o "$tmp/$name" "$@" >"$tmp/$name.out" 2>&1 || bad "$name: exit $?: $(tail -3 "$tmp/$name.out")"
-}
-is() { awk -v a="$1" -v b="$3" "BEGIN { exit !(a $2 b) }"; }
+source "$(dirname "${BASH_SOURCE[0]}")/scene_runs.bash" "$@"
 
 run walk walk.sps
 [ "$(outcome walk)" = completed ] || bad "walk.sps: $(outcome walk)"
