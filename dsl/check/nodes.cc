@@ -262,6 +262,14 @@ void Checker::coupling(const ast::Stmt& s, const Env& env) {
              },
              std::nullopt};
   f["kd"] = {[&](const QVal& v) { if (auto m = mat3(v, spec::dims::damping_lin, "kd")) c.kd = *m; }, std::nullopt};
+  f["damper"] = {[&](const QVal& v) {
+                   auto d = name(v, "damper");
+                   if (!d) return;
+                   if (*d == "explicit") c.stable = false;
+                   else if (*d == "stable") c.stable = true;
+                   else diags_.error(v.span, "unknown coupling damper '" + *d + "'", did_you_mean(*d, {"explicit", "stable"}));
+                 },
+                 std::nullopt, true};
   assign_block(s.block, env, "coupling '" + *n + "'", f, "", nullptr);
   for (auto [ok, what] : {std::pair{has_a, "a"}, std::pair{has_b, "b"}, std::pair{has_kp, "kp"}})
     if (!ok) diags_.error(c.span, "coupling '" + *n + "' needs '" + what + "'");

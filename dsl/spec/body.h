@@ -96,6 +96,9 @@ struct Coupling {
   std::string body_b, link_b;  Vec3 point_b{0, 0, 0};
   Mat3 kp{};   ///< [N/m]
   Mat3 kd{};   ///< [N s/m]
+  /// `damper = stable`: the damping is linearly implicit in the two points' articulated
+  /// inverse inertia (docs/physics.md, Couplings); false: explicit, as Eq. 19 is written.
+  bool stable = false;
   Span span;
 };
 

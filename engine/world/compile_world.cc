@@ -194,6 +194,11 @@ std::unique_ptr<WorldModel> compile_world(const spec::Scene& scene, engine::Buil
       continue;
     }
     cm.force = ctx.output(c.name, "force", 3, false, c.span);
+    cm.stable = c.stable;
+    if (cm.stable) {
+      cm.cache_offset = m->state_size;
+      m->state_size += 9;
+    }
     m->couplings.push_back(std::move(cm));
   }
   for (const spec::Node& n : scene.nodes) {

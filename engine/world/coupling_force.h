@@ -1,6 +1,11 @@
 // Coupling spring-dampers between points on two bodies (paper Eq. 19, the user-exoskeleton
 // cuffs): force on b = kp (p_a - p_b) + kd (v_a - v_b), the opposite on a. Gains are 3x3
-// (scalar gains are diagonal). Explicit: the cuff gains are soft next to the link inertias.
+// (scalar gains are diagonal). Explicit by default (the paper's cuffs are soft next to the
+// link inertias); `damper = stable` makes the damping linearly implicit:
+//   f = kp dp + (I + dt kd' W)^-1 kd' dv,  kd' = kd + dt kp,
+// W = W_a + W_b the two points' articulated inverse inertia (so that the step changes dv by
+// -dt W f): the damper acts on the velocity after the step, as the stabilised PD does per
+// joint. The stiffness stays explicit, so the static stiffness is exactly kp.
 #pragma once
 
 #include <vector>
@@ -15,7 +20,9 @@ struct CouplingForce {
   btVector3 point_a{0, 0, 0}, point_b{0, 0, 0};
 };
 
-/// Evaluates coupling c from the bodies' kinematics.
-CouplingForce compute_coupling(const CouplingModel& c, const std::vector<BodyKinematics>& kin);
+/// Evaluates coupling c from the bodies' kinematics; w (row-major 3x3 W, the pair's point
+/// inverse inertia) and dt are used by a stable coupling only.
+CouplingForce compute_coupling(const CouplingModel& c, const std::vector<BodyKinematics>& kin, double dt = 0.0,
+                               const double* w = nullptr);
 
 }  // namespace sp::world

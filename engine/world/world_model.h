@@ -85,6 +85,10 @@ struct CouplingModel {
   Vec3 r_a{}, r_b{};            ///< points relative to the links' COMs [m]
   std::array<double, 9> kp{}, kd{};   ///< row-major [N/m], [N s/m]
   engine::SignalSlot force;     ///< force on b [N], world frame
+  bool stable = false;          ///< linearly implicit damping (docs/physics.md, Couplings)
+  /// stable: the state holds the pair's point inverse inertia W = W_a + W_b (9 doubles,
+  /// row-major, world frame) here, refreshed with the PD cache; -1 otherwise.
+  int cache_offset = -1;
 };
 
 /// A group of joints under one PD servo (paper Eq. 15) with stabilised damping.

@@ -1,4 +1,5 @@
 // WorldSim: one run's btMultiBodyDynamicsWorld, its state I/O and the fixed step.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -33,6 +34,7 @@ struct WorldSim::Impl {
   sensors::PublishScratch publish_scratch;
   std::vector<BodyContact> contact;                 // for the current state, if forces_valid
   std::vector<CouplingForce> coupling;
+  std::vector<std::array<double, 9>> coupling_w;    // stable couplings' W cache (part of the state)
   bool forces_valid = false;
   double forces_dt = 0.0;
   std::vector<double> initial;
@@ -64,6 +66,7 @@ struct WorldSim::Impl {
     set_needed_links();
     contact.resize(m.bodies.size());
     coupling.resize(m.couplings.size());
+    coupling_w.assign(m.couplings.size(), {});
     inv_inertia.resize(m.bodies.size());
     q.resize(m.bodies.size());
     tau.resize(m.bodies.size());
@@ -114,6 +117,9 @@ struct WorldSim::Impl {
       const int c = inertia_cache_offset(b);
       std::copy(blk.begin() + c, blk.begin() + c + b.n_dofs, inv_inertia[i].begin());
     }
+    for (size_t c = 0; c < model.couplings.size(); ++c)
+      if (model.couplings[c].cache_offset >= 0)
+        std::copy_n(s.begin() + model.couplings[c].cache_offset, 9, coupling_w[c].begin());
     refresh_kinematics();
   }
 
@@ -124,6 +130,9 @@ struct WorldSim::Impl {
       read_multibody_state(b, *bodies[i], blk);
       std::copy(inv_inertia[i].begin(), inv_inertia[i].end(), blk.begin() + inertia_cache_offset(b));
     }
+    for (size_t c = 0; c < model.couplings.size(); ++c)
+      if (model.couplings[c].cache_offset >= 0)
+        std::copy(coupling_w[c].begin(), coupling_w[c].end(), s.begin() + model.couplings[c].cache_offset);
   }
 
   void refresh_kinematics() {
@@ -135,6 +144,17 @@ struct WorldSim::Impl {
   void refresh_inverse_inertia() {
     for (size_t i = 0; i < bodies.size(); ++i)
       if (model.bodies[i].n_dofs > 0) inverse_inertia_diagonal(*bodies[i], inv_inertia[i], inv_inertia_scratch);
+    // A stable coupling's W = W_a + W_b at its two points, from the same articulated-body
+    // caches (a body without joints has none yet: its pass runs here).
+    for (size_t c = 0; c < model.couplings.size(); ++c) {
+      const CouplingModel& cm = model.couplings[c];
+      if (!cm.stable) continue;
+      coupling_w[c].fill(0.0);
+      add_point_inverse_inertia(*bodies[cm.body_a], cm.link_a - 1, kin[cm.body_a].point(cm.link_a, cm.r_a), coupling_w[c].data(),
+                                inv_inertia_scratch, model.bodies[cm.body_a].n_dofs == 0);
+      add_point_inverse_inertia(*bodies[cm.body_b], cm.link_b - 1, kin[cm.body_b].point(cm.link_b, cm.r_b), coupling_w[c].data(),
+                                inv_inertia_scratch, model.bodies[cm.body_b].n_dofs == 0);
+    }
   }
 
   // Contact and coupling forces depend only on the state (and dt): computed once per step,
@@ -144,7 +164,7 @@ struct WorldSim::Impl {
     if (model.ground.model == spec::Ground::Model::SpringDamper)
       for (size_t i = 0; i < bodies.size(); ++i)
         compute_ground_contact(model.bodies[i], kin[i], model.ground, dt, contact[i]);
-    for (size_t c = 0; c < model.couplings.size(); ++c) coupling[c] = compute_coupling(model.couplings[c], kin);
+    for (size_t c = 0; c < model.couplings.size(); ++c) coupling[c] = compute_coupling(model.couplings[c], kin, dt, coupling_w[c].data());
     forces_valid = true;
     forces_dt = dt;
   }

@@ -134,6 +134,19 @@ TEST(Load, TemplatesLoopsAndMirroring) {
   EXPECT_DOUBLE_EQ(s.couplings[0].point_a[2], -0.1);
   EXPECT_DOUBLE_EQ(s.couplings[0].kp[4], 150.0);
   EXPECT_DOUBLE_EQ(s.couplings[0].kd[8], 5.0);
+  EXPECT_FALSE(s.couplings[0].stable);   // explicit unless `damper = stable`
+}
+
+TEST(Load, CouplingDamperIsExplicitOrStable) {
+  const std::string bodies = "body a { link base { shape = sphere(0.1 m); mass = 1 kg } }\n"
+                             "body b { link base { shape = sphere(0.1 m); mass = 1 kg } }\n";
+  LoadResult ok = load(bodies + "coupling c { a = a.base; b = b.base; kp = 150 N/m; kd = 5 N*s/m; damper = stable }\n");
+  ASSERT_TRUE(ok.ok()) << ok.rendered();
+  EXPECT_TRUE(ok.scene->couplings[0].stable);
+  LoadResult bad = load(bodies + "coupling c { a = a.base; b = b.base; kp = 150 N/m; damper = implicit }\n");
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.rendered().find(":3:61: error: unknown coupling damper 'implicit'"), std::string::npos) << bad.rendered();
+  EXPECT_NE(bad.rendered().find("did you mean `explicit`?"), std::string::npos) << bad.rendered();
 }
 
 const char* kNetwork = R"(
