@@ -8,7 +8,7 @@
 # between them by the springs' compression (there is no contact between the two bodies but
 # the cuffs).
 # The exoskeleton's controller (Fig. 5): the style-phase EM estimator reads the user's
-# MEASURED joint angles (Q = diag(0.001, 0.01), R = 0.2 I, lambda = 0.9) and predicts the
+# MEASURED joint angles (noise model below: the paper's or densities) and predicts the
 # user's phase dt_pred ahead (Eq. 12); the CoP phase of the exoskeleton's own feet; the
 # adaptive pattern generator, Eq. 6 with k_h on the predicted user phase and k_r on the CoP
 # phase, and Eq. 7's style adaptation K_w; the exoskeleton's PD servo Kp = 3000, Kd = 100
@@ -36,21 +36,38 @@ param foot_kd = 100 N*s/m
 
 body exo = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
 
-coupling cuff_pelvis { a = exo.pelvis @ [0, 0, 0] m; b = user.pelvis @ [0, 0, 0] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+# The ground under the user's feet: its own soles', or with user_shoe = 1 (the user's feet in
+# the exoskeleton's shoes, no ground force on the user's soles: the exoskeleton's soles carry
+# both bodies, the foot cuffs bind the user's feet to its foot plates) the exoskeleton's.
+controller user_sole_cop = signal_blend { a = user.cop_heading; b = exo.cop_heading; size = 2; weight = user_shoe }
+estimator user_cop = cop_phase { signal = user_sole_cop.y[1]; omega = omega_h; cutoff = 8 Hz }
+
+coupling cuff_pelvis { a = exo.pelvis @ [0, 0, 0] m; b = user.pelvis @ [0, 0, 0] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
 for s in [l, r] {
-  coupling cuff_{s}_thigh { a = exo.{s}_hip_pitch @ [0, 0, -0.19] m; b = user.{s}_hip_pitch @ [0, 0, -0.19] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
-  coupling cuff_{s}_shank { a = exo.{s}_knee @ [0, 0, -0.19] m; b = user.{s}_knee @ [0, 0, -0.19] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
-  coupling cuff_{s}_foot { a = exo.{s}_foot @ [0.07, 0, 0] m; b = user.{s}_foot @ [0.07, 0, 0] m; kp = cuff * foot_kp; kd = cuff * foot_kd }
-  coupling cuff_{s}_upper_arm { a = exo.{s}_shoulder_yaw @ [0, 0, -0.14] m; b = user.{s}_shoulder_yaw @ [0, 0, -0.14] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
-  coupling cuff_{s}_forearm { a = exo.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd }
+  coupling cuff_{s}_thigh { a = exo.{s}_hip_pitch @ [0, 0, -0.19] m; b = user.{s}_hip_pitch @ [0, 0, -0.19] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
+  coupling cuff_{s}_shank { a = exo.{s}_knee @ [0, 0, -0.19] m; b = user.{s}_knee @ [0, 0, -0.19] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
+  coupling cuff_{s}_foot { a = exo.{s}_foot @ [0.07, 0, 0] m; b = user.{s}_foot @ [0.07, 0, 0] m; kp = cuff * foot_kp; kd = cuff * foot_kd; damper = stable }
+  coupling cuff_{s}_upper_arm { a = exo.{s}_shoulder_yaw @ [0, 0, -0.14] m; b = user.{s}_shoulder_yaw @ [0, 0, -0.14] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
+  coupling cuff_{s}_forearm { a = exo.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
 }
 
 model user_model = pattern_model { file = model_file; channels = model_angles }          # what is measured
 model exo_model = pattern_model { file = model_file; channels = model_targets }           # what is commanded
 
+# The estimator's noise model. est_paper = 1: the paper's Q = diag(0.001, 0.01), R = 0.2 I,
+# lambda = 0.9, per step of the 150 Hz estimator (as densities: q_phi = 0.001 * 150 /s,
+# q_omega = 0.01 * 150^3 /s^3, r = 0.2 / 150 s, forget_time = (1/150 s) / -ln(0.9), docs/estimation.md):
+# its omega moves so fast that on the running user it is pinned at omega_min (est. phase RMSE
+# 1.45 rad on the user alone, docs/assist.md). est_paper = 0 (default): densities q_phi = 0.001 /s,
+# q_omega = 1 /s^3, r = 0.2 s, forget_time = 0.2 s (RMSE 0.05 rad on all three patterns).
+param est_paper = 0
+param est_q_phi = est_paper * (0.15 /s) + (1 - est_paper) * (0.001 /s)
+param est_q_omega = est_paper * (33750 /s^3) + (1 - est_paper) * (1 /s^3)
+param est_r = est_paper * (0.2 s / 150) + (1 - est_paper) * (0.2 s)
+param est_forget = est_paper * (1 s / 150 / 0.1053605) + (1 - est_paper) * (0.2 s)
 estimator user_est = style_phase_em { model = user_model; observe = user.joints.angle
-                                      Q = diag(0.001, 0.01); R = 0.2; lambda = 0.9; error_time = 0 s
-                                      prediction = dt_pred }
+                                      q_phi = est_q_phi; q_omega = est_q_omega; r = est_r; forget_time = est_forget
+                                      error_time = 0 s; rate = 150 Hz; prediction = dt_pred }
 estimator exo_cop = cop_phase { signal = exo.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
 
 oscillator pg = style_phase_pg {
@@ -84,5 +101,9 @@ controller exo_bal = ankle_balance {
   balance_pitch = exo_balance * b_pitch;  balance_pitch_rate = exo_balance * b_pitch_rate
   start = 1 s; ramp = 3 s
 }
-controller exo_pd = pd { body = exo; joints = all; target = exo_bal.y; kp = exo_kp; kd = exo_kd }
+# exo_oracle = 1 (a bound, not a controller): the exoskeleton tracks the user's own target
+# (user_balance.y, which no real exoskeleton knows) instead of its pattern generator's.
+param exo_oracle = 0
+controller exo_target = signal_blend { a = exo_bal.y; b = user_balance.y; size = 22; weight = exo_oracle }
+controller exo_pd = pd { body = exo; joints = all; target = exo_target.y; kp = exo_kp; kd = exo_kd }
 controller user_track = tracking_error { a = user_balance.y; b = user.joints.angle }

@@ -10,6 +10,7 @@ import "user_gait_grid.sps"
 param user_sequence = [gait]
 param user_switch_at = []
 import "user_setup.sps"
+estimator user_cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
 
 controller user_track = tracking_error { a = user_balance.y; b = user.joints.angle }
 

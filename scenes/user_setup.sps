@@ -10,7 +10,8 @@
 # The importing scene declares the gait (user_gait_grid.sps: omega_h, the CoP coupling user_k_r
 # and user_cop_offset, the sinusoidal walker's and balance parameters of the gait the
 # recordings were made with, as scenes/human_walk.sps names them, and user_recordings) and
-# user_sequence, user_switch_at (which recordings, when), then adds the rest.
+# user_sequence, user_switch_at (which recordings, when), and the estimator user_cop, then
+# adds the rest.
 import "bodies/humanoid22.sps"
 
 param user_low = 0                     # the user's PD gains: 0 "high" Kp 2000, Kd 10; 1 "low" Kp 800, Kd 5 (NOTES.md item 8)
@@ -18,6 +19,7 @@ param user_kp = (user_low > 0.5) * (800 N*m/rad) + (user_low < 0.5) * (2000 N*m/
 param user_kd = (user_low > 0.5) * (5 N*m*s/rad) + (user_low < 0.5) * (10 N*m*s/rad)
 param user_blend = 1 s
 param drop = 0 m                       # initial height of the soles above the ground (initial condition)
+param user_shoe = 0                    # 1: the user stands in the exoskeleton's shoes: no ground force on its soles (exo_setup.sps)
 
 world { gravity = [0, 0, -9.81] m/s^2 }
 ground {
@@ -25,9 +27,10 @@ ground {
   kp_z = 30000 N/m;  kd_z = 1000 N*s/m
   kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
 }
-body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
+body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop]; ground_contact = user_shoe < 0.5 }
 
-estimator user_cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
+# user_cop, the CoP phase of the ground under the user's feet, is the importer's: its own
+# soles' (user_alone.sps) or, in the exoskeleton's shoes, the exoskeleton's (exo_setup.sps).
 oscillator user_phase = phase {
   omega = omega_h
   input user_cop.phase gain k_r_user = user_k_r offset user_cop_offset

@@ -52,5 +52,7 @@ if [[ $n -ne ${SP_TRAINING_COUNT:-26} ]]; then
   exit 1
 fi
 "$bin" learn "$out"/s[0-9][0-9].csv -o "$model" --energy 0.98 --units rad --columns "$columns"
-"$bin" learn "$out"/s[0-9][0-9].csv -o "$stacked" --energy 0.98 --units rad \
+# SP_TRAINING_STACKED_ARGS: how many styles the stacked model keeps (default 98 % of the energy)
+# shellcheck disable=SC2086
+"$bin" learn "$out"/s[0-9][0-9].csv -o "$stacked" ${SP_TRAINING_STACKED_ARGS:---energy 0.98} --units rad \
   --columns "$columns,$(seq -s, -f "$angles[%g]" 0 21)"

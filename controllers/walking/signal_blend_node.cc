@@ -1,6 +1,9 @@
 // The `signal_blend` controller node: y = (1 - g(t)) a + g(t) b with g a smooth ramp from
 // `start` over `ramp` seconds. Hands a robot over from one reference to another, e.g. from
-// the sinusoidal walker that starts it walking to the learned pattern generator.
+// the sinusoidal walker that starts it walking to the learned pattern generator. With a
+// constant `weight` it chooses between two signals by a parameter (the user's CoP: its own
+// soles or, standing in the exoskeleton's shoes, the exoskeleton's; scenes/exo_setup.sps).
+#include <cmath>
 #include <string>
 
 #include "controllers/common/node_params.h"
@@ -12,13 +15,14 @@ namespace {
 
 class SignalBlendNode : public engine::Node {
  public:
-  SignalBlendNode(engine::InputId a, engine::InputId b, Ramp g, engine::SignalSlot y) : a_(a), b_(b), g_(g), y_(y) {}
+  SignalBlendNode(engine::InputId a, engine::InputId b, Ramp g, double weight, engine::SignalSlot y)
+      : a_(a), b_(b), g_(g), weight_(weight), y_(y) {}
   engine::Stage stage() const override { return engine::Stage::Controller; }
   engine::StepStatus step(const engine::StepContext& ctx) const override {
     std::span<const double> a = ctx.in(a_), b = ctx.in(b_);
     if (a.size() != b.size() || static_cast<int>(a.size()) != y_.size)
       return engine::StepStatus::fail("inputs 'a' and 'b' must both have " + std::to_string(y_.size) + " elements");
-    const double g = g_.at(ctx.t);
+    const double g = std::isnan(weight_) ? g_.at(ctx.t) : weight_;
     std::span<double> y = ctx.out(y_);
     for (size_t i = 0; i < y.size(); ++i) y[i] = (1.0 - g) * a[i] + g * b[i];
     return engine::StepStatus::fine();
@@ -27,6 +31,7 @@ class SignalBlendNode : public engine::Node {
  private:
   engine::InputId a_, b_;
   Ramp g_;
+  double weight_;   // NaN: the ramp
   engine::SignalSlot y_;
 };
 
@@ -37,7 +42,12 @@ std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::Bui
   const std::string a = r.required_text("a"), b = r.required_text("b");
   const int size = static_cast<int>(r.number("size", 0));
   Ramp g{r.number("start", 0.0), r.number("ramp", 1.0)};
+  const double weight = n.param("weight") ? r.number("weight", 0.0) : std::nan("");
   if (!r.ok()) return nullptr;
+  if (n.param("weight") && !(weight >= 0.0 && weight <= 1.0)) {
+    r.error("weight", "'weight' must be in [0, 1], not " + std::to_string(weight));
+    return nullptr;
+  }
   if (size <= 0) {
     r.error("size", "'size' (elements of a, b and y) must be positive");
     return nullptr;
@@ -45,7 +55,7 @@ std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::Bui
   engine::InputId ia = ctx.input(a, size, r.span("a")), ib = ctx.input(b, size, r.span("b"));
   engine::SignalSlot y = ctx.output(n.name, "y", size, false, n.span);
   if (!y.valid()) return nullptr;
-  return std::make_unique<SignalBlendNode>(ia, ib, g, y);
+  return std::make_unique<SignalBlendNode>(ia, ib, g, weight, y);
 }
 
 }  // namespace sp::walking

@@ -170,6 +170,14 @@ void Checker::body_statement(spec::Body& b, const ast::Stmt& s, const Env& env) 
   if (*key == "fixed_base") {
     if (v.k != QVal::K::Bool) diags_.error(v.span, "'fixed_base' must be true or false, not " + describe(v));
     else b.fixed_base = v.flag;
+  } else if (*key == "ground_contact") {
+    // true/false, or a constant 0/1 so that a parameter can choose (`ground_contact = shoe < 0.5`)
+    std::optional<double> x;
+    if (v.k == QVal::K::Bool) x = v.flag ? 1.0 : 0.0;
+    else if (v.k == QVal::K::Num) x = constant(v, spec::dims::none, "ground_contact");
+    else diags_.error(v.span, "'ground_contact' must be true or false, not " + describe(v));
+    if (x && *x != 0.0 && *x != 1.0) diags_.error(v.span, "'ground_contact' must be true or false (or 1 or 0), not " + std::to_string(*x));
+    else if (x) b.ground_contact = *x != 0.0;
   } else if (*key == "position") {
     if (auto p = vec3(v, spec::dims::length, "position")) b.base_pos = *p;
   } else if (*key == "velocity") {
@@ -192,7 +200,7 @@ void Checker::body_statement(spec::Body& b, const ast::Stmt& s, const Env& env) 
     }
   } else {
     diags_.error(s.name.span, "unknown setting '" + *key + "' in " + where,
-                 did_you_mean(*key, {"fixed_base", "position", "velocity", "orientation"}));
+                 did_you_mean(*key, {"fixed_base", "ground_contact", "position", "velocity", "orientation"}));
   }
 }
 

@@ -59,6 +59,10 @@ struct Link {
 struct Body {
   std::string name;
   bool fixed_base = false;
+  /// false: the ground applies no force to this body's contact points (they stay points of
+  /// its CoP and support signals, which then see no load), e.g. a user standing in an
+  /// exoskeleton's shoes. Spring-damper ground only.
+  bool ground_contact = true;
   Vec3 base_pos{0, 0, 0};           ///< initial base-frame position [m]
   std::array<double, 4> base_quat{0, 0, 0, 1};  ///< x, y, z, w
   Vec3 base_lin_vel{0, 0, 0};

@@ -72,6 +72,7 @@ bool compile_body(const spec::Body& b, engine::BuildContext& ctx, BodyModel& out
   out.name = b.name;
   out.span = b.span;
   out.fixed_base = b.fixed_base;
+  out.ground_contact = b.ground_contact;
   out.base_pos = b.base_pos;
   out.base_quat = b.base_quat;
   out.base_lin_vel = b.base_lin_vel;
@@ -173,6 +174,10 @@ std::unique_ptr<WorldModel> compile_world(const spec::Scene& scene, engine::Buil
       ctx.error(b.span, "a body named '" + b.name + "' already exists");
       ok = false;
       continue;
+    }
+    if (!b.ground_contact && scene.ground.model != spec::Ground::Model::SpringDamper) {
+      ctx.error(b.span, "body '" + b.name + "': ground_contact = false needs the spring-damper ground");
+      ok = false;
     }
     BodyModel bm;
     ok = compile_body(b, ctx, bm) && ok;

@@ -30,7 +30,7 @@ CouplingForce compute_coupling(const CouplingModel& c, const std::vector<BodyKin
   }
   const Eigen::Map<const Mat3> kp(c.kp.data()), kd(c.kd.data());
   const Mat3 kdp = kd + dt * kp;
-  const Mat3 lhs = Mat3::Identity() + dt * kdp * Eigen::Map<const Mat3>(w);
+  const Mat3 lhs = Mat3::Identity() + kStableCouplingMargin * dt * kdp * Eigen::Map<const Mat3>(w);
   const Eigen::Vector3d damping = lhs.partialPivLu().solve(kdp * eig(dv));
   f.force_b = mul(c.kp, f.point_a - f.point_b) + btVector3(damping.x(), damping.y(), damping.z());
   return f;

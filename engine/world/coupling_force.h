@@ -5,7 +5,10 @@
 //   f = kp dp + (I + dt kd' W)^-1 kd' dv,  kd' = kd + dt kp,
 // W = W_a + W_b the two points' articulated inverse inertia (so that the step changes dv by
 // -dt W f): the damper acts on the velocity after the step, as the stabilised PD does per
-// joint. The stiffness stays explicit, so the static stiffness is exactly kp.
+// joint. The stiffness stays explicit, so the static stiffness is exactly kp. The solve uses
+// kStableCouplingMargin * W: each stabilised term (this damper, the joint PD, the contact
+// dampers) is bounded alone, and two on one light link can sum past the explicit bound (the
+// contact dampers halve the foot's inertia for the same reason, docs/physics.md).
 #pragma once
 
 #include <vector>
@@ -13,6 +16,10 @@
 #include "engine/world/body_kinematics.h"
 
 namespace sp::world {
+
+/// Multiplies W in the stable damper's solve (measured: the exoskeleton's 11 cuffs x100
+/// diverge at 1 and run at 2; docs/physics.md, Couplings).
+inline constexpr double kStableCouplingMargin = 2.0;
 
 /// One coupling's force for the current state, with the world points it acts at.
 struct CouplingForce {

@@ -41,7 +41,7 @@ bool quick_pass(const BodyModel& b, const btMultiBody& mb, const BodyKinematics&
     }
   }
   if (!ok) return false;
-  if (ground.model != spec::Ground::Model::SpringDamper) return true;
+  if (ground.model != spec::Ground::Model::SpringDamper || !b.ground_contact) return true;
   for (const PointModel& p : b.points)
     if (p.contact && !(ground.height - kin.point(p.link, p.r_com).z() <= DivergenceLimits::max_penetration)) return false;
   return true;
@@ -82,7 +82,7 @@ std::string report(const BodyModel& b, const btMultiBody& mb, const BodyKinemati
       return where(b, static_cast<int>(i)) + ": exploding velocity (" + num(speed, "m/s") + ", limit " +
              num(DivergenceLimits::max_link_speed, "m/s)");
   }
-  if (ground.model != spec::Ground::Model::SpringDamper) return {};
+  if (ground.model != spec::Ground::Model::SpringDamper || !b.ground_contact) return {};
   for (const PointModel& p : b.points) {
     if (!p.contact) continue;
     const double depth = ground.height - kin.point(p.link, p.r_com).z();

@@ -1,5 +1,7 @@
 #include "engine/world/ground_contact.h"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 
 namespace sp::world {
@@ -111,6 +113,13 @@ void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const
     out.link_force[c] = bt(force);
     out.link_torque[c] = bt(torque);
   }
+}
+
+void clear_forces(BodyContact& c) {
+  std::fill(c.point_force.begin(), c.point_force.end(), btVector3(0, 0, 0));
+  std::fill(c.in_contact.begin(), c.in_contact.end(), 0);
+  std::fill(c.link_force.begin(), c.link_force.end(), btVector3(0, 0, 0));
+  std::fill(c.link_torque.begin(), c.link_torque.end(), btVector3(0, 0, 0));
 }
 
 }  // namespace sp::world

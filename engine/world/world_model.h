@@ -60,6 +60,7 @@ struct BodyModel {
   std::string name;
   spec::Span span;
   bool fixed_base = false;
+  bool ground_contact = true;         ///< false: no ground force on its contact points
   std::vector<LinkModel> links;       ///< spec order; links[0] is the base
   std::vector<JointModel> joints;     ///< 1-DOF joints in spec order
   std::vector<PointModel> points;

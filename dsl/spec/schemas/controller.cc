@@ -150,12 +150,17 @@ NodeSchema signal_blend_schema() {
   NodeSchema s;
   s.kind = "signal_blend";
   s.category = Node::Category::Controller;
-  s.doc = "y = (1 - g(t)) a + g(t) b with a smooth ramp g: hands a robot over between two references";
+  s.doc = "y = (1 - g(t)) a + g(t) b with a smooth ramp g: hands a robot over between two references; "
+          "with `weight`, g is that constant (a parameter choosing between two signals)";
   s.params = {name_param("a", Value::Kind::Signal, true, "reference before the ramp"),
               name_param("b", Value::Kind::Signal, true, "reference after the ramp"),
               number("size", dims::none, 0.0, "elements of a, b and y"),
               number("start", dims::time, 0.0, "when the ramp starts"),
-              number("ramp", dims::time, 1.0, "how long it takes")};
+              number("ramp", dims::time, 1.0, "how long it takes"),
+              number("weight", dims::none, 0.0, "if given: g = weight at all times, in [0, 1] (start and ramp unused)")};
+  s.params.back().fallback.reset();   // optional: absent means the ramp
+  s.params.back().min = 0.0;
+  s.params.back().max = 1.0;
   s.outputs = {{"y", -1, "the blended reference"}};
   return s;
 }
