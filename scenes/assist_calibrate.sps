@@ -5,7 +5,9 @@
 #     the user's intended pattern, the recorded targets) against the user's walker phase;
 #   exo_cop_offset = atan2(cop_sin, cop_cos): the exoskeleton's CoP phase against its pattern
 #     generator's phase (the exoskeleton body's own lag behind its pattern).
-#   stylephase run scenes/assist_calibrate.sps --set k_r=0/s   (tools/assist_experiments.sh does)
+# Without prediction (dt_pred = 0): with it the pattern generator leads the user and the lead
+# leaks into the CoP offset (measured -1.466 / -1.591 / -1.656 rad at 0 / 50 / 100 ms).
+#   stylephase run scenes/assist_calibrate.sps --set k_r=0/s --set dt_pred=0ms   (tools/assist_experiments.sh does)
 import "user_gait_grid.sps"
 import "user_model.sps"
 param user_sequence = [gait]

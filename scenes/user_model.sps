@@ -8,4 +8,4 @@ param model_file = "models/human26_stacked.model"
 param model_targets = "walker.pattern"
 param model_angles = "user.joints.angle"
 param model_phase_offset = 2.103 rad
-param exo_cop_offset = -1.490 rad
+param exo_cop_offset = -1.466 rad

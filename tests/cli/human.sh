@@ -32,7 +32,7 @@ is "$(metric imit_rec est_phase_rmse)" "<" 0.25 || bad "imitation_recorded estim
 is "$(metric imit_human est_phase_rmse)" "<" 0.3 || bad "imitation_human estimator RMSE $(metric imit_human est_phase_rmse) rad (measured angles through the stacked model)"
 
 # The calibration: the offsets scenes/user_model.sps uses are the measured ones.
-run cal assist_calibrate.sps --set k_r=0/s
+run cal assist_calibrate.sps --set k_r=0/s --set dt_pred=0ms
 for pair in "model_phase_offset model_sin model_cos" "exo_cop_offset cop_sin cop_cos"; do
   set -- $pair
   used=$(sed -n "s/^param $1 = \([-0-9.]*\) rad.*/\1/p" scenes/user_model.sps)
@@ -51,6 +51,15 @@ is "$(metric assist1 lock_user)" "<" 0.8 || bad "assist_fig12a pg - user phase $
 for f in signals.csv metrics.json; do
   cmp -s "$tmp/assist1/$f" "$tmp/assist2/$f" || bad "assist_fig12a: $f differs between two runs"
 done
+
+# The nearest setting that carries the user's load (docs/assist.md): every cuff x100 with stable
+# dampers and the user's feet in the exoskeleton's shoes; the low-gain user walking normally at
+# 4.2 rad/s with 50 ms prediction needs well under the torque it needs alone with high gains
+# (measured ratio 0.57; the paper's goal 0.6).
+run shoe assist_fig17.sps --set cuff=100 --set user_shoe=1 --set user_low=1 --set dt_pred=50ms
+[ "$(outcome shoe)" = completed ] || bad "assisted in the shoes: $(outcome shoe)"
+ratio=$(awk -v a="$(metric shoe user_torque)" -v b="$(metric alone_high torque_mean)" 'BEGIN { printf "%.4f", a / b }')
+is "$ratio" "<" 0.65 || bad "low-gain user in the shoes, cuffs x100: torque ratio $ratio to alone (high gains), expected < 0.65"
 
 # A recording that does not exist is a scene error at the node, before anything runs.
 "$exe" run scenes/user_alone.sps --no-sweep -o "$tmp/missing" --set speed=0 --set 'user_recordings="recordings/no_such_walk.csv"' >"$tmp/missing.out" 2>&1
