@@ -1,6 +1,7 @@
 #include "engine/run/run_dir.h"
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "engine/io/atomic_file.h"
@@ -26,8 +27,31 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 }  // namespace
 
+// The inputs: the scene files and every string or list of strings of a node's parameters.
+std::string overwritten_input(const std::string& dir, const spec::Scene& sc) {
+  std::vector<std::string> inputs;
+  for (const auto& f : sc.files) inputs.push_back(f.path);
+  for (const auto& n : sc.nodes)
+    for (const auto& [key, v] : n.params) {
+      if (v.kind == spec::Value::Kind::String) inputs.push_back(v.str);
+      for (const auto& s : v.list) inputs.push_back(s);
+    }
+  for (const char* name : {"signals.csv", "metrics.json", "manifest.json"}) {
+    const std::filesystem::path out = std::filesystem::path(dir) / name;
+    std::error_code ec;
+    if (!std::filesystem::exists(out, ec)) continue;
+    for (const auto& in : inputs)
+      if (std::filesystem::equivalent(out, in, ec)) return in + " (the run would write its " + name + " over it)";
+  }
+  return {};
+}
+
 bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
                    const RunResult& result, const RunInfo& info, std::string* error) {
+  if (const std::string in = overwritten_input(dir, model.scene); !in.empty()) {
+    if (error) *error = "refusing to overwrite an input of the run: " + in + "; choose another output directory";
+    return false;
+  }
   if (!io::make_dirs(dir, error)) return false;
   if (!io::write_file_atomic(dir + "/signals.csv", recorder.csv(), error)) return false;
 

@@ -17,7 +17,12 @@ struct RunInfo {
   std::vector<std::string> command_line;
 };
 
-/// Writes the run directory. Returns false and *error naming the file on failure.
+/// Empty, or the input of the run (a scene file, or a file named by a node's parameters) that
+/// writing the run directory `dir` would replace, with which file would replace it.
+std::string overwritten_input(const std::string& dir, const spec::Scene& scene);
+
+/// Writes the run directory. Returns false and *error naming the file on failure; refuses
+/// (before writing anything) when it would replace an input (overwritten_input).
 bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
                    const RunResult& result, const RunInfo& info, std::string* error);
 

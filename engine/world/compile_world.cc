@@ -96,7 +96,13 @@ bool compile_body(const spec::Body& b, engine::BuildContext& ctx, BodyModel& out
     const int n = dof_count(j.type);
     if (n == 1)
       out.joints.push_back({j.name.empty() ? b.links[i].name : j.name, static_cast<int>(i), dof, out.n_pos_vars,
-                            j.effort_limit, j.damping, j.initial, j.span.valid() ? j.span : b.links[i].span});
+                            j.effort_limit, j.damping, j.initial, j.span.valid() ? j.span : b.links[i].span,
+                            j.limited, j.lower, j.upper});
+    if (n == 3 && j.limited) {
+      ctx.error(j.span.valid() ? j.span : b.links[i].span,
+                link_label(b, b.links[i]) + ": limits on a spherical joint are not supported");
+      ok = false;
+    }
     dof += n;
     out.n_pos_vars += j.type == spec::Joint::Type::Spherical ? 4 : n;
   }

@@ -10,6 +10,17 @@ double clamp_effort(double u, double limit) { return limit > 0 ? std::clamp(u, -
 
 }  // namespace
 
+double joint_limit_torque(const JointModel& j, const JointState& s, double dt) {
+  if (!j.limited) return 0.0;
+  const double q = s.q[j.cfg];
+  const double d = q < j.lower ? j.lower - q : q > j.upper ? j.upper - q : 0.0;   // toward the range
+  if (d == 0.0) return 0.0;
+  const double a = std::max(s.inv_inertia[j.dof], 1e-12);
+  const double k = kJointLimitStiffness / (dt * dt * a);
+  const double c = 2.0 * std::sqrt(k / a) + dt * k;
+  return k * d - stabilised_damping(c, a, dt) * s.qd[j.dof];
+}
+
 void compute_actuator_torques(const WorldModel& m, const std::vector<JointState>& js, double dt,
                               std::span<const double> signals, const std::vector<engine::SignalSlot>& inputs,
                               std::vector<std::vector<double>>& tau) {

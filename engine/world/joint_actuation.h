@@ -33,4 +33,11 @@ inline double joint_damping_torque(const JointModel& j, const JointState& s, dou
   return j.damping > 0 ? -stabilised_damping(j.damping, s.inv_inertia[j.dof], dt) * s.qd[j.dof] : 0.0;
 }
 
+/// The joint limit as a one-sided spring-damper, the stiffest the step allows: outside
+/// [lower, upper] by d, torque k d - c' qdot with k = kJointLimitStiffness / (dt^2 a_ii) (a
+/// quarter of the explicit bound omega dt = 2: omega dt = 0.5) and c = 2 sqrt(k / a_ii)
+/// (critical), stabilised as the PD's damping. Zero inside the limits.
+inline constexpr double kJointLimitStiffness = 0.25;
+double joint_limit_torque(const JointModel& j, const JointState& s, double dt);
+
 }  // namespace sp::world

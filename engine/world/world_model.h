@@ -37,6 +37,8 @@ struct JointModel {
   double damping = 0.0;         ///< viscous joint damping [N m s/rad]
   double initial = 0.0;
   spec::Span span;
+  bool limited = false;         ///< `limits`: a one-sided spring-damper outside [lower, upper]
+  double lower = 0.0, upper = 0.0;
 };
 
 /// A named point fixed on a link.

@@ -226,7 +226,8 @@ struct WorldSim::Impl {
       for (size_t k = 0; k < b.joints.size(); ++k) {
         const JointModel& j = b.joints[k];
         // what btMultiBody::addJointTorque does, inline
-        mb.getLink(j.link - 1).m_jointTorque[0] += tau[i][k] + joint_damping_torque(j, joint_state[i], dt);
+        mb.getLink(j.link - 1).m_jointTorque[0] +=
+            tau[i][k] + joint_damping_torque(j, joint_state[i], dt) + joint_limit_torque(j, joint_state[i], dt);
         if (s.joints_torque.valid()) signals[s.joints_torque.offset + k] = tau[i][k];
         if (s.joint_torque[k].valid()) signals[s.joint_torque[k].offset] = tau[i][k];
         total += std::abs(tau[i][k]);

@@ -97,5 +97,14 @@ check "manifest says fell" "grep -q '\"outcome\": \"fell\"' '$tmp/f/manifest.jso
 check "report exits 0" "[ $rc -eq 0 ]"
 check "report is self-contained HTML" "grep -q '<canvas\\|getContext' '$tmp/a/report.html' && ! grep -q 'src=\"http' '$tmp/a/report.html'"
 
+# An input is never overwritten: a scene file named signals.csv inside the output directory.
+mkdir -p "$tmp/inplace"
+cp "$tmp/p.sps" "$tmp/inplace/signals.csv"
+"$sp" run "$tmp/inplace/signals.csv" -o "$tmp/inplace" > "$tmp/inplace.txt" 2>&1; rc=$?
+check "a run that would overwrite its scene exits 1" "[ $rc -eq 1 ]"
+check "it says which input" "grep -q 'refusing to overwrite an input of the run: .*signals.csv' '$tmp/inplace.txt'"
+check "the scene is unchanged" "cmp -s '$tmp/p.sps' '$tmp/inplace/signals.csv'"
+check "no manifest was written" "[ ! -f '$tmp/inplace/manifest.json' ]"
+
 [ $fail -eq 0 ] && echo "all run checks passed"
 exit $fail

@@ -2,6 +2,7 @@
 // 90 degrees (complete elliptic integral of the first kind).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -64,6 +65,38 @@ TEST(Pendulum, NinetyDegreePeriodMatchesEllipticIntegral) {
   EXPECT_NEAR(T / exact - 1.0, 0.0, 1e-3) << "T = " << T << " s, elliptic integral " << exact << " s";
   // The 90-degree period is 18 % longer than the linear one: the test can tell them apart.
   EXPECT_GT(T / analytic_period(1e-6), 1.15);
+}
+
+
+// Joint limits: released inside [0.5, 1.0] rad, gravity swings the arm down onto the lower limit,
+// where it rests tau / k past it (k = 0.25 / (dt^2 a_ii), docs/physics.md); without the limit
+// it swings through 0.
+TEST(Pendulum, JointLimitStopsTheArm) {
+  for (bool limited : {false, true}) {
+    spec::Scene s = pendulum_scene(0.8);
+    spec::Joint& j = s.bodies[0].links[1].joint;
+    j.limited = limited;
+    j.lower = 0.5;
+    j.upper = 1.0;
+    Harness h(s);
+    ASSERT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
+    double lowest = 1e9;
+    while (h.t < 3.0) {
+      ASSERT_TRUE(h.step().ok);
+      lowest = std::min(lowest, h.get("pendulum.arm.angle"));
+    }
+    if (!limited) {
+      EXPECT_LT(lowest, -0.5);
+      continue;
+    }
+    const double a = 1.0 / (kInertia + kMass * kLength * kLength), dt = h.model->step;
+    const double k = 0.25 / (dt * dt * a), tau = kMass * kG * kLength * std::sin(0.5);
+    // It hits the limit at v (energy from 0.8 rad down to 0.5); an undamped spring would stop it
+    // v / omega_n past the limit, the critical damper sooner.
+    const double v = std::sqrt(2 * kMass * kG * kLength * (std::cos(0.5) - std::cos(0.8)) * a);
+    EXPECT_GT(lowest, 0.5 - v / std::sqrt(k * a));
+    EXPECT_NEAR(h.get("pendulum.arm.angle"), 0.5 - tau / k, 0.05 * tau / k);   // at rest on it
+  }
 }
 
 }  // namespace
