@@ -1,4 +1,6 @@
-// The whole user-exoskeleton closed loop of Sec. 4.4 (scenes/assist_fig12a.sps): two 22-DOF
+// The whole user-exoskeleton closed loop of Sec. 4.4 (a Fig. 17 point of scenes/assist_fig17.sps,
+// normal 4.2 rad/s, dt_pred = 100 ms, its recorder; and scenes/assist_fig12a.sps, whose recorder
+// also keeps every link of both bodies for the report's 3D replay): two 22-DOF
 // bodies on the paper's ground, 11 cuffs, the style-phase EM estimator with prediction, the
 // CoP phase observers, the oscillator network (pg, the user's phase, style adaptation), the
 // pattern generator, the sinusoidal starters and both PD servos, at 0.5 ms, one thread —
@@ -72,22 +74,34 @@ int main() {
   const std::string root = SP_SOURCE_DIR;
   const std::string seconds = std::getenv("SP_BENCH_SECONDS") ? std::getenv("SP_BENCH_SECONDS") : "10";
   const int reps = std::getenv("SP_BENCH_REPS") ? std::atoi(std::getenv("SP_BENCH_REPS")) : 3;
-  cli::CompiledScene c = cli::load_and_compile(root + "/scenes/assist_fig12a.sps",
-                                               {"experiment.duration=" + seconds + "s"});
-  if (!c.model) return 1;
-  const run::Model& model = *c.model;
-  const double dt = model.scene.experiment.step;
-  std::vector<double> loop, base;
-  long steps = 0;
-  for (int r = 0; r < reps; ++r) {
-    loop.push_back(closed_loop(model, &steps));
-    base.push_back(bullet_alone(model, steps, dt));
+  struct Case {
+    const char* scene;
+    std::vector<std::string> sets;
+    const char* what;
+  };
+  const std::vector<Case> cases = {
+      {"assist_fig17.sps", {"dt_pred=100ms"}, "closed loop, a Fig. 17 point: 2 bodies, 11 cuffs, EM, network, 2 PD"},
+      {"assist_fig12a.sps", {}, "the same, Fig. 12a's recorder (every link of both bodies)"}};
+  std::printf("bench_assist: %s s simulated per run x %d runs, median steps/s by thread CPU time\n", seconds.c_str(), reps);
+  bool first = true;
+  for (const Case& k : cases) {
+    std::vector<std::string> sets = k.sets;
+    sets.push_back("experiment.duration=" + seconds + "s");
+    cli::CompiledScene c = cli::load_and_compile(root + "/scenes/" + k.scene, sets);
+    if (!c.model) return 1;
+    const run::Model& model = *c.model;
+    const double dt = model.scene.experiment.step;
+    std::vector<double> loop, base;
+    long steps = 0;
+    for (int r = 0; r < reps; ++r) {
+      loop.push_back(closed_loop(model, &steps));
+      base.push_back(bullet_alone(model, steps, dt));
+    }
+    const double l = Runs::median(loop), b = Runs::median(base), real_time = 1.0 / dt;
+    if (first)
+      std::printf("  %-72s %8.0f steps/s  %6.1fx real time\n", "baseline: Bullet alone, the same 2 humanoids, no forces", b, b / real_time);
+    first = false;
+    std::printf("  %-72s %8.0f steps/s  %6.1fx real time  %.2f of baseline; goal 20x\n", k.what, l, l / real_time, l / b);
   }
-  const double l = Runs::median(loop), b = Runs::median(base), real_time = 1.0 / dt;
-  std::printf("bench_assist: scenes/assist_fig12a.sps, %s s simulated (%ld steps of %.2f ms) x %d runs, median steps/s by thread CPU time\n",
-              seconds.c_str(), steps, dt * 1e3, reps);
-  std::printf("  %-66s %8.0f steps/s  %6.1fx real time\n", "baseline: Bullet alone, the same 2 humanoids, no forces", b, b / real_time);
-  std::printf("  %-66s %8.0f steps/s  %6.1fx real time  %.2f of baseline; goal 20x\n",
-              "closed loop: 2 bodies, 11 cuffs, EM + prediction, network, 2 PD", l, l / real_time, l / b);
   return 0;
 }
