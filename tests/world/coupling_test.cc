@@ -18,22 +18,30 @@ spec::Body free_body(const std::string& name, double m, double x) {
   return b;
 }
 
+spec::Coupling coupling(const std::string& a, const std::string& la, spec::Vec3 pa, const std::string& b,
+                        const std::string& lb, spec::Vec3 pb, double kp, double kd, bool stable) {
+  spec::Coupling c;
+  c.name = "cuff";
+  c.body_a = a;
+  c.link_a = la;
+  c.point_a = pa;
+  c.body_b = b;
+  c.link_b = lb;
+  c.point_b = pb;
+  c.kp = spec::scalar3(kp);
+  c.kd = spec::scalar3(kd);
+  c.stable = stable;
+  return c;
+}
+
 TEST(Coupling, TwoBodiesOscillateAtSqrtKOverReducedMass) {
   const double m1 = 2.0, m2 = 3.0, k = 150.0, rest = 0.5;
   spec::Scene s;
   s.gravity = {0, 0, 0};
   s.bodies.push_back(free_body("a", m1, 0.0));
   s.bodies.push_back(free_body("b", m2, rest + 0.05));
-  spec::Coupling c;
-  c.name = "cuff";
-  c.body_a = "a";
-  c.link_a = "core";
-  c.point_a = {rest, 0, 0};  // the spring is relaxed when b is `rest` ahead of a
-  c.body_b = "b";
-  c.link_b = "core";
-  c.kp = spec::scalar3(k);
-  c.kd = spec::scalar3(0.0);
-  s.couplings.push_back(c);
+  // the spring is relaxed when b is `rest` ahead of a
+  s.couplings.push_back(coupling("a", "core", {rest, 0, 0}, "b", "core", {0, 0, 0}, k, 0.0, false));
   Harness h(s);
   ASSERT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
   auto stretch = [&] { return h.get("b.base.pos[0]") - h.get("a.base.pos[0]") - rest; };
@@ -59,21 +67,6 @@ TEST(Coupling, TwoBodiesOscillateAtSqrtKOverReducedMass) {
 }
 
 
-spec::Coupling coupling(const std::string& a, const std::string& la, spec::Vec3 pa, const std::string& b,
-                        const std::string& lb, spec::Vec3 pb, double kp, double kd, bool stable) {
-  spec::Coupling c;
-  c.name = "cuff";
-  c.body_a = a;
-  c.link_a = la;
-  c.point_a = pa;
-  c.body_b = b;
-  c.link_b = lb;
-  c.point_b = pb;
-  c.kp = spec::scalar3(kp);
-  c.kd = spec::scalar3(kd);
-  c.stable = stable;
-  return c;
-}
 
 // A stable coupling's cache holds W = W_a + W_b, the points' inverse inertia: for a free rigid
 // body at a point r from its COM, W = I/m + [r]x^T I^-1 [r]x (world = body axes here); a
