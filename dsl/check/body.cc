@@ -176,7 +176,7 @@ void Checker::body_statement(spec::Body& b, const ast::Stmt& s, const Env& env) 
     if (v.k == QVal::K::Bool) x = v.flag ? 1.0 : 0.0;
     else if (v.k == QVal::K::Num) x = constant(v, spec::dims::none, "ground_contact");
     else diags_.error(v.span, "'ground_contact' must be true or false, not " + describe(v));
-    if (x && *x != 0.0 && *x != 1.0) diags_.error(v.span, "'ground_contact' must be true or false (or 1 or 0), not " + std::to_string(*x));
+    if (x && *x != 0.0 && *x != 1.0) diags_.error(v.span, "'ground_contact' must be true or false (or 1 or 0), not " + number_text(*x));
     else if (x) b.ground_contact = *x != 0.0;
   } else if (*key == "position") {
     if (auto p = vec3(v, spec::dims::length, "position")) b.base_pos = *p;
