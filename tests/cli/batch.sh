@@ -140,11 +140,15 @@ for how in KILL TERM; do
   fi
   check "$how: no half-written file under a final name" "! ls -a $d/*/ | grep -q tmp"
   completed_dirs=$(grep -l '"outcome": "completed"' $d/*/point.json | xargs -n1 dirname | tr '\n' ' ')
+  # the points finished before the stop, from their records: a SIGKILLed parent may not have
+  # logged a point whose child had already written its record
+  before=$(for f in $(grep -l '"outcome": "completed"' $d/*/point.json); do sed -n 's/^ *"point": \([0-9]*\),$/\1/p' "$f"; done | sort | tr '\n' ' ')
   m1=$(mtimes $completed_dirs)
   "$sp" run p.sps -o $d "${long[@]}" -j 2 > $d.log2 2>&1; rc=$?
   check "$how: the same command finishes the sweep" "[ $rc -eq 0 ] && grep -q \"$n_before reused\" $d.log2"
   check "$how: completed points untouched (same mtimes)" "[ \"\$(mtimes $completed_dirs)\" = \"\$m1\" ]"
-  check "$how: every point run to the end exactly once" "[ \"\$(done_points $d.log1 $d.log2 | tr '\n' ' ')\" = '0 1 2 3 ' ]"
+  check "$how: every point run to the end exactly once" \
+    "[ \"\$( (for p in $before; do echo \$p; done; done_points $d.log2) | sort | tr '\n' ' ')\" = '0 1 2 3 ' ]"
   check "$how: records identical to an uninterrupted serial run" "same_records $d lref"
 done
 
