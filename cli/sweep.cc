@@ -466,12 +466,11 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
     return finish(loaded.exit_code ? loaded.exit_code : 1);
   }
   const run::Model& model = *loaded.model;
-  if (const std::string in = run::overwritten_input(dir, model.scene); !in.empty()) {   // before the run, not after it
-    std::fprintf(stderr, "stylephase run: error: refusing to overwrite an input of the run: %s; choose another output directory\n",
-                 in.c_str());
+  if (const std::string refusal = run::overwritten_input(dir, model.scene); !refusal.empty()) {   // before the run
+    std::fprintf(stderr, "stylephase run: error: %s\n", refusal.c_str());
     if (record) {
       record->outcome = "failed";
-      record->error = "refusing to overwrite an input: " + in;
+      record->error = refusal;
     }
     return finish(1);
   }

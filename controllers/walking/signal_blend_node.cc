@@ -42,12 +42,8 @@ std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::Bui
   const std::string a = r.required_text("a"), b = r.required_text("b");
   const int size = static_cast<int>(r.number("size", 0));
   Ramp g{r.number("start", 0.0), r.number("ramp", 1.0)};
-  const double weight = n.param("weight") ? r.number("weight", 0.0) : std::nan("");
+  const double weight = n.param("weight") ? r.number("weight", 0.0) : std::nan("");   // in [0, 1]: the schema's bounds
   if (!r.ok()) return nullptr;
-  if (n.param("weight") && !(weight >= 0.0 && weight <= 1.0)) {
-    r.error("weight", "'weight' must be in [0, 1], not " + std::to_string(weight));
-    return nullptr;
-  }
   if (size <= 0) {
     r.error("size", "'size' (elements of a, b and y) must be positive");
     return nullptr;

@@ -41,15 +41,17 @@ std::string overwritten_input(const std::string& dir, const spec::Scene& sc) {
     std::error_code ec;
     if (!std::filesystem::exists(out, ec)) continue;
     for (const auto& in : inputs)
-      if (std::filesystem::equivalent(out, in, ec)) return in + " (the run would write its " + name + " over it)";
+      if (std::filesystem::equivalent(out, in, ec))
+        return "refusing to overwrite an input of the run: " + in + " (the run would write its " + name +
+               " over it); choose another output directory";
   }
   return {};
 }
 
 bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
                    const RunResult& result, const RunInfo& info, std::string* error) {
-  if (const std::string in = overwritten_input(dir, model.scene); !in.empty()) {
-    if (error) *error = "refusing to overwrite an input of the run: " + in + "; choose another output directory";
+  if (std::string refusal = overwritten_input(dir, model.scene); !refusal.empty()) {
+    if (error) *error = std::move(refusal);
     return false;
   }
   if (!io::make_dirs(dir, error)) return false;

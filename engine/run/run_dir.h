@@ -17,8 +17,8 @@ struct RunInfo {
   std::vector<std::string> command_line;
 };
 
-/// Empty, or the input of the run (a scene file, or a file named by a node's parameters) that
-/// writing the run directory `dir` would replace, with which file would replace it.
+/// Empty, or the error message naming the input of the run (a scene file, or a file named by a
+/// node's parameters) that writing the run directory `dir` would replace, and with which file.
 std::string overwritten_input(const std::string& dir, const spec::Scene& scene);
 
 /// Writes the run directory. Returns false and *error naming the file on failure; refuses

@@ -24,7 +24,7 @@ CouplingForce compute_coupling(const CouplingModel& c, const std::vector<BodyKin
   f.point_a = a.point(c.link_a, c.r_a);
   f.point_b = b.point(c.link_b, c.r_b);
   const btVector3 dv = a.point_velocity(c.link_a, c.r_a) - b.point_velocity(c.link_b, c.r_b);
-  if (!c.stable || w == nullptr) {
+  if (!c.stable) {
     f.force_b = mul(c.kp, f.point_a - f.point_b) + mul(c.kd, dv);
     return f;
   }

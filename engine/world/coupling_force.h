@@ -29,7 +29,7 @@ struct CouplingForce {
 
 /// Evaluates coupling c from the bodies' kinematics; w (row-major 3x3 W, the pair's point
 /// inverse inertia) and dt are used by a stable coupling only.
-CouplingForce compute_coupling(const CouplingModel& c, const std::vector<BodyKinematics>& kin, double dt = 0.0,
-                               const double* w = nullptr);
+CouplingForce compute_coupling(const CouplingModel& c, const std::vector<BodyKinematics>& kin, double dt,
+                               const double* w);
 
 }  // namespace sp::world

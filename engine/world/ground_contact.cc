@@ -1,7 +1,5 @@
 #include "engine/world/ground_contact.h"
 
-#include <algorithm>
-
 #include <Eigen/Dense>
 
 namespace sp::world {
@@ -82,7 +80,7 @@ void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const
       const btVector3 p = kin.point(cl.link, b.points[k].r_com);
       out.point_pos[k] = p;
       const double z = p.z() - g.height;
-      if (!(z < 0.0)) continue;
+      if (!(z < 0.0) || !b.ground_contact) continue;
       out.in_contact[k] = 1;
       const Eigen::Vector3d r = eig(p - ls.com);
       J[active] << Eigen::Matrix3d::Identity(), -skew(r);
@@ -113,13 +111,6 @@ void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const
     out.link_force[c] = bt(force);
     out.link_torque[c] = bt(torque);
   }
-}
-
-void clear_forces(BodyContact& c) {
-  std::fill(c.point_force.begin(), c.point_force.end(), btVector3(0, 0, 0));
-  std::fill(c.in_contact.begin(), c.in_contact.end(), 0);
-  std::fill(c.link_force.begin(), c.link_force.end(), btVector3(0, 0, 0));
-  std::fill(c.link_torque.begin(), c.link_torque.end(), btVector3(0, 0, 0));
 }
 
 }  // namespace sp::world

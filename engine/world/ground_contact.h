@@ -27,11 +27,8 @@ struct BodyContact {
 /// bit for bit what the 6x6 product gives, at a fraction of its cost.
 void add_damping_term(const Eigen::Vector3d& d, const Eigen::Vector3d& r, Eigen::Matrix<double, 6, 6>& C);
 
-/// Sets every force to zero and no point in contact (a body with ground_contact = false);
-/// the point positions stay.
-void clear_forces(BodyContact& c);
-
-/// Computes the contact forces of body `b` at its current kinematics for a step of dt.
+/// Computes the contact forces of body `b` at its current kinematics for a step of dt; a body
+/// with ground_contact = false gets its points' positions and no force.
 void compute_ground_contact(const BodyModel& b, const BodyKinematics& kin, const spec::Ground& g, double dt,
                             BodyContact& out);
 

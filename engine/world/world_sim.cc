@@ -162,10 +162,8 @@ struct WorldSim::Impl {
   void ensure_forces(double dt) {
     if (forces_valid && forces_dt == dt) return;
     if (model.ground.model == spec::Ground::Model::SpringDamper)
-      for (size_t i = 0; i < bodies.size(); ++i) {
+      for (size_t i = 0; i < bodies.size(); ++i)
         compute_ground_contact(model.bodies[i], kin[i], model.ground, dt, contact[i]);
-        if (!model.bodies[i].ground_contact) clear_forces(contact[i]);
-      }
     for (size_t c = 0; c < model.couplings.size(); ++c) coupling[c] = compute_coupling(model.couplings[c], kin, dt, coupling_w[c].data());
     forces_valid = true;
     forces_dt = dt;
