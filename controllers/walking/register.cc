@@ -6,6 +6,7 @@ namespace sp::controllers {
 
 void register_walking_nodes(engine::NodeRegistry& reg) {
   reg.add("sine_walker", walking::make_sine_walker);
+  reg.add("lipm_walker", walking::make_lipm_walker);
   reg.add("observed_motion", walking::make_observed_motion);
   reg.add("tracking_error", walking::make_tracking_error);
   reg.add("signal_blend", walking::make_signal_blend);

@@ -16,7 +16,8 @@ const char* WalkerJoints::name(Id id) {
   static const char* names[Count] = {
       "l_hip_roll", "r_hip_roll", "l_hip_pitch", "r_hip_pitch", "l_knee", "r_knee",
       "l_ankle_pitch", "r_ankle_pitch", "l_ankle_roll", "r_ankle_roll", "l_shoulder_pitch",
-      "r_shoulder_pitch", "l_shoulder_roll", "r_shoulder_roll", "l_elbow", "r_elbow", "waist_pitch"};
+      "r_shoulder_pitch", "l_shoulder_roll", "r_shoulder_roll", "l_elbow", "r_elbow", "waist_pitch",
+      "l_hip_yaw", "r_hip_yaw"};
   return names[id];
 }
 

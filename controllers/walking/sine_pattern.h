@@ -58,7 +58,7 @@ struct WalkerJoints {
   enum Id {
     HipRollL, HipRollR, HipPitchL, HipPitchR, KneeL, KneeR, AnklePitchL, AnklePitchR,
     AnkleRollL, AnkleRollR, ShoulderPitchL, ShoulderPitchR, ShoulderRollL, ShoulderRollR,
-    ElbowL, ElbowR, TorsoPitch, Count
+    ElbowL, ElbowR, TorsoPitch, HipYawL, HipYawR, Count
   };
   int index[Count];
   WalkerJoints() { for (int& i : index) i = -1; }

@@ -8,18 +8,10 @@
 #include "controllers/walking/balance.h"
 #include "controllers/walking/body_joints.h"
 #include "controllers/walking/sine_pattern.h"
+#include "controllers/walking/walker_phase.h"
 
 namespace sp::walking {
 namespace {
-
-// Where the controller phase comes from: a phase signal (an oscillator of the scene's
-// network), or the node's own phase oscillator dphi/dt = omega + k_r sin(phi_r - phi - offset)
-// coupled to a CoP phase signal phi_r (Morimoto et al. 2008), integrated with the step.
-struct PhaseSource {
-  engine::InputId phase = -1;       ///< external phase signal, or -1
-  engine::InputId cop_phase = -1;   ///< CoP phase for the internal oscillator, or -1 (free-running)
-  double omega = 2 * M_PI, k_r = 0.0, offset = 0.0, initial = 0.0;
-};
 
 // Balance feedback (controllers/walking/balance.h): on when base_rpy or base_angvel is given.
 struct Balance {
@@ -30,7 +22,7 @@ struct Balance {
 
 class SineWalkerNode : public engine::Node {
  public:
-  SineWalkerNode(SinePatternParams p, WalkerJoints j, std::vector<double> initial, PhaseSource src,
+  SineWalkerNode(SinePatternParams p, WalkerJoints j, std::vector<double> initial, WalkerPhase src,
                  Balance bal, engine::SignalSlot y, engine::SignalSlot pattern, engine::SignalSlot phase_out)
       : p_(p), joints_(j), initial_(std::move(initial)), src_(src), bal_(bal), y_(y), pattern_(pattern),
         phase_out_(phase_out) {}
@@ -43,16 +35,7 @@ class SineWalkerNode : public engine::Node {
     sine_pattern(p_, joints_, src_.initial, 0.0, initial_, signals.subspan(pattern_.offset, pattern_.size));
   }
   engine::StepStatus step(const engine::StepContext& ctx) const override {
-    double phi = 0.0;
-    if (src_.phase >= 0) {
-      phi = ctx.in1(src_.phase);
-    } else {
-      // The pattern at t uses the phase at t; the phase then advances over the step.
-      phi = ctx.state[0];
-      double rate = src_.omega;
-      if (src_.cop_phase >= 0) rate += src_.k_r * std::sin(ctx.in1(src_.cop_phase) - phi - src_.offset);
-      ctx.state[0] = phi + rate * ctx.dt;
-    }
+    const double phi = src_.take(ctx);
     if (!std::isfinite(phi)) return engine::StepStatus::fail("the controller phase is not finite");
     ctx.signals[phase_out_.offset] = phi;
     std::span<double> y = ctx.out(y_);
@@ -73,7 +56,7 @@ class SineWalkerNode : public engine::Node {
   SinePatternParams p_;
   WalkerJoints joints_;
   std::vector<double> initial_;
-  PhaseSource src_;
+  WalkerPhase src_;
   Balance bal_;
   engine::SignalSlot y_, pattern_, phase_out_;
 };
@@ -137,19 +120,8 @@ std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::Buil
   if (!walker_body(r, &body, &joints)) return nullptr;
   SinePatternParams p;
   if (!read_sine_pattern(r, &p)) return nullptr;
-  PhaseSource src;
-  const std::string phase = r.text("phase"), cop = r.text("cop_phase");
-  src.omega = r.number("omega", src.omega);
-  src.k_r = r.number("k_r", 0.0);
-  src.offset = r.number("cop_offset", 0.0);
-  src.initial = r.number("initial_phase", 0.0);
-  if (!phase.empty() && !cop.empty()) {
-    r.error("cop_phase", "give either 'phase' (an oscillator) or 'cop_phase' (the node's own oscillator), not both");
-    return nullptr;
-  }
-  if (!r.ok()) return nullptr;
-  if (!phase.empty()) src.phase = ctx.input(phase, 1, r.span("phase"));
-  if (!cop.empty()) src.cop_phase = ctx.input(cop, 1, r.span("cop_phase"));
+  WalkerPhase src;
+  if (!read_walker_phase(r, ctx, &src)) return nullptr;
   Balance bal;
   bal.gains = read_balance_gains(r);
   if (const std::string s = r.text("base_rpy"); !s.empty()) bal.rpy = ctx.input(s, 3, r.span("base_rpy"));

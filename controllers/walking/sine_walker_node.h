@@ -23,6 +23,10 @@ bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p);
 /// `sine_walker`: joint targets y of the sinusoidal walking pattern of a phase signal.
 std::unique_ptr<engine::Node> make_sine_walker(const spec::Node& n, engine::BuildContext& ctx);
 
+/// `lipm_walker`: joint targets y of the stepping pattern of lipm_pattern.h (footprints, LIPM
+/// centre of mass, leg inverse kinematics) with ankle balance and foot placement feedback.
+std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::BuildContext& ctx);
+
 /// `observed_motion`: a synthetic observed walker, y = g(phi_h, w_h) of a pattern model with
 /// styles and speeds switched at given times (the test data of Sec. 4.3).
 std::unique_ptr<engine::Node> make_observed_motion(const spec::Node& n, engine::BuildContext& ctx);

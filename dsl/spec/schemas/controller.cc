@@ -21,6 +21,12 @@ ParamSchema name_param(const std::string& name, Value::Kind kind, bool required,
   return make_param(name, kind, Dim{}, required, doc);
 }
 
+ParamSchema bool_param(const std::string& name, bool fallback, const std::string& doc) {
+  ParamSchema p = make_param(name, Value::Kind::Bool, Dim{}, false, doc);
+  p.fallback = Value::boolean(fallback);
+  return p;
+}
+
 ParamSchema vector_param(const std::string& name, Dim dim, const std::string& doc) {
   return make_param(name, Value::Kind::Vector, dim, false, doc);
 }
@@ -76,6 +82,66 @@ NodeSchema sine_walker_schema() {
   s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
                {"pattern", -1, "y without the balance feedback: the pattern of the phase alone [rad]"},
                {"phase", 1, "the controller phase used [rad]"}};
+  return s;
+}
+
+NodeSchema lipm_walker_schema() {
+  NodeSchema s;
+  s.kind = "lipm_walker";
+  s.category = Node::Category::Controller;
+  s.doc = "Stepping pattern (footprints, LIPM centre of mass over a ZMP reference, leg inverse kinematics) of a phase: joint targets y for a pd node";
+  s.params = {
+      name_param("body", Value::Kind::String, true, "the body whose joints are driven"),
+      name_param("phase", Value::Kind::Signal, false, "the controller phase (an oscillator coupled to the CoP phase)"),
+      name_param("cop_phase", Value::Kind::Signal, false, "instead of phase: the CoP phase the node's own oscillator couples to"),
+      number("omega", dims::frequency, 4.2, "cycle frequency: the own oscillator's and the LIPM solution's [rad/s]"),
+      number("k_r", dims::frequency, 0.0, "own oscillator: CoP coupling gain [1/s]"),
+      number("cop_offset", dims::none, 0.0, "own oscillator: locked phase difference cop_phase - phase [rad]"),
+      number("initial_phase", dims::none, 0.0, "own oscillator: phase at t = 0 [rad]"),
+      number("step_length", dims::length, 0.3, "distance between successive footprints [m]"),
+      number("step_width", dims::length, 0.17, "lateral distance between the feet's ankles [m]"),
+      number("pelvis_height", dims::length, 0.78, "hip joints above the ground [m]"),
+      number("com_height", dims::length, 0.0, "LIPM height; 0: pelvis_height + 0.07 m [m]"),
+      number("double_support", dims::none, 0.1, "fraction of the cycle in each double support, [0, 0.4]"),
+      number("foot_lift", dims::length, 0.05, "swing foot apex above the ground [m]"),
+      number("zmp_shift", dims::length, 0.04, "ZMP travel from heel to toe under a stance foot [m]"),
+      number("zmp_inset", dims::length, 0.0, "lateral ZMP inset from the foot centre [m]"),
+      number("sway_scale", dims::none, 1.0, "lateral CoM motion multiplied by this"),
+      number("com_offset", dims::length, 0.0, "pelvis = CoM - com_offset along x [m]"),
+      number("pelvis_pitch", dims::none, 0.0, "pelvis pitch, forward positive [rad]"),
+      number("torso_pitch_bias", dims::none, 0.0, "waist pitch target (trunk lean, forward positive) [rad]"),
+      number("toe_off", dims::none, 0.0, "trailing foot plantarflexion at lift-off, pivoting on the toe [rad]"),
+      number("heel_strike", dims::none, 0.0, "leading foot dorsiflexion at touch-down, pivoting on the heel [rad]"),
+      number("arm_swing", dims::none, 0.0, "shoulder pitch swing against the leg on the same side [rad]"),
+      number("elbow_bias", dims::none, 0.0, "elbow angle"),
+      number("shoulder_roll_bias", dims::none, 0.0, "arm abduction (positive)"),
+      name_param("base_linvel", Value::Kind::Signal, false, "foot placement feedback: the body's base.linvel"),
+      number("placement_x", dims::time, 0.0, "foot placement: landing point moves k (v_x - v_ref) forward [s]"),
+      number("placement_y", dims::time, 0.0, "foot placement: landing point moves k (v_y - v_ref) to the left [s]"),
+      name_param("base_pos", Value::Kind::Signal, false, "lateral position feedback: the body's base.pos"),
+      number("placement_py", dims::none, 0.0, "foot placement: landing point moves k (y - y_ref) to the left (y_ref: the pattern's pelvis, world y = 0 the walking line) [m/m]"),
+      number("placement_py_filter", dims::time, 1.5, "foot placement: low-pass time constant of the lateral position error (about a cycle) [s]"),
+      number("placement_filter", dims::time, 0.1, "foot placement: low-pass time constant of the velocity error [s]"),
+      number("placement_limit", dims::length, 0.1, "foot placement: largest offset per axis [m]"),
+      name_param("left_foot_quat", Value::Kind::Signal, false, "heading feedback: the left foot's .quat"),
+      name_param("right_foot_quat", Value::Kind::Signal, false, "heading feedback: the right foot's .quat"),
+      number("heading_gain", dims::none, 0.0, "heading feedback on the hip yaws (1: full; 0: off)"),
+      number("hip_roll_gain", dims::none, 0.0, "hip strategy: a stance leg's hip roll target per rad of base roll [rad/rad]"),
+      number("hip_pitch_gain", dims::none, 0.0, "hip strategy: a stance leg's hip pitch target per rad of base pitch [rad/rad]"),
+      number("swing_level", dims::none, 0.0, "share of the base roll and pitch a swing leg's hips take out of its foot's path (1: all)"),
+      bool_param("balance_stance_only", false, "ankle strategy on stance legs only (default false: both ankles, as sine_walker)"),
+  };
+  append_balance_params(&s);
+  for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
+                                   std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
+    s.params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
+    s.params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
+  }
+  s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
+               {"pattern", -1, "y without the feedbacks: the pattern of the phase alone [rad]"},
+               {"phase", 1, "the controller phase used [rad]"},
+               {"speed", 1, "the pattern's mean forward speed at the phase's rate [m/s]"},
+               {"offsets", 4, "foot placement offsets left (x, y), right (x, y) [m]"}};
   return s;
 }
 
@@ -169,6 +235,7 @@ NodeSchema signal_blend_schema() {
 
 void register_controller_schemas(SchemaRegistry& reg) {
   reg.add(sine_walker_schema());
+  reg.add(lipm_walker_schema());
   reg.add(observed_motion_schema());
   reg.add(tracking_error_schema());
   reg.add(signal_blend_schema());

@@ -1,0 +1,100 @@
+# The simulated user walking forward alone (issue 22): the 22-DOF humanoid body named `user`
+# tracks the stepping walker's pattern (lipm_walker: footprints, a LIPM centre of mass over
+# the ZMP through them, the legs' inverse kinematics) with its own PD servo, the paper's
+# "high" user gains Kp = 2000 N m/rad, Kd = 10 N m s/rad ("low": --set kp=800N*m/rad
+# --set kd=5N*m*s/rad), on the paper's ground at 0.5 ms. The walker's oscillator is coupled
+# to the user's CoP phase (k_r), as the paper's user "coordinates with the CoP trajectory"
+# when walking alone; the ankle strategy and foot placement from the pelvis velocity keep it up.
+#   stylephase run scenes/human_step.sps
+import "bodies/humanoid22.sps"
+
+param omega_h = 4.2 rad/s               # walker's natural frequency (the user's speed omega_h)
+param k_r = 0 /s                        # CoP phase coupling of the walker's oscillator
+param cop_offset = 0 rad                # locked cop.phase - walker.phase
+param kp = 2000 N*m/rad                 # the user's PD servo ("high" gains)
+param kd = 10 N*m*s/rad
+param step = 0.3 m                      # step length (footprint to footprint)
+param width = 0.174 m                   # step width (ankle to ankle)
+param hip_h = 0.77 m                    # hip joints above the ground
+param com_h = 0 m                       # LIPM height (0: hip_h + 0.07 m)
+param ds = 0.25                         # double support, fraction of the cycle (each)
+param lift = 0.06 m                     # swing foot apex
+param zmp_shift = 0.04 m
+param zmp_inset = 0 m
+param sway = 1                          # lateral CoM motion scale
+param com_off = 0 m
+param pelvis_pitch = 0 deg
+param torso = 0 deg
+param toe_off = 0 deg
+param heel = 0 deg
+param arms = 0 deg
+param b_roll = 2.4876                   # ankle-strategy balance feedback
+param b_roll_rate = 0.3 s
+param b_pitch = 1.3405
+param b_pitch_rate = 0 s
+param yaw_k = 1                         # heading feedback on the hip yaws
+param hip_r = 1                         # hip strategy on the stance leg
+param hip_p = 0
+param swing_lv = 0                      # swing hips take the base tilt out of the foot path
+param stance_only = true                   # ankle strategy on stance legs only
+param fp_x = 0.1 s                        # foot placement gains
+param fp_y = 0 s
+param fp_py = 0
+param step_ramp = 3 s
+param walk_ramp = 6 s
+param phase0 = 0 rad
+param drop = 0 m
+
+world { gravity = [0, 0, -9.81] m/s^2 }
+ground {
+  model = spring_damper
+  kp_z = 30000 N/m;  kd_z = 1000 N*s/m
+  kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
+}
+
+body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
+
+estimator cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
+
+controller walker = lipm_walker {
+  body = user
+  cop_phase = cop.phase;  omega = omega_h;  k_r = k_r;  cop_offset = cop_offset
+  initial_phase = phase0
+  step_length = step;  step_width = width;  pelvis_height = hip_h;  com_height = com_h
+  double_support = ds;  foot_lift = lift;  zmp_shift = zmp_shift;  zmp_inset = zmp_inset
+  sway_scale = sway;  com_offset = com_off;  pelvis_pitch = pelvis_pitch;  torso_pitch_bias = torso
+  toe_off = toe_off;  heel_strike = heel;  arm_swing = arms
+  base_rpy = user.base.rpy;  base_angvel = user.base.angvel;  base_linvel = user.base.linvel
+  left_foot_quat = user.l_foot.quat;  right_foot_quat = user.r_foot.quat;  heading_gain = yaw_k
+  balance_roll = b_roll;  balance_roll_rate = b_roll_rate
+  balance_pitch = b_pitch;  balance_pitch_rate = b_pitch_rate
+  hip_roll_gain = hip_r;  hip_pitch_gain = hip_p;  swing_level = swing_lv;  balance_stance_only = stance_only
+  placement_x = fp_x;  placement_y = fp_y;  placement_py = fp_py;  base_pos = user.base.pos
+  posture_start = 0 s;  posture_ramp = 1 s
+  sway_start = 3 s;  sway_ramp = 3 s
+  step_start = 6 s; step_ramp = step_ramp
+  walk_start = 10 s; walk_ramp = walk_ramp
+}
+controller user_pd = pd { body = user; joints = all; target = walker.y; kp = kp; kd = kd }
+controller track = tracking_error { a = user.joints.angle; b = walker.y }
+
+experiment walk60 {
+  duration = 60 s
+  step = 0.5 ms
+  record_every = 10 ms
+  record = [user.base.pos, user.base.height, user.base.rpy, user.l_foot.pos, user.r_foot.pos, walker.phase, walker.speed,
+            walker.offsets, cop.phase, user.cop, user.joints.angle, walker.y, user.torque_total, track.error]
+  fall when user.base.height < 0.5 m
+  metric forward = final(user.base.pos[0])
+  metric lateral = final(user.base.pos[1])
+  metric t_end = final(user.base.height * 0 + t)
+  metric speed = mean(user.base.linvel[0]) from 30 s
+  metric rmse = rms(track.error * sqrt(22)) from 30 s
+  metric torque = mean(user.torque_total) from 30 s
+  metric x30 = final(user.base.pos[0]) to 30 s
+  metric phase30 = final(walker.phase) to 30 s
+  metric phase60 = final(walker.phase)
+  metric height = min(user.base.height) from 20 s
+  metric lock_sin = mean(sin(cop.phase - walker.phase)) from 30 s
+  metric lock_cos = mean(cos(cop.phase - walker.phase)) from 30 s
+}
