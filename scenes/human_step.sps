@@ -17,7 +17,9 @@ param step = 0.3 m                      # step length (footprint to footprint)
 param width = 0.174 m                   # step width (ankle to ankle)
 param hip_h = 0.77 m                    # hip joints above the ground
 param com_h = 0 m                       # LIPM height (0: hip_h + 0.07 m)
+param ext = 0.9995                       # largest hip-ankle distance / straight leg
 param ds = 0.25                         # double support, fraction of the cycle (each)
+param swing_end = 0.8                   # share of the swing with forward foot motion
 param lift = 0.06 m                     # swing foot apex
 param zmp_shift = 0.04 m
 param zmp_inset = 0 m
@@ -32,9 +34,10 @@ param b_roll = 2.4876                   # ankle-strategy balance feedback
 param b_roll_rate = 0.3 s
 param b_pitch = 1.3405
 param b_pitch_rate = 0 s
-param yaw_k = 1                         # heading feedback on the hip yaws
+param yaw_k = 0                         # heading feedback on the hip yaws
+param z_damp = 0.08 s                      # active damping of the vertical bounce
 param hip_r = 1                         # hip strategy on the stance leg
-param hip_p = 0
+param hip_p = 1
 param swing_lv = 0                      # swing hips take the base tilt out of the foot path
 param stance_only = true                   # ankle strategy on stance legs only
 param fp_x = 0.1 s                        # foot placement gains
@@ -61,14 +64,14 @@ controller walker = lipm_walker {
   cop_phase = cop.phase;  omega = omega_h;  k_r = k_r;  cop_offset = cop_offset
   initial_phase = phase0
   step_length = step;  step_width = width;  pelvis_height = hip_h;  com_height = com_h
-  double_support = ds;  foot_lift = lift;  zmp_shift = zmp_shift;  zmp_inset = zmp_inset
+  max_extension = ext;  double_support = ds;  foot_lift = lift;  swing_end = swing_end;  zmp_shift = zmp_shift;  zmp_inset = zmp_inset
   sway_scale = sway;  com_offset = com_off;  pelvis_pitch = pelvis_pitch;  torso_pitch_bias = torso
   toe_off = toe_off;  heel_strike = heel;  arm_swing = arms
   base_rpy = user.base.rpy;  base_angvel = user.base.angvel;  base_linvel = user.base.linvel
   left_foot_quat = user.l_foot.quat;  right_foot_quat = user.r_foot.quat;  heading_gain = yaw_k
   balance_roll = b_roll;  balance_roll_rate = b_roll_rate
   balance_pitch = b_pitch;  balance_pitch_rate = b_pitch_rate
-  hip_roll_gain = hip_r;  hip_pitch_gain = hip_p;  swing_level = swing_lv;  balance_stance_only = stance_only
+  height_damping = z_damp;  hip_roll_gain = hip_r;  hip_pitch_gain = hip_p;  swing_level = swing_lv;  balance_stance_only = stance_only
   placement_x = fp_x;  placement_y = fp_y;  placement_py = fp_py;  base_pos = user.base.pos
   posture_start = 0 s;  posture_ramp = 1 s
   sway_start = 3 s;  sway_ramp = 3 s
@@ -82,7 +85,8 @@ experiment walk60 {
   duration = 60 s
   step = 0.5 ms
   record_every = 10 ms
-  record = [user.base.pos, user.base.height, user.base.rpy, user.l_foot.pos, user.r_foot.pos, walker.phase, walker.speed,
+  record = [user.base.pos, user.base.height, user.base.rpy, user.l_foot.pos, user.r_foot.pos, user.l_foot.quat, user.r_foot.quat,
+            user.l_foot.fz, user.r_foot.fz, user.base.linvel, walker.phase, walker.speed,
             walker.offsets, cop.phase, user.cop, user.joints.angle, walker.y, user.torque_total, track.error]
   fall when user.base.height < 0.5 m
   metric forward = final(user.base.pos[0])
@@ -95,6 +99,15 @@ experiment walk60 {
   metric phase30 = final(walker.phase) to 30 s
   metric phase60 = final(walker.phase)
   metric height = min(user.base.height) from 20 s
+  metric drift = max(abs(user.base.pos[1])) from 10 s
+  metric width = mean(abs(user.l_foot.pos[1] - user.r_foot.pos[1])) from 30 s
+  metric duty = mean(user.l_foot.fz > 30 N) from 30 s
+  metric hip_min = min(user.l_hip_pitch.angle) from 30 s
+  metric hip_max = max(user.l_hip_pitch.angle) from 30 s
+  metric knee_min = min(user.l_knee.angle) from 30 s
+  metric knee_max = max(user.l_knee.angle) from 30 s
+  metric ankle_min = min(user.l_ankle_pitch.angle) from 30 s
+  metric ankle_max = max(user.l_ankle_pitch.angle) from 30 s
   metric lock_sin = mean(sin(cop.phase - walker.phase)) from 30 s
   metric lock_cos = mean(cos(cop.phase - walker.phase)) from 30 s
 }

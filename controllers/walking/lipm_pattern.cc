@@ -52,7 +52,8 @@ double LipmPattern::foot_x_unit(double u) const {
   u = frac(u);
   if (u < a) return a - 2.0 * u;
   const double w = (u - a) / (1.0 - a);
-  return -a + 2.0 * min_jerk(w) - 2.0 * (u - a);
+  // in the world the foot comes to rest at swing_end and then only comes down
+  return -a + 2.0 * min_jerk(w / p_.swing_end) - 2.0 * (u - a);
 }
 
 LipmPattern::LipmPattern(const LipmGaitParams& p, const LegGeometry& g, double gravity) : p_(p), g_(g) {
@@ -135,7 +136,7 @@ void LipmPattern::leg_ik(const std::array<double, 3>& hip, const std::array<doub
 
 void LipmPattern::eval(const WalkerJoints& j, double phi, double t, std::span<const double> initial,
                        const FootOffsets& held, const FootOffsets& live, std::span<double> y,
-                       LipmPose* pose) const {
+                       LipmPose* pose, double pelvis_dz) const {
   const double g_pose = p_.posture.at(t), g_sway = p_.sway.at(t), g_step = p_.step.at(t), g_walk = p_.walk.at(t);
   const double s = frac(phi / (2 * M_PI));
   const double L = g_walk * p_.step_length, shift = g_walk * p_.zmp_shift;
@@ -143,7 +144,7 @@ void LipmPattern::eval(const WalkerJoints& j, double phi, double t, std::span<co
   LipmPose P;
   P.com = {g_.foot_center + L * com_x_len_.at(s, false) + shift * com_x_shift_.at(s, false), ay * com_y_.at(s, false)};
   P.com_rate = {L * com_x_len_.at(s, true) + shift * com_x_shift_.at(s, true), ay * com_y_.at(s, true)};
-  P.pelvis = {P.com[0] - p_.com_offset, P.com[1], p_.pelvis_height};
+  P.pelvis = {P.com[0] - p_.com_offset, P.com[1], p_.pelvis_height + pelvis_dz};
 
   const double d = p_.double_support;
   const double lo = 0.5 + d;  // lift-off in the foot's own cycle
@@ -188,6 +189,14 @@ void LipmPattern::eval(const WalkerJoints& j, double phi, double t, std::span<co
   P.right_swing = foot(s, -1.0, held.right, live.right, &P.right_ankle, &pitch_r);
   P.left_swing = foot(s + 0.5, 1.0, held.left, live.left, &P.left_ankle, &pitch_l);
 
+  // The pelvis comes down where a leg could not reach its foot: at most max_extension of the
+  // straight leg from each hip to its ankle (both feet, so the height is continuous in phi).
+  const double reach = p_.max_extension * (g_.thigh + g_.shank);
+  for (const auto& [ankle, side] : {std::pair{P.left_ankle, 1.0}, std::pair{P.right_ankle, -1.0}}) {
+    const double dx = ankle[0] - P.pelvis[0], dy = ankle[1] - (P.pelvis[1] + side * g_.hip_y);
+    const double h2 = reach * reach - dx * dx - dy * dy;
+    P.pelvis[2] = std::min(P.pelvis[2], ankle[2] + (h2 > 0 ? std::sqrt(h2) : 0.0));
+  }
   double ql[5], qr[5];
   leg_ik({P.pelvis[0], P.pelvis[1] + g_.hip_y, P.pelvis[2]}, P.left_ankle, pitch_l, ql, &P.reachable);
   leg_ik({P.pelvis[0], P.pelvis[1] - g_.hip_y, P.pelvis[2]}, P.right_ankle, pitch_r, qr, &P.reachable);

@@ -42,10 +42,12 @@ struct LipmGaitParams {
   double omega = 4.2;            ///< cycle frequency the LIPM solution is computed for [rad/s]
   double step_length = 0.3;      ///< distance between successive footprints [m]
   double step_width = 0.17;      ///< lateral distance between the feet [m]
-  double pelvis_height = 0.78;   ///< hip joints above the ground [m]
+  double pelvis_height = 0.78;   ///< hip joints above the ground [m] (at most: see max_extension)
+  double max_extension = 0.98;   ///< hip-ankle distance at most this share of the straight leg
   double com_height = 0.85;      ///< LIPM height [m]
   double double_support = 0.1;   ///< fraction of the cycle in each double support, [0, 0.4]
   double foot_lift = 0.05;       ///< swing foot apex [m]
+  double swing_end = 0.8;        ///< share of the swing after which the foot moves only down
   double zmp_shift = 0.04;       ///< ZMP travel from heel to toe under a stance foot [m]
   double zmp_inset = 0.0;        ///< lateral ZMP inset from the foot centre [m]
   double sway_scale = 1.0;       ///< lateral CoM motion multiplied by this
@@ -83,10 +85,11 @@ class LipmPattern {
 
   /// Joint targets at phase phi and time t into y (one entry per 1-DOF joint, `joints` maps
   /// the driven ones); joints the pattern does not drive ramp from `initial` to 0 with the
-  /// posture. `offsets` move the footprints (blended in over each swing, held in stance).
+  /// posture. `offsets` move the footprints (blended in over each swing, held in stance);
+  /// pelvis_dz moves the pelvis target up (feedback).
   void eval(const WalkerJoints& joints, double phi, double t, std::span<const double> initial,
             const FootOffsets& offsets_held, const FootOffsets& offsets_live, std::span<double> y,
-            LipmPose* pose = nullptr) const;
+            LipmPose* pose = nullptr, double pelvis_dz = 0.0) const;
 
   /// Mean forward speed at phase rate omega [m/s] (2 step lengths per cycle).
   double speed(double omega) const { return p_.step_length * omega / M_PI; }

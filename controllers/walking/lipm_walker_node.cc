@@ -19,6 +19,7 @@ struct Feedback {
   engine::InputId rpy = -1, angvel = -1, linvel = -1, pos = -1, quat_l = -1, quat_r = -1;
   double yaw = 0.0;                ///< heading feedback gain on the hip yaws (0: off)
   double hip_roll = 0.0, hip_pitch = 0.0;  ///< hip strategy on a stance leg [rad/rad]
+  double height_damping = 0.0;     ///< pelvis target per m/s of pelvis vertical velocity [s]
   double swing_level = 0.0;        ///< a swing leg's hips take this share of the base tilt out
   bool stance_only = false;        ///< ankle strategy on stance legs only (false: both, as sine_walker)
   BalanceGains balance;
@@ -96,8 +97,15 @@ class LipmWalkerNode : public engine::Node {
       foot(pose.left_swing, kSwingL, kHeldLx, kHeldLy, &live.left);
       foot(pose.right_swing, kSwingR, kHeldRx, kHeldRy, &live.right);
     }
+    // Active damping of the body's bounce on its servo: the pelvis target moves against the
+    // pelvis' vertical velocity.
+    double dz = 0.0;
+    if (fb_.height_damping != 0.0 && fb_.linvel >= 0) {
+      const double vz = ctx.in(fb_.linvel)[2];
+      if (std::isfinite(vz)) dz = std::clamp(-fb_.height_damping * vz, -0.03, 0.03) * pat_.params().sway.at(ctx.t);
+    }
     std::span<double> y = ctx.out(y_);
-    pat_.eval(joints_, phi, ctx.t, initial_, held, live, y);
+    pat_.eval(joints_, phi, ctx.t, initial_, held, live, y, nullptr, dz);
     if (fb_.yaw != 0.0 && fb_.rpy >= 0 && fb_.quat_l >= 0 && fb_.quat_r >= 0) add_heading(ctx, pose, y);
     if (fb_.rpy >= 0 || fb_.angvel >= 0) add_posture(ctx, pose, y);
     ctx.signals[speed_out_.offset] = pat_.params().walk.at(ctx.t) * pat_.speed(rate);
@@ -244,7 +252,13 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   p.com_height = r.number("com_height", 0.0);
   if (p.com_height <= 0.0) p.com_height = p.pelvis_height + 0.07;
   p.double_support = r.number("double_support", d.double_support);
+  p.max_extension = r.number("max_extension", d.max_extension);
+  if (!(p.max_extension > 0.5 && p.max_extension <= 0.9995))
+    r.error("max_extension", "max_extension must be in (0.5, 0.9995] (a share of the straight leg's length)");
   p.foot_lift = r.number("foot_lift", d.foot_lift);
+  p.swing_end = r.number("swing_end", d.swing_end);
+  if (!(p.swing_end > 0.2 && p.swing_end <= 1.0))
+    r.error("swing_end", "swing_end must be in (0.2, 1] (the share of the swing with forward foot motion)");
   p.zmp_shift = r.number("zmp_shift", d.zmp_shift);
   p.zmp_inset = r.number("zmp_inset", d.zmp_inset);
   p.sway_scale = r.number("sway_scale", d.sway_scale);
@@ -280,6 +294,7 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   fb.hip_roll = r.number("hip_roll_gain", 0.0);
   fb.hip_pitch = r.number("hip_pitch_gain", 0.0);
   fb.swing_level = r.number("swing_level", 0.0);
+  fb.height_damping = r.number("height_damping", 0.0);
   fb.stance_only = r.flag("balance_stance_only", false);
   fb.tau_pos = r.number("placement_py_filter", fb.tau_pos);
   if (const std::string s = r.text("base_pos"); !s.empty()) fb.pos = ctx.input(s, 3, r.span("base_pos"));
@@ -289,7 +304,7 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   if (fb.yaw != 0.0 && (fb.quat_l < 0 || fb.quat_r < 0 || fb.rpy < 0))
     r.error("heading_gain", "heading feedback needs base_rpy, left_foot_quat and right_foot_quat (the feet's .quat)");
   if (const std::string s = r.text("base_linvel"); !s.empty()) fb.linvel = ctx.input(s, 3, r.span("base_linvel"));
-  if ((fb.k_x != 0.0 || fb.k_y != 0.0) && fb.linvel < 0)
+  if ((fb.k_x != 0.0 || fb.k_y != 0.0 || fb.height_damping != 0.0) && fb.linvel < 0)
     r.error("placement_x", "foot placement needs base_linvel (the body's base.linvel)");
   if (!r.ok()) return nullptr;
   const double gravity = std::hypot(ctx.scene().gravity[0], ctx.scene().gravity[1], ctx.scene().gravity[2]);

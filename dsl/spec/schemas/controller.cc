@@ -102,8 +102,10 @@ NodeSchema lipm_walker_schema() {
       number("step_width", dims::length, 0.17, "lateral distance between the feet's ankles [m]"),
       number("pelvis_height", dims::length, 0.78, "hip joints above the ground [m]"),
       number("com_height", dims::length, 0.0, "LIPM height; 0: pelvis_height + 0.07 m [m]"),
+      number("max_extension", dims::none, 0.98, "the pelvis comes down so that no hip-ankle distance exceeds this share of the straight leg"),
       number("double_support", dims::none, 0.1, "fraction of the cycle in each double support, [0, 0.4]"),
       number("foot_lift", dims::length, 0.05, "swing foot apex above the ground [m]"),
+      number("swing_end", dims::none, 0.8, "share of the swing after which the foot has stopped moving forward and only comes down"),
       number("zmp_shift", dims::length, 0.04, "ZMP travel from heel to toe under a stance foot [m]"),
       number("zmp_inset", dims::length, 0.0, "lateral ZMP inset from the foot centre [m]"),
       number("sway_scale", dims::none, 1.0, "lateral CoM motion multiplied by this"),
@@ -128,6 +130,7 @@ NodeSchema lipm_walker_schema() {
       number("heading_gain", dims::none, 0.0, "heading feedback on the hip yaws (1: full; 0: off)"),
       number("hip_roll_gain", dims::none, 0.0, "hip strategy: a stance leg's hip roll target per rad of base roll [rad/rad]"),
       number("hip_pitch_gain", dims::none, 0.0, "hip strategy: a stance leg's hip pitch target per rad of base pitch [rad/rad]"),
+      number("height_damping", dims::time, 0.0, "active damping: the pelvis target moves down k v_z (pelvis vertical velocity, needs base_linvel) [s]"),
       number("swing_level", dims::none, 0.0, "share of the base roll and pitch a swing leg's hips take out of its foot's path (1: all)"),
       bool_param("balance_stance_only", false, "ankle strategy on stance legs only (default false: both ankles, as sine_walker)"),
   };
