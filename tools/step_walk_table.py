@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Writes docs/walking-forward.md from the sweeps of tools/step_walk_experiments.sh.
 
-Usage: step_walk_table.py RUNS DOC VERSION FAMILY... -- LEVER...
-(FAMILY and LEVER as "name:overrides"). Reads RUNS/<family>_high|low/sweep.json and
-RUNS/lever_<name>/sweep.json; every figure comes from the points' metrics.json values.
+Usage: step_walk_table.py RUNS DOC VERSION STYLES FAMILY... -- LEVER...
+(FAMILY and LEVER as "name:overrides"). Reads RUNS/<family>_high|low/sweep.json,
+RUNS/lever_<name>/sweep.json, the training walks RUNS/training/sNN/metrics.json (named by the
+STYLES file) and the learning log RUNS/learn.log; every figure comes from those files.
 """
 import datetime
 import json
@@ -65,9 +66,68 @@ def outcome_cell(p):
     return f"{p['outcome']} {t:.1f} s" if t is not None else p["outcome"]
 
 
+def learned(w, runs):
+    """J and the energy shares of the two models, as `stylephase learn` printed them."""
+    text = open(f"{runs}/learn.log").read().splitlines()
+    tables = []
+    for i, line in enumerate(text):
+        if line.startswith("J = "):
+            rows = []
+            for l in text[i + 2:]:
+                parts = l.split()
+                if len(parts) < 3 or not parts[0].isdigit():
+                    break
+                rows.append((int(parts[0]), float(parts[1]), float(parts[2])))
+            tables.append((line, rows))
+    if len(tables) != 2:
+        raise SystemExit(f"step_walk_table: expected two 'J = ' tables in {runs}/learn.log, found {len(tables)}")
+    w("## Pattern models of the 26 training walks (Sec. 4.2)")
+    w("")
+    w("`tools/learn_step_model.sh`: `stylephase learn` on the steady part (t >= 30 s) of the 26 walks below; "
+      "the mean is not removed before the SVD (as in the paper), so component 1 carries the mean pattern.")
+    w("")
+    for (head, rows), what in zip(tables, ("targets (walker.pattern), 98 % of the energy: scenes/models/step26.model",
+                                           "targets and measured angles stacked, the paper's J = 6: scenes/models/step26_stacked.model")):
+        w(f"- {what}: **{head.split(' styles')[0]}** ({head.split('keep ')[1].split(' of')[0]} of the energy kept)")
+        w("")
+        w("| component | " + " | ".join(str(r[0]) for r in rows) + " |")
+        w("|---|" + "---|" * len(rows))
+        w("| energy [%] | " + " | ".join(f"{r[1]:.3f}" for r in rows) + " |")
+        w("| cumulative [%] | " + " | ".join(f"{r[2]:.3f}" for r in rows) + " |")
+        w("")
+    t1 = tables[0][1]
+    need = next((r[0] for r in t1 if r[2] >= 98.0), None)
+    more = next((r[0] for r in t1 if r[2] >= 99.9), None)
+    w(f"J at 98 %: {need} (the issue's goal J >= 4 and the paper's 6 are not reached by these styles); "
+      f"J at 99.9 %: {more}.")
+    w("")
+
+
+def training(w, runs, styles):
+    names = []
+    for line in open(styles):
+        line = line.split("#")[0].strip()
+        if line:
+            parts = line.split(None, 1)
+            names.append((parts[0], parts[1] if len(parts) > 1 else ""))
+    w("## The 26 training walks, high gains, ic 0")
+    w("")
+    w("| # | name | overrides | outcome | forward [m] | omega [rad/s] | speed [m/s] | step [m] | abs(u) [N m] |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for i, (name, sets) in enumerate(names, 1):
+        d = f"{runs}/training/s{i:02d}"
+        man = json.load(open(d + "/manifest.json"))
+        m = json.load(open(d + "/metrics.json"))
+        g = measured(m) if man.get("outcome") == "completed" else None
+        cells = [f"{m['forward']:.2f}"] + ([f"{g['omega']:.2f}", f"{g['speed']:.3f}", f"{g['step']:.3f}", f"{g['torque']:.0f}"]
+                                           if g else ["-"] * 4)
+        w(f"| {i} | {name} | {sets or '(scene defaults)'} | {man.get('outcome')} | " + " | ".join(cells) + " |")
+    w("")
+
+
 def main():
-    runs, doc, version = sys.argv[1], sys.argv[2], sys.argv[3]
-    rest = sys.argv[4:]
+    runs, doc, version, styles = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    rest = sys.argv[5:]
     cut = rest.index("--")
     families = [f.split(":", 1) for f in rest[:cut]]
     levers = [l.split(":", 1) for l in rest[cut + 1:]]
@@ -99,7 +159,17 @@ def main():
         w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         high = load(f"{runs}/{name}_high/sweep.json")
         low = load(f"{runs}/{name}_low/sweep.json")
+        goals = []
         for wh in sorted({omega_of(p) for p in high}):
+            ps = [p for p in high if omega_of(p) == wh]
+            done = [measured(p["metrics"]) for p in ps if p["outcome"] == "completed"]
+            if len(done) == len(ps) and done:
+                v, st, dr = min(d["speed"] for d in done), min(d["step"] for d in done), max(d["drift"] for d in done)
+                goals.append(f"{wh} rad/s: speed >= 0.6 m/s {'met' if v >= 0.6 else 'NOT met'} ({v:.3f}), "
+                             f"step >= 0.4 m {'met' if st >= 0.4 else 'NOT met'} ({st:.3f}), drift < 0.5 m "
+                             f"{'met' if dr < 0.5 else 'NOT met'} ({dr:.2f}), {len(done)}/{len(ps)} without a fall")
+            else:
+                goals.append(f"{wh} rad/s: {len(done)}/{len(ps)} without a fall: NOT met")
             for label, pts in (("high (2000, 10)", high), ("low (800, 5)", low)):
                 ps = [p for p in pts if omega_of(p) == wh]
                 done = [measured(p["metrics"]) for p in ps if p["outcome"] == "completed"]
@@ -113,6 +183,8 @@ def main():
                   f"{fmt(g('cadence'), 1)} | {fmt(g('duty'))} | {fmt(g('width'), 3)} | {fmt(g('drift'))} | {fmt(g('froude'), 3)} | "
                   f"{fmt(hip[0], 0)} / {fmt(hip[1], 0)} | {fmt(g('knee'), 0)} | {fmt(ank[0], 0)} to {fmt(ank[1], 0)} | "
                   f"{fmt(g('torque'), 0)} | {fmt(g('rmse'), 4)} |")
+        w("")
+        w("Goal (issue 22; worst of the 10 initial conditions, high gains): " + "; ".join(goals) + ".")
         w("")
     w("## Levers: outcome against omega_h (high gains, drop 0)")
     w("")
@@ -131,6 +203,8 @@ def main():
             cells.append(outcome_cell(p[0]) if p else "-")
         w(f"| {name} | {sets.strip() or '(defaults)'} | " + " | ".join(cells) + " |")
     w("")
+    learned(w, runs)
+    training(w, runs, styles)
     with open(doc + ".tmp", "w") as f:
         f.write("\n".join(out))
     import os

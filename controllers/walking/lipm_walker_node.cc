@@ -19,6 +19,7 @@ struct Feedback {
   engine::InputId rpy = -1, angvel = -1, linvel = -1, pos = -1, quat_l = -1, quat_r = -1;
   double yaw = 0.0;                ///< heading feedback gain on the hip yaws (0: off)
   double hip_roll = 0.0, hip_pitch = 0.0;  ///< hip strategy on a stance leg [rad/rad]
+  double hip_roll_rate = 0.0, hip_pitch_rate = 0.0;  ///< and on the base's roll and pitch rates [s]
   double height_damping = 0.0;     ///< pelvis target per m/s of pelvis vertical velocity [s]
   double swing_level = 0.0;        ///< a swing leg's hips take this share of the base tilt out
   bool stance_only = false;        ///< ankle strategy on stance legs only (false: both, as sine_walker)
@@ -145,8 +146,8 @@ class LipmWalkerNode : public engine::Node {
     auto leg = [&](double sigma, W::Id ar, W::Id ap, W::Id hr, W::Id hp) {
       add(ar, (1.0 - sigma) * ankle_roll);
       add(ap, (1.0 - sigma) * ankle_pitch);
-      add(hr, gate * ((1.0 - sigma) * fb_.hip_roll * roll - sigma * fb_.swing_level * roll));
-      add(hp, gate * ((1.0 - sigma) * fb_.hip_pitch * pitch - sigma * fb_.swing_level * pitch));
+      add(hr, gate * ((1.0 - sigma) * (fb_.hip_roll * roll + fb_.hip_roll_rate * roll_rate) - sigma * fb_.swing_level * roll));
+      add(hp, gate * ((1.0 - sigma) * (fb_.hip_pitch * pitch + fb_.hip_pitch_rate * pitch_rate) - sigma * fb_.swing_level * pitch));
     };
     const double sr = fb_.stance_only ? swing_weight(pose.right_swing, s) : 0.0;
     const double sl = fb_.stance_only ? swing_weight(pose.left_swing, s + 0.5) : 0.0;
@@ -293,6 +294,8 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   fb.k_py = r.number("placement_py", 0.0);
   fb.hip_roll = r.number("hip_roll_gain", 0.0);
   fb.hip_pitch = r.number("hip_pitch_gain", 0.0);
+  fb.hip_roll_rate = r.number("hip_roll_rate", 0.0);
+  fb.hip_pitch_rate = r.number("hip_pitch_rate", 0.0);
   fb.swing_level = r.number("swing_level", 0.0);
   fb.height_damping = r.number("height_damping", 0.0);
   fb.stance_only = r.flag("balance_stance_only", false);

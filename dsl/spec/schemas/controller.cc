@@ -131,6 +131,8 @@ NodeSchema lipm_walker_schema() {
       number("hip_roll_gain", dims::none, 0.0, "hip strategy: a stance leg's hip roll target per rad of base roll [rad/rad]"),
       number("hip_pitch_gain", dims::none, 0.0, "hip strategy: a stance leg's hip pitch target per rad of base pitch [rad/rad]"),
       number("height_damping", dims::time, 0.0, "active damping: the pelvis target moves down k v_z (pelvis vertical velocity, needs base_linvel) [s]"),
+      number("hip_roll_rate", dims::time, 0.0, "hip strategy: a stance leg's hip roll target per rad/s of base roll rate [s]"),
+      number("hip_pitch_rate", dims::time, 0.0, "hip strategy: a stance leg's hip pitch target per rad/s of base pitch rate [s]"),
       number("swing_level", dims::none, 0.0, "share of the base roll and pitch a swing leg's hips take out of its foot's path (1: all)"),
       bool_param("balance_stance_only", false, "ankle strategy on stance legs only (default false: both ankles, as sine_walker)"),
   };
