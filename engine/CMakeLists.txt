@@ -1,6 +1,8 @@
 # The engine: never sees the AST, only the checked Spec (dsl/spec).
+# zlib: the report page's data is deflated (the page inflates it with DecompressionStream).
+find_package(ZLIB REQUIRED)
 sp_add_library(stylephase_engine_core DIRS plugin expr io EXCLUDE "/node_modules/"
-  DEPS stylephase_spec fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  DEPS stylephase_spec fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto ZLIB::ZLIB)
 # The report page's assets and JavaScript libraries, embedded as string constants.
 set(SP_REPORT_SRC ${CMAKE_CURRENT_SOURCE_DIR}/io/report)
 set(SP_REPORT_ASSETS page.html page.js page.css sweep.js replay.js common.js)

@@ -10,6 +10,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libnlopt-dev libnlopt-cxx-dev
   libmujoco-dev libqhull-dev clang libclang-rt-14-dev libssl-dev python3
+  # zlib: the HTML report's data is deflated (engine/io/report.cc)
+  zlib1g-dev
   # mujocoConfig.cmake calls find_dependency(OpenGL): without these GL headers and
   # libraries (not pulled in with --no-install-recommends) mujoco is silently not found
   # and the MuJoCo cross-check test skips.

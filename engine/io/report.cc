@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/report_assets.h"
@@ -18,48 +19,67 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// The replay draws at most this many frames per simulated second (interpolating between).
-constexpr double kReplayRate = 50.0;
+// The replay is resampled to this many frames per simulated second (it interpolates between).
+constexpr double kReplayRate = 30.0;
 
 struct Table {
   std::vector<std::string> names;
   std::vector<std::vector<double>> cols;
 };
 
-// Parses signals.csv (header row, then numbers) into columns.
-bool parse_csv(const std::string& text, Table* out, std::string* error) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line) || line.empty()) {
+// Parses signals.csv (header row, then numbers) into columns. A last row cut short (no
+// newline after it: a file that was being written, or was cut) is dropped and *cut_row set;
+// any other malformed row is an error.
+bool parse_csv(const std::string& text, Table* out, bool* cut_row, std::string* error) {
+  *cut_row = false;
+  const size_t header_end = text.find('\n');
+  // Every row the recorder writes ends in a newline: text after the last one is a row cut short.
+  size_t end = text.size();
+  if (header_end != std::string::npos && text.back() != '\n') {
+    end = text.rfind('\n') + 1;
+    *cut_row = true;
+  }
+  const std::string line0 = text.substr(0, header_end == std::string::npos ? text.size() : header_end);
+  if (line0.empty()) {
     *error = "signals.csv is empty";
     return false;
   }
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) out->names.push_back(c);
+  for (size_t a = 0;;) {
+    const size_t b = line0.find(',', a);
+    out->names.push_back(line0.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
   }
   if (out->names.empty() || out->names[0] != "t") {
     *error = "signals.csv: the first column is not t";
     return false;
   }
-  out->cols.assign(out->names.size(), {});
+  const size_t ncols = out->names.size();
+  out->cols.assign(ncols, {});
   size_t row = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const char* p = line.c_str();
-    size_t i = 0;
-    for (; i < out->cols.size(); ++i) {
-      char* end = nullptr;
-      double v = std::strtod(p, &end);
-      if (end == p) break;
-      out->cols[i].push_back(v);
-      p = end;
-      if (*p == ',') ++p;
-      else break;
+  // One pass over the text; strtod stops at the comma or newline after each number.
+  const char* p = text.c_str() + (header_end == std::string::npos ? text.size() : header_end + 1);
+  const char* const stop = text.c_str() + end;
+  while (p < stop) {
+    if (*p == '\n') {
+      ++p;
+      continue;
     }
-    if (i + 1 != out->cols.size() || *p != '\0') {
-      *error = "signals.csv: row " + std::to_string(row + 2) + " is not " + std::to_string(out->cols.size()) +
+    size_t i = 0;   // values parsed
+    for (; i < ncols; ++i) {
+      char* e = nullptr;
+      const double v = std::strtod(p, &e);
+      if (e == p) break;
+      out->cols[i].push_back(v);
+      p = e;
+      if (*p != ',' || i + 1 == ncols) {
+        ++i;
+        break;
+      }
+      ++p;
+    }
+    if (i != ncols || (*p != '\n' && p != stop)) {
+      *error = "signals.csv: row " + std::to_string(row + 2) + " is not " + std::to_string(ncols) +
                " numbers separated by commas";
       return false;
     }
@@ -88,41 +108,71 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-template <typename T>
-void put_le(std::string& out, T v) {
-  unsigned char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big) std::reverse(b, b + sizeof(T));
-  out.append(reinterpret_cast<const char*>(b), sizeof(T));
-}
+// The page's numbers: one buffer of columns, each stored as little-endian words of width W
+// (8: float64, 4: float32, 2: int16), delta-coded (each word minus the previous, modulo
+// 2^(8W)) and split into byte planes (every word's byte 0, then every byte 1, ...), so that
+// deflate finds the runs that smooth signals have in their high bytes. Lossless: the page
+// undoes both (common.js, unpack). The whole buffer is deflated (zlib) and base64-encoded.
+class Packer {
+ public:
+  json add_f64(const std::vector<double>& v) {
+    std::vector<uint64_t> w(v.size());
+    for (size_t i = 0; i < v.size(); ++i) w[i] = std::bit_cast<uint64_t>(v[i]);
+    return add(w, 8);
+  }
+  json add_f32(const std::vector<double>& v) {
+    std::vector<uint64_t> w(v.size());
+    for (size_t i = 0; i < v.size(); ++i) w[i] = std::bit_cast<uint32_t>(static_cast<float>(v[i]));
+    return add(w, 4);
+  }
+  json add_i16(const std::vector<int16_t>& v) {
+    std::vector<uint64_t> w(v.size());
+    for (size_t i = 0; i < v.size(); ++i) w[i] = static_cast<uint16_t>(v[i]);
+    return add(w, 2);
+  }
+  const std::string& bytes() const { return buf_; }
 
-std::string f64_b64(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) put_le(s, x);
-  return base64(s);
-}
+ private:
+  json add(const std::vector<uint64_t>& w, int width) {
+    const uint64_t mask = width == 8 ? ~uint64_t(0) : (uint64_t(1) << (8 * width)) - 1;
+    const size_t off = buf_.size(), n = w.size();
+    buf_.resize(off + n * width);
+    uint64_t prev = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const uint64_t d = (w[i] - prev) & mask;
+      prev = w[i];
+      for (int b = 0; b < width; ++b) buf_[off + b * n + i] = static_cast<char>((d >> (8 * b)) & 0xff);
+    }
+    return {{"off", off}, {"n", n}, {"w", width}};
+  }
+  std::string buf_;
+};
 
-std::string f32_b64(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) put_le(s, static_cast<float>(x));
-  return base64(s);
+std::string deflate_bytes(const std::string& in) {
+  uLongf len = compressBound(in.size());
+  std::string out(len, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &len, reinterpret_cast<const Bytef*>(in.data()), in.size(), 9) !=
+      Z_OK)
+    return {};
+  out.resize(len);
+  return out;
 }
 
 // int16 quantised over the column's range: value = lo + (q + 32767) * scale; q = -32768 is
 // a missing value. Resolution (range / 65534) is 0.05 mm for a 3.5 m walk.
-json q16(const std::vector<double>& v, size_t stride) {
+json q16(Packer& pk, const std::vector<double>& v) {
   double lo = INFINITY, hi = -INFINITY;
-  for (size_t r = 0; r < v.size(); r += stride)
-    if (std::isfinite(v[r])) lo = std::min(lo, v[r]), hi = std::max(hi, v[r]);
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
   if (!std::isfinite(lo)) lo = hi = 0.0;
   const double scale = hi > lo ? (hi - lo) / 65534.0 : 1.0;
-  std::string s;
-  for (size_t r = 0; r < v.size(); r += stride) {
-    int16_t q = -32768;
-    if (std::isfinite(v[r])) q = static_cast<int16_t>(std::lround((v[r] - lo) / scale) - 32767);
-    put_le(s, q);
-  }
-  return {{"lo", lo}, {"scale", scale}, {"q", base64(s)}};
+  std::vector<int16_t> q(v.size(), -32768);
+  for (size_t r = 0; r < v.size(); ++r)
+    if (std::isfinite(v[r])) q[r] = static_cast<int16_t>(std::lround((v[r] - lo) / scale) - 32767);
+  json j = pk.add_i16(q);
+  j["lo"] = lo;
+  j["scale"] = scale;
+  return j;
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -172,19 +222,26 @@ bool have_libraries(std::string* error) {
   return false;
 }
 
+// three.js, deflated and base64-encoded once per process (a sweep writes many pages).
+const std::string& three_packed() {
+  static const std::string packed = base64(deflate_bytes(assets::kThreeJs));
+  return packed;
+}
+
 // Fills the template's markers, in the order they appear, each searched after the previous
-// insertion (so that text inside an inserted library is never taken for a marker).
-std::string page(const std::string& kind, const std::string& title, const json& data) {
+// insertion (so that text inside an inserted library is never taken for a marker). three.js
+// and the replay's script only on a run page with something to replay.
+std::string page(const std::string& kind, const std::string& title, const json& data, bool replay = false) {
   const bool run = kind == "run";
   const std::vector<std::pair<std::string, std::string>> parts = {
       {"__TITLE__", title},
       {"__UPLOT_CSS__", assets::kUplotCss},
       {"__PAGE_CSS__", assets::kPageCss},
-      {"__THREE_JS__", run ? assets::kThreeJs : ""},
+      {"__THREE_JS__", replay ? three_packed() : ""},
       {"__DATA__", escape_script(data.dump())},
       {"__UPLOT_JS__", assets::kUplotJs},
       {"__COMMON_JS__", assets::kCommonJs},
-      {"__REPLAY_JS__", run ? assets::kReplayJs : ""},
+      {"__REPLAY_JS__", replay ? assets::kReplayJs : ""},
       {"__PAGE_JS__", run ? assets::kPageJs : assets::kSweepJs}};
   const std::string tpl = assets::kPageHtml;
   std::string html;
@@ -217,18 +274,110 @@ bool read_json(const std::string& path, json* out, std::string* error, bool opti
 
 }  // namespace
 
-bool make_html_report(const std::string& run_dir, std::string* html, std::string* error) {
+namespace {
+
+// A column the replay interpolates between rows (positions, orientations); the others (CoP,
+// support polygon and count) are taken from the last row at or before the frame's time.
+bool interpolated(const std::string& col) {
+  const std::string base = col.substr(0, col.find('['));
+  return ends_with(base, ".pos") || ends_with(base, ".quat");
+}
+
+// The replay's frames: kReplayRate per simulated second from the first row to the last (the
+// last row is always a frame); all rows when they are sparser than that.
+json replay_data(Packer& pk, const Table& tab, const json& bodies) {
+  const std::vector<double>& t = tab.cols[0];
+  std::vector<double> ft;
+  const double span = t.empty() ? 0.0 : t.back() - t.front();
+  if (t.size() < 2 || span <= 0 || double(t.size() - 1) / span <= kReplayRate) {
+    ft = t;
+  } else {
+    const size_t n = size_t(std::floor(span * kReplayRate));
+    for (size_t k = 0; k <= n; ++k) ft.push_back(t.front() + double(k) / kReplayRate);
+    if (ft.back() < t.back()) ft.push_back(t.back());
+  }
+  // For each frame: row r with t[r] <= ft < t[r+1], and the weight of row r+1.
+  std::vector<size_t> row(ft.size());
+  std::vector<double> w(ft.size(), 0.0);
+  for (size_t k = 0, r = 0; k < ft.size(); ++k) {
+    while (r + 1 < t.size() && t[r + 1] <= ft[k]) ++r;
+    row[k] = r;
+    if (r + 1 < t.size() && t[r + 1] > t[r]) w[k] = (ft[k] - t[r]) / (t[r + 1] - t[r]);
+  }
+  json cols = json::object();
+  for (size_t c = 1; c < tab.names.size(); ++c) {
+    if (!replay_wants(tab.names[c], bodies)) continue;
+    const std::vector<double>& v = tab.cols[c];
+    const bool lerp = interpolated(tab.names[c]);
+    std::vector<double> fv(ft.size());
+    for (size_t k = 0; k < ft.size(); ++k) {
+      const size_t r = row[k];
+      fv[k] = lerp && w[k] > 0 ? v[r] + w[k] * (v[r + 1] - v[r]) : v[r];
+    }
+    cols[tab.names[c]] = q16(pk, fv);
+  }
+  return {{"t", pk.add_f64(ft)}, {"rows", ft.size()}, {"rate", kReplayRate}, {"cols", cols}};
+}
+
+// True when the manifest's bodies have a recorded link position: the page has a replay.
+bool has_link_positions(const Table& tab, const json& bodies) {
+  for (const auto& b : bodies) {
+    const std::string bn = b.value("name", "");
+    if (!b.contains("links")) continue;
+    for (const auto& l : b["links"]) {
+      const std::string col = bn + "." + l.value("name", "") + ".pos[0]";
+      if (std::find(tab.names.begin(), tab.names.end(), col) != tab.names.end()) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+// The DATA object of a run's page (docs/report.md, "Size and storage").
+static bool make_run_data(const std::string& run_dir, json* out, bool* replay, std::string* error,
+                          bool with_replay = true) {
   if (!have_libraries(error)) return false;
   json manifest, metrics;
-  if (!read_json(run_dir + "/manifest.json", &manifest, error)) return false;
+  json notes = json::array();   // what the page must say about missing or cut files
+  if (!read_json(run_dir + "/manifest.json", &manifest, error, true)) return false;
+  const bool have_manifest = manifest.is_object();
+  if (!have_manifest) manifest = json::object();
   if (!read_json(run_dir + "/metrics.json", &metrics, error, true)) return false;
-  std::string csv;
-  if (!read_file(run_dir + "/signals.csv", &csv, error)) return false;
-  Table tab;
-  if (!parse_csv(csv, &tab, error)) {
-    *error = run_dir + "/" + *error;
+  std::string csv, csv_error;
+  const bool have_csv = read_file(run_dir + "/signals.csv", &csv, &csv_error);
+  if (!have_manifest && !have_csv) {
+    *error = run_dir + " has neither manifest.json nor signals.csv (is it a run directory?)";
     return false;
   }
+  if (!have_manifest)
+    notes.push_back("manifest.json is missing: the outcome, the experiment's figures, events, units and bodies are "
+                    "not known (default figures, units from the signals' names, no replay)");
+  Table tab;
+  bool cut_row = false;
+  if (have_csv) {
+    if (!parse_csv(csv, &tab, &cut_row, error)) {
+      *error = run_dir + "/" + *error;
+      return false;
+    }
+  } else {
+    tab.names = {"t"};
+    tab.cols = {{}};
+    notes.push_back("signals.csv is missing: no figures and no replay");
+  }
+  const size_t rows = tab.cols[0].size();
+  json state = {{"manifest", have_manifest}, {"signals", have_csv}, {"cut_row", cut_row}, {"truncated", false}};
+  if (cut_row) notes.push_back("the last row of signals.csv is cut short (the file was cut or is still being written); it is not shown");
+  if (have_csv && manifest.contains("recorded_rows") && manifest["recorded_rows"].is_number()) {
+    const auto recorded = manifest["recorded_rows"].get<long long>();
+    state["recorded_rows"] = recorded;
+    if (static_cast<long long>(rows) < recorded) {
+      state["truncated"] = true;
+      notes.push_back("signals.csv holds " + std::to_string(rows) + " of the " + std::to_string(recorded) +
+                      " rows the run recorded: the file is truncated");
+    }
+  }
+  if (have_csv && (cut_row || state["truncated"].get<bool>())) state["truncated"] = true;
   const json bodies = manifest.contains("bodies") ? manifest["bodies"] : json::array();
   json report = manifest.contains("report") ? manifest["report"] : json::object();
   if (!report.contains("units")) {   // a run directory written before the manifest had "report"
@@ -236,28 +385,54 @@ bool make_html_report(const std::string& run_dir, std::string* html, std::string
     for (const auto& n : tab.names) units[n] = n == "t" ? "s" : signal_unit(n);
     report["units"] = units;
   }
-  const std::vector<double>& t = tab.cols[0];
+  Packer pk;
   json data;
   data["manifest"] = manifest;
   data["metrics"] = metrics;
   data["report"] = report;
-  data["rows"] = t.size();
-  data["t"] = f64_b64(t);
+  data["rows"] = rows;
+  data["state"] = state;
+  data["notes"] = notes;
+  data["t"] = pk.add_f64(tab.cols[0]);
   json series = json::object();
   for (size_t c = 1; c < tab.names.size(); ++c)
-    if (!replay_only(tab.names[c], bodies)) series[tab.names[c]] = f32_b64(tab.cols[c]);
+    if (!replay_only(tab.names[c], bodies)) series[tab.names[c]] = pk.add_f32(tab.cols[c]);
   data["series"] = series;
-  // The replay: every stride-th row, so that it holds at most kReplayRate frames per second.
-  const double dt = t.size() > 1 ? (t.back() - t.front()) / double(t.size() - 1) : 1.0;
-  const size_t stride = dt > 0 && dt < 1.0 / kReplayRate ? size_t(std::floor(1.0 / (kReplayRate * dt))) : 1;
-  std::vector<double> rt;
-  for (size_t r = 0; r < t.size(); r += stride) rt.push_back(t[r]);
-  json replay = {{"t", f64_b64(rt)}, {"rows", rt.size()}, {"cols", json::object()}};
-  for (size_t c = 1; c < tab.names.size(); ++c)
-    if (replay_wants(tab.names[c], bodies)) replay["cols"][tab.names[c]] = q16(tab.cols[c], stride);
-  data["replay"] = replay;
-  const std::string title = manifest.contains("experiment") ? manifest["experiment"].value("name", "run") : "run";
-  *html = page("run", "stylephase: " + title, data);
+  *replay = with_replay && rows > 0 && has_link_positions(tab, bodies);
+  data["replay"] = *replay ? replay_data(pk, tab, bodies) : json(nullptr);
+  const std::string packed = deflate_bytes(pk.bytes());
+  if (packed.empty() && !pk.bytes().empty()) {
+    *error = "could not compress the data of " + run_dir;
+    return false;
+  }
+  data["blob"] = base64(packed);
+  data["blob_bytes"] = pk.bytes().size();
+  data["dir"] = run_dir;
+  *out = std::move(data);
+  return true;
+}
+
+bool make_html_report(const std::string& run_dir, std::string* html, std::string* error) {
+  json data;
+  bool replay = false;
+  if (!make_run_data(run_dir, &data, &replay, error)) return false;
+  const json& m = data["manifest"];
+  const std::string title = m.contains("experiment") ? m["experiment"].value("name", "run") : "run";
+  *html = page("run", "stylephase: " + title, data, replay);
+  return true;
+}
+
+bool make_overlay_report(const std::vector<std::string>& run_dirs, std::string* html, std::string* error) {
+  json runs = json::array();
+  for (const auto& d : run_dirs) {
+    json data;
+    bool replay = false;
+    // the overlay compares figures; each run's own page has its replay
+    if (!make_run_data(d, &data, &replay, error, false)) return false;
+    runs.push_back(std::move(data));
+  }
+  json data = {{"overlay", true}, {"runs", runs}};
+  *html = page("run", "stylephase: " + std::to_string(run_dirs.size()) + " runs compared", data, false);
   return true;
 }
 
@@ -284,10 +459,18 @@ bool make_sweep_report(const std::string& dir, std::string* html, std::vector<st
     if (!sub.empty()) {
       json m;
       std::string e2;
-      if (read_json(dir + "/" + sub + "/manifest.json", &m, &e2, true) && m.is_object()) {
+      const bool have_manifest = read_json(dir + "/" + sub + "/manifest.json", &m, &e2, true) && m.is_object();
+      struct stat st;
+      if (!have_manifest && ::stat((dir + "/" + sub + "/signals.csv").c_str(), &st) == 0) {
+        row["manifest_missing"] = true;   // a partial page: signals without a manifest
+        point_dirs->push_back(dir + "/" + sub);
+        row["report"] = sub + "/report.html";
+      }
+      if (have_manifest) {
         if (!row.contains("outcome")) row["outcome"] = m.value("outcome", "");
         if (!row.contains("complete")) row["complete"] = m.value("complete", false);
         row["outcome_text"] = m.value("outcome_text", "");
+        if (m.contains("stop_reason")) row["stop_reason"] = m["stop_reason"];
         if (m.contains("stopped_at")) row["stopped_at"] = m["stopped_at"];
         // Where the data ends and the metrics' windows, so that the page can tell a window
         // the run did not reach from a metric without a value.

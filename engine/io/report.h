@@ -12,9 +12,15 @@
 
 namespace sp::io {
 
-/// Builds the report of `run_dir` (signals.csv, manifest.json, metrics.json).
+/// Builds the report of `run_dir` (signals.csv, manifest.json, metrics.json). A missing
+/// manifest or signals.csv (not both) gives a partial page that says so; a signals.csv with
+/// fewer rows than the manifest's `recorded_rows`, or a cut last row, is reported truncated.
 /// Returns false and *error naming the file on failure.
 bool make_html_report(const std::string& run_dir, std::string* html, std::string* error);
+
+/// One page comparing several run directories: every figure of the first run with the same
+/// signals of the others overlaid (docs/report.md, "Comparing runs").
+bool make_overlay_report(const std::vector<std::string>& run_dirs, std::string* html, std::string* error);
 
 /// True if `dir` holds a sweep (DIR/sweep.json).
 bool is_sweep_dir(const std::string& dir);

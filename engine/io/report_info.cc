@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace sp::io {
 namespace {
@@ -32,6 +33,65 @@ void add_events(json& events, const std::string& entity, const std::map<std::str
 }
 
 json vec3(const spec::Vec3& v) { return json::array({v[0], v[1], v[2]}); }
+
+// The unit of an expression over recorded signals, from the signals' units: "" when it cannot
+// be told (a product of two signals, a sum of different units, a signal of unknown unit).
+std::string expr_unit(const spec::Expr& e) {
+  using Op = spec::Expr::Op;
+  auto constant = [](const spec::Expr& x) {
+    std::function<bool(const spec::Expr&)> c = [&](const spec::Expr& y) {
+      if (y.op == Op::Const) return true;
+      if (y.op == Op::Signal || y.op == Op::Time || y.op == Op::Local) return false;
+      for (const auto& a : y.args)
+        if (!c(a)) return false;
+      return y.op != Op::Piecewise && y.op != Op::Steps && y.op != Op::Latch;
+    };
+    return c(x);
+  };
+  switch (e.op) {
+    case Op::Const: return "1";
+    case Op::Time: return "s";
+    case Op::Signal: return signal_unit(e.name);
+    case Op::Neg: return e.args.empty() ? "" : expr_unit(e.args[0]);
+    case Op::Add:
+    case Op::Sub: {
+      if (e.args.size() != 2) return "";
+      // a constant added to a quantity takes its unit (the checker made the units agree)
+      if (constant(e.args[0])) return expr_unit(e.args[1]);
+      if (constant(e.args[1])) return expr_unit(e.args[0]);
+      const std::string a = expr_unit(e.args[0]), b = expr_unit(e.args[1]);
+      return a == b ? a : "";
+    }
+    case Op::Mul:
+    case Op::Div: {
+      if (e.args.size() != 2) return "";
+      if (constant(e.args[1])) return expr_unit(e.args[0]);
+      if (e.op == Op::Mul && constant(e.args[0])) return expr_unit(e.args[1]);
+      const std::string a = expr_unit(e.args[0]), b = expr_unit(e.args[1]);
+      if (a == "1") return e.op == Op::Mul ? b : "";
+      if (b == "1") return a;
+      return "";
+    }
+    case Op::Call: {
+      if (e.name == "abs" || e.name == "wrap" || e.name == "min" || e.name == "max" || e.name == "clamp")
+        return e.args.empty() ? "" : expr_unit(e.args[0]);
+      if (e.name == "sign" || e.name == "sin" || e.name == "cos" || e.name == "tanh") return "1";
+      if (constant(e)) return "1";
+      return "";
+    }
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+    case Op::And: case Op::Or: case Op::Not: case Op::Latch:
+      return "1";
+    default: return "";
+  }
+}
+
+// The unit of a metric: its quantity's, times s for an integral.
+std::string metric_unit(const spec::Metric& m) {
+  const std::string u = expr_unit(m.expr);
+  if (m.reducer != "integral" || u.empty()) return u;
+  return u == "1" ? "s" : u + " s";
+}
 
 }  // namespace
 
@@ -68,7 +128,8 @@ json report_info(const spec::Scene& sc, const std::vector<Recorder::Column>& col
     metrics.push_back({{"name", m.name},
                        {"reducer", m.reducer},
                        {"from", m.from},
-                       {"to", std::isfinite(m.to) ? json(m.to) : json(nullptr)}});   // null: to the end
+                       {"to", std::isfinite(m.to) ? json(m.to) : json(nullptr)},   // null: to the end
+                       {"unit", metric_unit(m)}});
   info["metrics"] = metrics;
   json events = json::array();
   for (const auto& n : sc.nodes) add_events(events, n.name, n.params, sc.experiment.duration);
@@ -86,7 +147,18 @@ json report_info(const spec::Scene& sc, const std::vector<Recorder::Column>& col
     for (const auto& l : b.links)
       for (const auto& p : l.points)
         if (p.contact) contacts.push_back({{"link", l.name}, {"pos", vec3(p.pos)}});
-    bodies.push_back({{"name", b.name}, {"contacts", contacts}});
+    // Each link's origin in the zero pose, in the base frame (link frames are parallel to it
+    // there): the replay places a coupling's point on a link without a recorded orientation
+    // by the rotation that takes this pose's limb segment to the recorded one.
+    json rest = json::object();
+    for (size_t i = 0; i < b.links.size(); ++i) {
+      spec::Vec3 at{0, 0, 0};
+      for (int j = int(i), hops = 0; j >= 0 && b.links[j].parent >= 0 && hops <= int(b.links.size());
+           j = b.links[j].parent, ++hops)
+        for (int k = 0; k < 3; ++k) at[k] += b.links[j].origin[k];
+      rest[b.links[i].name] = vec3(at);
+    }
+    bodies.push_back({{"name", b.name}, {"contacts", contacts}, {"rest", rest}});
   }
   info["bodies"] = bodies;
   json couplings = json::array();

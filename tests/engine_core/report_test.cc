@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/report_assets.h"
@@ -74,12 +75,38 @@ std::string unbase64(const std::string& s) {
   return out;
 }
 
+// The page's inflated data buffer (DATA.blob: base64 of zlib-deflated bytes).
+std::string inflated(const json& d) {
+  const std::string z = unbase64(d["blob"].get<std::string>());
+  std::string out(d["blob_bytes"].get<size_t>(), '\0');
+  uLongf len = out.size();
+  if (uncompress(reinterpret_cast<Bytef*>(out.data()), &len, reinterpret_cast<const Bytef*>(z.data()), z.size()) != Z_OK)
+    return {};
+  out.resize(len);
+  return out;
+}
+
+// One column {off, n, w} of the buffer: byte planes joined, deltas summed (as common.js does).
 template <typename T>
-std::vector<T> decode(const std::string& b64) {
-  std::string bytes = unbase64(b64);
-  std::vector<T> v(bytes.size() / sizeof(T));
-  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
+std::vector<T> decode(const std::string& buf, const json& c) {
+  const size_t off = c["off"], n = c["n"], w = c["w"];
+  EXPECT_EQ(w, sizeof(T));
+  std::vector<T> v(n);
+  uint64_t prev = 0;
+  for (size_t i = 0; i < n; ++i) {
+    uint64_t d = 0;
+    for (size_t b = 0; b < w; ++b) d |= uint64_t(uint8_t(buf[off + b * n + i])) << (8 * b);
+    prev = w == 8 ? prev + d : (prev + d) & ((uint64_t(1) << (8 * w)) - 1);
+    std::memcpy(&v[i], &prev, sizeof(T));   // little-endian
+  }
   return v;
+}
+
+// The three.js source in the page (empty when the page has no replay).
+std::string three_src(const std::string& html) {
+  const std::string key = "<script id=\"three-src\" type=\"text/plain\">";
+  size_t a = html.find(key), b = html.find("</script>", a);
+  return a == std::string::npos ? std::string() : html.substr(a + key.size(), b - a - key.size());
 }
 
 const char* kManifest = R"({"outcome":"fell","outcome_text":"fell at 0.5 s </script>","stopped_at":0.5,"complete":false,
@@ -98,8 +125,10 @@ TEST_F(ReportTest, StoresChartsAsFloat32AndLinkPositionsOnlyForTheReplay) {
   json d = page_data(html);
   ASSERT_TRUE(d.is_object()) << "no parsable DATA in the page";
   EXPECT_EQ(d["rows"], 3);
-  EXPECT_EQ(decode<double>(d["t"]), (std::vector<double>{0, 0.25, 0.5}));
-  auto phase = decode<float>(d["series"]["pg.phase"]);
+  const std::string buf = inflated(d);
+  ASSERT_EQ(buf.size(), d["blob_bytes"].get<size_t>()) << "the data inflates";
+  EXPECT_EQ(decode<double>(buf, d["t"]), (std::vector<double>{0, 0.25, 0.5}));
+  auto phase = decode<float>(buf, d["series"]["pg.phase"]);
   ASSERT_EQ(phase.size(), 3u);
   EXPECT_FLOAT_EQ(phase[1], 1.2f);
   EXPECT_TRUE(std::isnan(phase[2])) << "a value that was not finite stays missing (a gap), not a number";
@@ -107,7 +136,7 @@ TEST_F(ReportTest, StoresChartsAsFloat32AndLinkPositionsOnlyForTheReplay) {
   EXPECT_FALSE(d["series"].contains("robot.pelvis.pos[0]")) << "link positions feed the replay, not charts";
   // int16 quantised over the column's range: exact to range / 65534
   const json& q = d["replay"]["cols"]["robot.pelvis.pos[0]"];
-  auto raw = decode<int16_t>(q["q"]);
+  auto raw = decode<int16_t>(buf, q);
   ASSERT_EQ(raw.size(), 3u);
   for (int i = 0; i < 3; ++i) {
     double v = q["lo"].get<double>() + (raw[i] + 32767) * q["scale"].get<double>();
@@ -121,7 +150,69 @@ TEST_F(ReportTest, StoresChartsAsFloat32AndLinkPositionsOnlyForTheReplay) {
   EXPECT_EQ(html.find("<script src"), std::string::npos) << "the report must be self-contained";
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_NE(html.find("uPlot"), std::string::npos);
-  EXPECT_NE(html.find("WebGLRenderer"), std::string::npos) << "three.js is embedded";
+  EXPECT_GT(three_src(html).size(), 100000u) << "three.js is embedded (deflated) when link positions are recorded";
+  EXPECT_EQ(d["state"]["truncated"], false);
+}
+
+TEST_F(ReportTest, NoThreeJsWithoutLinkPositionsAndTheReplayResampled) {
+  REQUIRE_LIBRARIES();
+  write("manifest.json", kManifest);
+  write("signals.csv", "t,pg.phase\n0,0\n0.5,1\n");
+  std::string html, err;
+  ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
+  EXPECT_EQ(three_src(html), "") << "nothing to replay: no three.js";
+  EXPECT_TRUE(page_data(html)["replay"].is_null());
+  // 1 ms rows for 1 s: the replay holds 30 frames a second (and the last row), interpolated
+  std::string csv = "t,robot.pelvis.pos[0],robot.pelvis.pos[1],robot.pelvis.pos[2]\n";
+  for (int r = 0; r <= 1000; ++r) csv += std::to_string(r * 0.001) + "," + std::to_string(r * 0.001) + ",0,0.8\n";
+  write("signals.csv", csv);
+  ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
+  json d = page_data(html);
+  const std::string buf = inflated(d);
+  EXPECT_EQ(d["replay"]["rows"], 31);
+  auto ft = decode<double>(buf, d["replay"]["t"]);
+  ASSERT_EQ(ft.size(), 31u);
+  EXPECT_NEAR(ft[1], 1.0 / 30, 1e-12);
+  const json& q = d["replay"]["cols"]["robot.pelvis.pos[0]"];
+  auto raw = decode<int16_t>(buf, q);
+  EXPECT_NEAR(q["lo"].get<double>() + (raw[1] + 32767) * q["scale"].get<double>(), 1.0 / 30, 1e-4)
+      << "x = t, interpolated at the frame's time";
+  EXPECT_GT(three_src(html).size(), 100000u);
+}
+
+TEST_F(ReportTest, TruncatedSignalsAndAMissingManifestAreSaid) {
+  REQUIRE_LIBRARIES();
+  // the manifest says 5 rows were recorded, the file holds 3 (cut at a row boundary)
+  write("manifest.json", R"({"outcome":"completed","complete":true,"recorded_rows":5,"experiment":{"name":"e","duration":2}})");
+  write("signals.csv", "t,a\n0,1\n0.5,2\n1,3\n");
+  std::string html, err;
+  ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
+  json d = page_data(html);
+  EXPECT_EQ(d["state"]["truncated"], true);
+  EXPECT_EQ(d["state"]["recorded_rows"], 5);
+  EXPECT_NE(d["notes"].dump().find("3 of the 5 rows"), std::string::npos) << d["notes"].dump();
+  // cut inside a row: the partial row is dropped, the page says so
+  write("signals.csv", "t,a\n0,1\n0.5,2\n1,");
+  ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
+  d = page_data(html);
+  EXPECT_EQ(d["rows"], 2);
+  EXPECT_EQ(d["state"]["cut_row"], true);
+  EXPECT_EQ(d["state"]["truncated"], true);
+  // a malformed row in the middle is still an error
+  write("signals.csv", "t,a\n0,1\n0.5\n1,3\n");
+  EXPECT_FALSE(make_html_report(dir_, &html, &err));
+  // no manifest: a partial page (signals with default figures), saying so
+  std::filesystem::remove(dir_ + "/manifest.json");
+  write("signals.csv", "t,pg.phase\n0,1\n0.5,2\n");
+  ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
+  d = page_data(html);
+  EXPECT_EQ(d["state"]["manifest"], false);
+  EXPECT_NE(d["notes"].dump().find("manifest.json is missing"), std::string::npos);
+  EXPECT_EQ(d["report"]["units"]["pg.phase"], "rad") << "units from the signals' names";
+  // neither file: not a run directory
+  std::filesystem::remove(dir_ + "/signals.csv");
+  EXPECT_FALSE(make_html_report(dir_, &html, &err));
+  EXPECT_NE(err.find("neither manifest.json nor signals.csv"), std::string::npos) << err;
 }
 
 TEST_F(ReportTest, RejectsMalformedFilesNamingThem) {
@@ -218,6 +309,27 @@ TEST(ReportInfo, EventsFigureAndMetricWindows) {
   m.name = "E";
   m.from = 5;
   sc.experiment.metrics.push_back(m);
+  spec::Metric lock;   // mean(abs(wrap(pg.phase - observed.phase))) [rad]
+  lock.name = "lock";
+  spec::Expr a, b, diff, wrap, abs;
+  a.op = spec::Expr::Op::Signal; a.name = "pg.phase";
+  b.op = spec::Expr::Op::Signal; b.name = "observed.phase";
+  diff.op = spec::Expr::Op::Sub; diff.args = {a, b};
+  wrap.op = spec::Expr::Op::Call; wrap.name = "wrap"; wrap.args = {diff};
+  abs.op = spec::Expr::Op::Call; abs.name = "abs"; abs.args = {wrap};
+  lock.expr = abs;
+  sc.experiment.metrics.push_back(lock);
+  spec::Metric work;   // integral(robot.l_knee.torque) [N m s]
+  work.name = "impulse";
+  work.reducer = "integral";
+  work.expr.op = spec::Expr::Op::Signal;
+  work.expr.name = "robot.l_knee.torque";
+  sc.experiment.metrics.push_back(work);
+  spec::Metric prod;   // a product of two signals: unit not known
+  prod.name = "p";
+  prod.expr.op = spec::Expr::Op::Mul;
+  prod.expr.args = {a, work.expr};
+  sc.experiment.metrics.push_back(prod);
   spec::Figure f;
   f.name = "fig9";
   f.signals = {"pg.phase", "observed.phase"};
@@ -229,6 +341,7 @@ TEST(ReportInfo, EventsFigureAndMetricWindows) {
   robot.links[0].name = "pelvis";
   robot.links[1].name = "l_knee";
   robot.links[1].parent = 0;
+  robot.links[1].origin = {0, 0.1, -0.4};
   robot.links[1].joint.type = spec::Joint::Type::Revolute;
   robot.links[2].name = "r_knee";
   robot.links[2].parent = 0;
@@ -262,6 +375,12 @@ TEST(ReportInfo, EventsFigureAndMetricWindows) {
   EXPECT_EQ(info["figures"][0]["differences"], true);
   EXPECT_EQ(info["metrics"][0]["from"], 5.0);
   EXPECT_TRUE(info["metrics"][0]["to"].is_null()) << "to the end";
+  EXPECT_EQ(info["metrics"][0]["unit"], "1") << "a constant expression (the default) is dimensionless";
+  EXPECT_EQ(info["metrics"][1]["unit"], "rad");
+  EXPECT_EQ(info["metrics"][2]["unit"], "N m s");
+  EXPECT_EQ(info["metrics"][3]["unit"], "");
+  EXPECT_EQ(info["bodies"][0]["rest"]["l_knee"], json::array({0.0, 0.1, -0.4})) << "zero-pose link origins";
+  EXPECT_EQ(info["bodies"][0]["rest"]["pelvis"], json::array({0.0, 0.0, 0.0}));
   EXPECT_EQ(info["units"]["pg.phase"], "rad");
   EXPECT_EQ(info["units"]["t"], "s");
 }

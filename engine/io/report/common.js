@@ -1,15 +1,32 @@
 // Shared by the run page (page.js) and the sweep page (sweep.js).
 'use strict';
-const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];
+// Okabe & Ito's colour-blind-safe palette (without its yellow, too light on white), darkest
+// first: every pair stays apart under protan-, deutan- and tritanopia (tests/report/check_report.mjs).
+const COLORS = ['#0072B2', '#D55E00', '#009E73', '#CC79A7', '#E69F00', '#56B4E9', '#000000'];
+const STOP_COLOR = '#C00000', EVENT_COLOR = '#595959';
 function b64bytes(s) {
   const bin = atob(s), out = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
-  return out.buffer;
-}
-function withGaps(a) {   // uPlot draws null as a gap; NaN (a value that was not finite) becomes null
-  const out = new Array(a.length);
-  for (let i = 0; i < a.length; i++) out[i] = Number.isFinite(a[i]) ? a[i] : null;
   return out;
+}
+async function inflate(bytes) {   // zlib (RFC 1950) data, as engine/io/report.cc deflates it
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+// One column of the inflated buffer {off, n, w}: byte planes joined, then the deltas summed
+// (modulo 2^(8w)); returns Float64Array (w 8), Float32Array (w 4) or Int16Array (w 2).
+function unpack(buf, c) {
+  const {off, n, w} = c, bytes = new Uint8Array(n * w);
+  for (let b = 0; b < w; b++) { const p = off + b * n; for (let i = 0; i < n; i++) bytes[i * w + b] = buf[p + i]; }
+  if (w === 2) { const u = new Uint16Array(bytes.buffer); for (let i = 1; i < n; i++) u[i] += u[i - 1]; return new Int16Array(bytes.buffer); }
+  if (w === 4) { const u = new Uint32Array(bytes.buffer); for (let i = 1; i < n; i++) u[i] += u[i - 1]; return new Float32Array(bytes.buffer); }
+  const u = new Uint32Array(bytes.buffer);   // 64-bit words as (low, high) pairs, with the carry
+  for (let i = 1; i < n; i++) {
+    const lo = u[2 * i] + u[2 * i - 2];
+    u[2 * i] = lo;
+    u[2 * i + 1] += u[2 * i - 1] + (lo > 0xffffffff ? 1 : 0);
+  }
+  return new Float64Array(bytes.buffer);
 }
 function esc(s) { return String(s).replace(/[&<>"]/g, c => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;'}[c])); }
 function fmt(v, d = 4) {
@@ -32,4 +49,117 @@ function el(tag, attrs = {}, html = '') {
   if (html) e.innerHTML = html;
   return e;
 }
-
+// A legend sample of a series' stroke and dash (an SVG line in place of uPlot's box).
+function dashSamples(u) {
+  u.root.querySelectorAll('.u-legend .u-series').forEach((tr, i) => {
+    const s = u.series[i], mk = tr.querySelector('.u-marker');
+    if (!i || !mk || !s) return;
+    const stroke = typeof s._stroke === 'string' ? s._stroke : (typeof s.stroke === 'function' ? s.stroke(u, i) : s.stroke);
+    const dash = (s.dash || []).join(' ');
+    mk.className = 'u-marker sp-sample';
+    mk.removeAttribute('style');
+    mk.innerHTML = `<svg width="30" height="10" aria-hidden="true"><line x1="1" y1="5" x2="29" y2="5" stroke="${esc(stroke)}" ` +
+      `stroke-width="2"${dash ? ` stroke-dasharray="${dash}"` : ''}${s.points && s.points.show && !s.width ? ' stroke-opacity="0"' : ''}/>` +
+      (s.points && s.points.show ? `<circle cx="15" cy="5" r="3" fill="${esc(s.points.fill || stroke)}" stroke="${esc(stroke)}"/>` : '') + '</svg>';
+  });
+}
+// Downloads (figure export): a blob under a file name.
+function download(name, blob) {
+  const a = el('a', {href: URL.createObjectURL(blob), download: name});
+  document.body.appendChild(a);
+  a.click();
+  setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+}
+// A chart as SVG: the plot area, the axes' ticks and labels, the drawn (visible) data, the
+// extra lines (events) and the legend. opts: {title, lines: [{x, color, dash, label}], legend}.
+function chartSvg(u, opts = {}) {
+  const W = u.width, H = u.height + 60, top = 30, bb = u.bbox, dpr = devicePixelRatio || 1;
+  const L = bb.left / dpr, T = bb.top / dpr + top, PW = bb.width / dpr, PH = bb.height / dpr;
+  const out = [`<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}" font-family="sans-serif" font-size="11">`,
+    `<rect width="${W}" height="${H}" fill="#fff"/>`, `<text x="8" y="18" font-size="14" font-weight="bold">${esc(opts.title || '')}</text>`,
+    `<rect x="${L}" y="${T}" width="${PW}" height="${PH}" fill="none" stroke="#999"/>`];
+  const xs = u.axes[0]._splits || [], ys = u.axes[1]._splits || [];
+  const xv = u.axes[0]._values || xs.map(v => fmt(v)), yv = u.axes[1]._values || ys.map(v => fmt(v));
+  xs.forEach((v, i) => { const px = L + u.valToPos(v, 'x'); if (px < L - 0.5 || px > L + PW + 0.5) return;
+    out.push(`<line x1="${px}" y1="${T}" x2="${px}" y2="${T + PH}" stroke="#eee"/><text x="${px}" y="${T + PH + 14}" text-anchor="middle">${esc(xv[i])}</text>`); });
+  const yKey = u.series[1] ? u.series[1].scale : 'y';
+  ys.forEach((v, i) => { const py = T + u.valToPos(v, yKey); if (py < T - 0.5 || py > T + PH + 0.5) return;
+    out.push(`<line x1="${L}" y1="${py}" x2="${L + PW}" y2="${py}" stroke="#eee"/><text x="${L - 4}" y="${py + 4}" text-anchor="end">${esc(yv[i])}</text>`); });
+  out.push(`<text x="${L + PW / 2}" y="${T + PH + 30}" text-anchor="middle">${esc(u.axes[0].label || '')}</text>`);
+  out.push(`<text transform="translate(12 ${T + PH / 2}) rotate(-90)" text-anchor="middle">${esc(u.axes[1].label || '')}</text>`);
+  out.push(`<clipPath id="plot"><rect x="${L}" y="${T}" width="${PW}" height="${PH}"/></clipPath><g clip-path="url(#plot)">`);
+  const {min, max} = u.scales.x;
+  for (let s = 1; s < u.series.length; s++) {
+    const ser = u.series[s];
+    if (!ser.show) continue;
+    const stroke = typeof ser._stroke === 'string' ? ser._stroke : ser.stroke;
+    let pts = [];
+    const flush = () => { if (pts.length) out.push(`<polyline fill="none" stroke="${esc(stroke)}" stroke-width="1.4"${ser.dash && ser.dash.length ? ` stroke-dasharray="${ser.dash.join(' ')}"` : ''} points="${pts.join(' ')}"/>`); pts = []; };
+    const X = u.data[0], Y = u.data[s];
+    for (let i = 0; i < X.length; i++) {
+      if (Y[i] === null || Y[i] === undefined || X[i] < min - (max - min) || X[i] > max + (max - min)) { if (Y[i] === null) flush(); continue; }
+      pts.push(`${(L + u.valToPos(X[i], 'x')).toFixed(2)},${(T + u.valToPos(Y[i], ser.scale)).toFixed(2)}`);
+    }
+    flush();
+    if (ser.points && ser.points.show) for (let i = 0; i < X.length; i++) if (Y[i] !== null && Y[i] !== undefined)
+      out.push(`<circle cx="${(L + u.valToPos(X[i], 'x')).toFixed(2)}" cy="${(T + u.valToPos(Y[i], ser.scale)).toFixed(2)}" r="3" fill="${esc(ser.points.fill || stroke)}"/>`);
+  }
+  for (const ln of opts.lines || []) {
+    const px = L + u.valToPos(ln.x, 'x');
+    if (px < L || px > L + PW) continue;
+    out.push(`<line x1="${px}" y1="${T}" x2="${px}" y2="${T + PH}" stroke="${ln.color}"${ln.dash ? ` stroke-dasharray="${ln.dash}"` : ''}/>`);
+    if (ln.label) out.push(`<text x="${px + 3}" y="${T + 11}" fill="${ln.color}" font-size="10">${esc(ln.label)}</text>`);
+  }
+  out.push('</g>');
+  let lx = 8;
+  for (let s = 1; s < u.series.length; s++) {
+    const ser = u.series[s], stroke = typeof ser._stroke === 'string' ? ser._stroke : ser.stroke;
+    out.push(`<line x1="${lx}" y1="${H - 10}" x2="${lx + 24}" y2="${H - 10}" stroke="${esc(stroke)}" stroke-width="2"${ser.dash && ser.dash.length ? ` stroke-dasharray="${ser.dash.join(' ')}"` : ''}/>` +
+             `<text x="${lx + 28}" y="${H - 6}">${esc(ser.label)}</text>`);
+    lx += 40 + 6.5 * String(ser.label).length;
+  }
+  out.push('</svg>');
+  return out.join('\n');
+}
+// A chart as PNG: title, the chart's canvas (HiDPI as drawn) and the legend's labels.
+function chartPng(u, title) {
+  const dpr = devicePixelRatio || 1, src = u.ctx.canvas;
+  const labels = u.series.slice(1).map(s => s.label);
+  const rows = Math.ceil(labels.length / 3);
+  const c = document.createElement('canvas');
+  c.width = src.width; c.height = src.height + (30 + 16 * rows) * dpr;
+  const g = c.getContext('2d');
+  g.fillStyle = '#fff'; g.fillRect(0, 0, c.width, c.height);
+  g.fillStyle = '#000'; g.font = `bold ${14 * dpr}px sans-serif`; g.fillText(title || '', 8 * dpr, 18 * dpr);
+  g.drawImage(src, 0, 26 * dpr);
+  g.font = `${11 * dpr}px sans-serif`;
+  labels.forEach((l, i) => {
+    const s = u.series[i + 1], x = (8 + (i % 3) * (c.width / dpr / 3)) * dpr, y = src.height + (40 + 16 * Math.floor(i / 3)) * dpr;
+    g.strokeStyle = typeof s._stroke === 'string' ? s._stroke : s.stroke; g.lineWidth = 2 * dpr;
+    g.setLineDash((s.dash || []).map(d => d * dpr));
+    g.beginPath(); g.moveTo(x, y - 4 * dpr); g.lineTo(x + 24 * dpr, y - 4 * dpr); g.stroke();
+    g.setLineDash([]); g.fillStyle = '#000'; g.fillText(l, x + 28 * dpr, y);
+  });
+  return new Promise(res => c.toBlob(res, 'image/png'));
+}
+// Keyboard on a chart (its plot area is focusable): arrows pan, + and - zoom, 0 shows all.
+function chartKeys(u, full, setRange) {
+  u.over.tabIndex = 0;
+  u.over.setAttribute('role', 'img');
+  u.over.addEventListener('keydown', e => {
+    const {min, max} = u.scales.x, w = max - min, c = (min + max) / 2;
+    let r = null;
+    if (e.key === 'ArrowLeft') r = [min - 0.1 * w, max - 0.1 * w];
+    else if (e.key === 'ArrowRight') r = [min + 0.1 * w, max + 0.1 * w];
+    else if (e.key === '+' || e.key === '=') r = [c - 0.4 * w, c + 0.4 * w];
+    else if (e.key === '-' || e.key === '_') r = [c - 0.625 * w, c + 0.625 * w];
+    else if (e.key === '0' || e.key === 'Home') r = full();
+    if (!r) return;
+    e.preventDefault();
+    const [a, b] = full();
+    if (r[1] - r[0] >= b - a) r = [a, b];
+    if (r[0] < a) r = [a, a + (r[1] - r[0])];
+    if (r[1] > b) r = [b - (r[1] - r[0]), b];
+    setRange(u, r[0], r[1]);
+  });
+}

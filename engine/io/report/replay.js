@@ -5,8 +5,8 @@
 // polygon when recorded, couplings (cuffs) as springs. Left links ("l_", "left") and right
 // links ("r_", "right") and each body have their own colour.
 'use strict';
-const BODY_COLORS = [  // [centre, left, right] per body
-  [0x4a4a4a, 0x1f77b4, 0xd62728], [0x8c564b, 0x17becf, 0xff7f0e], [0x2ca02c, 0x9467bd, 0xe377c2]];
+const BODY_COLORS = [  // [centre, left, right] per body (Okabe & Ito's colour-blind-safe hues)
+  [0x404040, 0x0072b2, 0xd55e00], [0x009e73, 0x56b4e9, 0xe69f00], [0xcc79a7, 0x7a4f9e, 0x8c6d1f]];
 
 function side(name) {
   if (/^(l_|left)/i.test(name)) return 1;
@@ -15,25 +15,15 @@ function side(name) {
 }
 function hex(c) { return '#' + c.toString(16).padStart(6, '0'); }
 
-async function loadThree() {
-  const src = document.getElementById('three-src').textContent;
+async function loadThree() {   // deflated and base64-encoded in the page (engine/io/report.cc)
+  const src = new TextDecoder().decode(await inflate(b64bytes(document.getElementById('three-src').textContent.trim())));
   const url = URL.createObjectURL(new Blob([src], {type: 'text/javascript'}));
   try { return await import(url); } finally { URL.revokeObjectURL(url); }
 }
 
-function decodeReplay(rp) {
-  const t = new Float64Array(b64bytes(rp.t)), cols = {};
-  for (const [k, c] of Object.entries(rp.cols)) {
-    const q = new Int16Array(b64bytes(c.q)), v = new Float32Array(q.length);
-    for (let i = 0; i < q.length; i++) v[i] = q[i] === -32768 ? NaN : c.lo + (q[i] + 32767) * c.scale;
-    cols[k] = v;
-  }
-  return {t, cols};
-}
-
-async function startReplay(box, DATA, EVENTS) {
+async function startReplay(box, DATA, decoded, EVENTS) {
   const M = DATA.manifest || {}, R = DATA.report || {};
-  const {t: T, cols: C} = decodeReplay(DATA.replay);
+  const {t: T, cols: C} = decoded;
   const bodies = (M.bodies || []).map((b, bi) => ({
     name: b.name, index: bi,
     links: b.links.filter(l => C[`${b.name}.${l.name}.pos[0]`]),
@@ -107,6 +97,9 @@ async function startReplay(box, DATA, EVENTS) {
   const sphereG = new THREE.SphereGeometry(1, 12, 8), cylG = new THREE.CylinderGeometry(1, 1, 1, 10);
   const drawn = [];
   const legend = [];
+  const groups = {}, bodyMats = {};   // per body: its group (shown or hidden) and materials (opaque or see-through)
+  for (const b of bodies) { groups[b.name] = new THREE.Group(); scene.add(groups[b.name]); bodyMats[b.name] = []; }
+  const addTo = (b, obj) => { groups[b].add(obj); const ms = Array.isArray(obj.material) ? obj.material : [obj.material]; for (const m of ms) if (m && !bodyMats[b].includes(m)) bodyMats[b].push(m); };
   for (const b of bodies) {
     const pal = BODY_COLORS[b.index % BODY_COLORS.length];
     const mats = pal.map(c => new THREE.MeshLambertMaterial({color: c}));
@@ -117,14 +110,14 @@ async function startReplay(box, DATA, EVENTS) {
     for (const l of b.links) {
       const s = new THREE.Mesh(sphereG, mats[side(l.name)]);
       s.scale.setScalar(0.022);
-      scene.add(s);
+      addTo(b.name, s);
       drawn.push({kind: 'joint', body: b.name, link: l.name, mesh: s});
       // the nearest recorded ancestor
       let p = l.parent;
       while (p && !C[`${b.name}.${p}.pos[0]`]) p = byName[p] ? byName[p].parent : null;
       if (!p) continue;
       const c = new THREE.Mesh(cylG, mats[side(l.name) || side(p)]);
-      scene.add(c);
+      addTo(b.name, c);
       drawn.push({kind: 'bone', body: b.name, link: l.name, parent: p, mesh: c});
     }
   }
@@ -147,8 +140,8 @@ async function startReplay(box, DATA, EVENTS) {
       const geo = new THREE.BufferGeometry().setFromPoints(order.concat([order[0]]));
       const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color}));
       line.frustumCulled = false;   // its vertices move every frame (the bounding sphere would be stale)
-      scene.add(line);
-      const dots = pts.map(() => { const m = new THREE.Mesh(sphereG, new THREE.MeshBasicMaterial({color})); m.scale.setScalar(0.012); scene.add(m); return m; });
+      addTo(b.name, line);
+      const dots = pts.map(() => { const m = new THREE.Mesh(sphereG, new THREE.MeshBasicMaterial({color})); m.scale.setScalar(0.012); addTo(b.name, m); return m; });
       feet.push({body: b.name, link, pts: order, local: pts, line, dots, color});
     }
   }
@@ -167,7 +160,7 @@ async function startReplay(box, DATA, EVENTS) {
     if (C[`${b.name}.cop[0]`]) {
       const m = new THREE.Mesh(new THREE.CylinderGeometry(0.025, 0.025, 0.004, 20), new THREE.MeshBasicMaterial({color: 0x6a3d9a}));
       m.rotation.x = Math.PI / 2;
-      scene.add(m);
+      addTo(b.name, m);
       cops.push({body: b.name, mesh: m});
     }
     if (C[`${b.name}.support.polygon[0]`]) {
@@ -176,7 +169,7 @@ async function startReplay(box, DATA, EVENTS) {
       geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * (n + 1)), 3));
       const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x6a3d9a}));
       line.frustumCulled = false;
-      scene.add(line);
+      addTo(b.name, line);
       polys.push({body: b.name, n, line});
     }
   }
@@ -187,9 +180,74 @@ async function startReplay(box, DATA, EVENTS) {
   }
 
   // Couplings (cuffs): a helical spring between the two attachment points.
+  // A point on a link: rotated by the recorded orientation of the link (B.LINK.quat), else by
+  // an estimate of it from recorded positions: the rotation that takes the zero pose's limb
+  // segment (the link to its nearest recorded descendant, or its recorded ancestor to it) and
+  // the hips' left-right axis to the recorded ones (the manifest's report.bodies[].rest).
   const springs = [];
-  const linkPoint = (b, l, p, k) => {
-    const o = pos(b, l, k), q = quat(b, l, k), v = V(p[0], p[1], p[2]);
+  const restOf = {};
+  for (const rb of R.bodies || []) if (rb.rest) restOf[rb.name] = rb.rest;
+  const segments = {};
+  function segmentOf(b, l) {
+    const key = b + '.' + l;
+    if (key in segments) return segments[key];
+    const rest = restOf[b], body = bodies.find(x => x.name === b);
+    let seg = null;
+    if (rest && rest[l] && body) {
+      const rec = n => !!C[`${b}.${n}.pos[0]`] && rest[n];
+      const far = n => Math.hypot(...rest[n].map((v, i) => v - rest[l][i])) > 0.02;
+      const kids = {};
+      for (const x of body.all) if (x.parent) (kids[x.parent] = kids[x.parent] || []).push(x.name);
+      const lat = lateral(b), latRest = lat ? V(...rest[lat[0]]).sub(V(...rest[lat[1]])).normalize() : null;
+      // the descendants at the smallest depth that are recorded and apart; the one most across the hips' axis
+      let level = [l], best = null;
+      for (let depth = 0; depth < 12 && level.length && !best; depth++) {
+        level = level.flatMap(n => kids[n] || []);
+        const cands = level.filter(n => rec(n) && far(n));
+        if (cands.length) best = cands.map(n => ({n, s: latRest ? V(...rest[n]).sub(V(...rest[l])).normalize().cross(latRest).length() : 1}))
+                                     .sort((a, c) => c.s - a.s)[0].n;
+      }
+      if (best) seg = {from: l, to: best};
+      else {
+        const byName = {};
+        for (const x of body.all) byName[x.name] = x;
+        let p = byName[l] ? byName[l].parent : null;
+        while (p && !(rec(p) && far(p))) p = byName[p] ? byName[p].parent : null;
+        if (p) seg = {from: p, to: l};
+      }
+    }
+    return (segments[key] = seg);
+  }
+  function lateral(b) {
+    const body = bodies.find(x => x.name === b);
+    if (!body) return null;
+    const names = body.links.map(l => l.name);
+    const L = names.find(n => /^(l_|left).*hip/i.test(n)), Rr = names.find(n => /^(r_|right).*hip/i.test(n));
+    return L && Rr ? [L, Rr] : null;
+  }
+  const basis = (v1, v2) => {
+    const e1 = v1.clone().normalize(), e2 = v2.clone().sub(e1.clone().multiplyScalar(v2.dot(e1)));
+    if (e2.length() < 1e-3) return null;
+    e2.normalize();
+    return new THREE.Quaternion().setFromRotationMatrix(new THREE.Matrix4().makeBasis(e1, e2, e1.clone().cross(e2)));
+  };
+  function estimatedRotation(b, l, k) {
+    const seg = segmentOf(b, l);
+    if (!seg) return null;
+    const rest = restOf[b], a = V(...rest[seg.to]).sub(V(...rest[seg.from])), now = pos(b, seg.to, k).sub(pos(b, seg.from, k));
+    if (!Number.isFinite(now.x) || now.length() < 1e-6) return null;
+    const lat = lateral(b);
+    if (lat) {
+      const qr = basis(a, V(...rest[lat[0]]).sub(V(...rest[lat[1]]))), qn = basis(now, pos(b, lat[0], k).sub(pos(b, lat[1], k)));
+      if (qr && qn) return qn.multiply(qr.invert());
+    }
+    return new THREE.Quaternion().setFromUnitVectors(a.normalize(), now.normalize());
+  }
+  const linkPoint = (b, l, p, k, estimate = false) => {
+    const o = pos(b, l, k), v = V(p[0], p[1], p[2]);
+    let q = estimate ? null : quat(b, l, k);
+    if (q) q.normalize();
+    else q = estimatedRotation(b, l, k);
     if (q) v.applyQuaternion(q);
     return o.add(v);
   };
@@ -203,7 +261,8 @@ async function startReplay(box, DATA, EVENTS) {
     const line = new THREE.Line(geo, new THREE.LineBasicMaterial({color: 0x1b7a2e}));
     line.frustumCulled = false;
     scene.add(line);
-    springs.push({c, N, line});
+    springs.push({c, N, line, exact: !!(quat(c.a.body, c.a.link, 0) && quat(c.b.body, c.b.link, 0)),
+                  estimated: !quat(c.a.body, c.a.link, 0) || !quat(c.b.body, c.b.link, 0)});
   }
 
   // ---- controls ----
@@ -211,13 +270,20 @@ async function startReplay(box, DATA, EVENTS) {
   ctl.className = 'controls';
   ctl.innerHTML = '<button id="rp-play">play</button><label>speed <select id="rp-speed">' +
     [0.1, 0.25, 0.5, 1, 2, 4].map(s => `<option value="${s}"${s === 1 ? ' selected' : ''}>${s}\u00d7</option>`).join('') +
-    '</select></label><input id="rp-scrub" type="range" min="0" max="1000" value="0"><span id="rp-time" class="small"></span>' +
-    '<label class="small"><input type="checkbox" id="rp-follow" checked> camera follows</label>';
+    '</select></label><button id="rp-prev" title="one frame back (Left arrow)" aria-label="one frame back">&#x25C0;&#xFE0E;|</button>' +
+    '<button id="rp-next" title="one frame on (Right arrow)" aria-label="one frame on">|&#x25B6;&#xFE0E;</button>' +
+    '<input id="rp-scrub" type="range" min="0" max="1000" value="0" aria-label="replay time"><span id="rp-time" class="small"></span>' +
+    '<label class="small"><input type="checkbox" id="rp-follow" checked> camera follows</label>' +
+    bodies.map(b => `<span class="small bodyctl">${esc(b.name)}: <label><input type="checkbox" data-show="${esc(b.name)}" checked> shown</label> ` +
+                    `<label><input type="checkbox" data-clear="${esc(b.name)}"> see-through</label></span>`).join('');
   box.appendChild(ctl);
   const evs = document.createElement('div');
   evs.className = 'small muted';
-  evs.innerHTML = 'Events: ' + (EVENTS.length ? EVENTS.map(e => `<a href="#" data-t="${e.t}">${e.label} (${(+e.t).toFixed(2)} s)</a>`).join(', ') : 'none') +
-    '. Drag to orbit, wheel to zoom, right-drag to pan.';
+  evs.id = 'rp-events';
+  evs.innerHTML = 'Events: ' + (EVENTS.length ? EVENTS.map(e => `<a href="#" data-t="${e.t}">[${e.n}] ${esc(e.label)} (${(+e.t).toFixed(2)} s)</a>`).join(', ') : 'none') +
+    '. Drag to orbit, wheel to zoom, right-drag to pan; with the keyboard (Tab to the view): Space plays or pauses, ' +
+    'Left and Right step one frame (Shift: one second), +/− zoom. ' +
+    (springs.some(s => s.estimated) ? 'Couplings on links whose orientation is not recorded are placed by an estimate of it from the recorded positions. ' : '');
   box.appendChild(evs);
   const lg = document.createElement('div');
   lg.className = 'legend3d';
@@ -365,8 +431,47 @@ async function startReplay(box, DATA, EVENTS) {
   speedSel.onchange = () => { last = null; };
   follow.onchange = () => { dirty = true; };
   evs.querySelectorAll('a[data-t]').forEach(a => a.onclick = e => { e.preventDefault(); time = +a.dataset.t; dirty = true; });
+  // frame stepping: to the previous or next recorded replay frame
+  const step = n => { const [k, w] = frameAt(time); const j = Math.min(T.length - 1, Math.max(0, n < 0 ? (w > 0 ? k : k - 1) : k + 1)); setPlaying(false); time = T[j]; dirty = true; };
+  ctl.querySelector('#rp-prev').onclick = () => step(-1);
+  ctl.querySelector('#rp-next').onclick = () => step(1);
+  canvas.tabIndex = 0;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', `3D replay of ${bodies.map(b => b.name).join(', ')}: Space plays or pauses, Left and Right step one frame`);
+  canvas.addEventListener('keydown', e => {
+    if (e.key === ' ' || e.key === 'k') setPlaying(!playing);
+    else if (e.key === 'ArrowLeft' || e.key === ',') { if (e.shiftKey) { setPlaying(false); time = Math.max(t0, time - 1); dirty = true; } else step(-1); }
+    else if (e.key === 'ArrowRight' || e.key === '.') { if (e.shiftKey) { setPlaying(false); time = Math.min(t1, time + 1); dirty = true; } else step(1); }
+    else if (e.key === '+' || e.key === '=') { orbit.dist = Math.max(0.4, orbit.dist * 0.9); dirty = true; }
+    else if (e.key === '-') { orbit.dist = Math.min(60, orbit.dist * 1.1); dirty = true; }
+    else if (e.key === 'Home') { setPlaying(false); time = t0; dirty = true; }
+    else if (e.key === 'End') { setPlaying(false); time = t1; dirty = true; }
+    else return;
+    e.preventDefault();
+  });
+  // per body: shown or hidden, opaque or see-through
+  ctl.querySelectorAll('input[data-show]').forEach(i => i.onchange = () => { groups[i.dataset.show].visible = i.checked; dirty = true; });
+  ctl.querySelectorAll('input[data-clear]').forEach(i => i.onchange = () => {
+    for (const m of bodyMats[i.dataset.clear]) { m.transparent = i.checked; m.opacity = i.checked ? 0.3 : 1; m.depthWrite = !i.checked; m.needsUpdate = true; }
+    dirty = true;
+  });
   requestAnimationFrame(loop);
   return {
+    // Where the coupling points are drawn at replay frame k, and (for links with a recorded
+    // orientation) how far the estimate from positions alone is from them [m].
+    cuffCheck(k) {
+      let worst = 0, n = 0;
+      for (const sp of springs) for (const end of [sp.c.a, sp.c.b]) {
+        if (!quat(end.body, end.link, k)) continue;
+        const d = linkPoint(end.body, end.link, end.point, k).distanceTo(linkPoint(end.body, end.link, end.point, k, true));
+        const off = V(...end.point).length();
+        if (off < 1e-6) continue;
+        worst = Math.max(worst, d); n++;
+      }
+      return {worst, n, frames: T.length};
+    },
+    visible: b => groups[b] && groups[b].visible,
+    opacity: b => bodyMats[b] && bodyMats[b].length ? bodyMats[b][0].opacity : null,
     time: () => time, frames: () => frames, playing: () => playing,
     play() { setPlaying(true); }, pause() { setPlaying(false); },
     setTime(t) { time = Math.min(t1, Math.max(t0, t)); dirty = true; },

@@ -34,7 +34,8 @@ app.appendChild(el('div', {class: 'banner ' + (counts.completed === points.lengt
 
 // ---- plots: each metric against the first swept parameter (one line per value of the others) ----
 app.appendChild(el('h2', {}, 'Metrics against the swept values'));
-app.appendChild(el('div', {class: 'help'}, 'Points that did not complete are marked (red lines); a metric whose window the run did not reach has no point. ' +
+app.appendChild(el('div', {class: 'help'}, 'Points that did not complete are marked (a red line, and their value drawn as a hollow red ring: a window the run cut short); ' +
+  'a metric whose window the run did not reach has no point. ' +
   'Drag to zoom, double-click to show all.'));
 const figBox = el('div', {id: 'figures'});
 app.appendChild(figBox);
@@ -46,12 +47,22 @@ const logX = xs.length > 2 && xs[0] > 0 && xs[xs.length - 1] / xs[0] >= 30;
 const others = swept.slice(1);
 const groupKey = r => others.map(o => `${o}=${r.par[o]}`).join(', ');
 const groups = [...new Set(rows.map(groupKey))];
-const stops = rows.filter(r => r.p.outcome && r.p.outcome !== 'completed').map(r => ({x: numberOf(r.par[xName]), label: r.p.outcome}));
+const stopped = r => !!(r.p.outcome && r.p.outcome !== 'completed');
+const stops = rows.filter(stopped).map(r => ({x: numberOf(r.par[xName]), label: r.p.outcome + (typeof r.p.stopped_at === 'number' ? ` at ${fmt(r.p.stopped_at)} s` : '')}));
+// A metric's unit, from a point's manifest (report.metrics[].unit).
+const metricUnit = m => { for (const r of rows) { const w = (r.p.windows || []).find(w => w.name === m); if (w && w.unit !== undefined) return w.unit; } return undefined; };
+// Whether a point's window for metric m was cut by its stop (the value covers only part of it).
+const cutAt = (r, m) => {
+  if (!stopped(r) || typeof r.p.stopped_at !== 'number') return null;
+  const w = (r.p.windows || []).find(w => w.name === m);
+  const to = w ? (w.to === null ? Infinity : w.to) : Infinity;
+  return to > r.p.stopped_at ? r.p.stopped_at : null;
+};
 
 const marksPlugin = () => ({hooks: {draw: [u => {
   const c = u.ctx, dpr = devicePixelRatio || 1;
   c.save();
-  c.strokeStyle = '#c00'; c.fillStyle = '#c00'; c.lineWidth = dpr; c.setLineDash([4 * dpr, 3 * dpr]);
+  c.strokeStyle = '#C00000'; c.fillStyle = '#C00000'; c.textAlign = 'left'; c.lineWidth = dpr; c.setLineDash([4 * dpr, 3 * dpr]);
   c.font = `${10 * dpr}px system-ui,sans-serif`;
   for (const s of stops) {
     const px = u.valToPos(s.x, 'x', true);
@@ -67,26 +78,35 @@ if (xName !== undefined && xs.length) {
     const box = el('div', {class: 'fig', 'data-figure': m});
     figBox.appendChild(box);
     box.appendChild(el('h3', {}, `${esc(m)} against ${esc(xName)}`));
-    const data = [xs];
-    for (const g of groups) data.push(xs.map(x => {
-      const r = rows.find(r => groupKey(r) === g && numberOf(r.par[xName]) === x);
-      const v = r && r.p.metrics ? r.p.metrics[m] : null;
-      return typeof v === 'number' && Number.isFinite(v) ? v : null;
-    }));
+    // per group: the completed points (a line) and the points that stopped (hollow red rings)
+    const data = [xs], series = [];
+    groups.forEach((g, i) => {
+      const at = x => rows.find(r => groupKey(r) === g && numberOf(r.par[xName]) === x);
+      const val = r => { const v = r && r.p.metrics ? r.p.metrics[m] : null; return typeof v === 'number' && Number.isFinite(v) ? v : null; };
+      data.push(xs.map(x => { const r = at(x); return r && !stopped(r) ? val(r) : null; }));
+      series.push({label: g || m, stroke: COLORS[i % COLORS.length], width: 1.5, spanGaps: true,
+                   points: {show: true, size: 7, fill: COLORS[i % COLORS.length]}, value: (u, v) => v === null ? '\u2013' : fmt(v, 5)});
+      const fell = xs.map(x => { const r = at(x); return r && stopped(r) ? val(r) : null; });
+      if (fell.some(v => v !== null)) {
+        data.push(fell);
+        series.push({label: (g ? g + ', ' : '') + 'did not complete', stroke: '#C00000', width: 0, fill: undefined, paths: () => null,
+                     points: {show: true, size: 10, width: 2, stroke: '#C00000', fill: '#ffffff'}, value: (u, v) => v === null ? '\u2013' : fmt(v, 5)});
+      }
+    });
+    const unit = metricUnit(m);
     const width = () => Math.max(320, box.clientWidth - 16);
     const u = new uPlot({
       width: width(), height: 260,
       scales: {x: {time: false, distr: logX ? 3 : 1}},
       cursor: {drag: {x: true, y: false, setScale: true}},
       axes: [{label: `${xName}${xUnit ? ' [' + xUnit.trim() + ']' : ''}${logX ? ' (log scale)' : ''}`, grid: {stroke: '#eee'}},
-             {label: m, grid: {stroke: '#eee'}, size: 64, values: tickValues}],
-      series: [{label: xName, value: (u, v) => v === null ? '' : fmt(v)},
-               ...groups.map((g, i) => ({label: g || m, stroke: COLORS[i % COLORS.length], width: 1.5, spanGaps: false,
-                                         points: {show: true, size: 7, fill: COLORS[i % COLORS.length]},
-                                         value: (u, v) => v === null ? '\u2013' : fmt(v, 5)}))],
+             {label: `${m}${unit === undefined ? '' : unit === '1' ? ' (dimensionless)' : unit === '' ? ' [unit not known]' : ` [${unit}]`}`,
+              grid: {stroke: '#eee'}, size: 64, values: tickValues}],
+      series: [{label: xName, value: (u, v) => v === null ? '' : fmt(v)}, ...series],
       plugins: [marksPlugin()],
     }, data, box);
-    SP.charts.push({name: m, u});
+    dashSamples(u);
+    SP.charts.push({name: m, u, fallen: data.slice(1).filter((d, i) => series[i].label.endsWith('did not complete')).reduce((a, d) => a + d.filter(v => v !== null).length, 0)});
     new ResizeObserver(() => { const w = width(); if (Math.abs(w - u.width) > 2) u.setSize({width: w, height: 260}); }).observe(box);
   }
 }
@@ -99,15 +119,19 @@ const body = rows.map(({p, par}) => {
   const fell = p.outcome && p.outcome !== 'completed';
   const cells = metricNames.map(m => {
     const v = p.metrics ? p.metrics[m] : undefined;
-    if (typeof v === 'number') return `<td class="num">${fmt(v, 5)}</td>`;
+    const cut = cutAt({p}, m);
+    if (typeof v === 'number') return `<td class="num${cut !== null ? ' cut' : ''}">${fmt(v, 5)}${cut !== null ? `<div class="small nr">window cut at ${fmt(cut)} s</div>` : ''}</td>`;
     const w = (p.windows || []).find(w => w.name === m);
     const notReached = v === null && (w && typeof p.end === 'number' ? w.from >= p.end : fell);
     return `<td class="nr">${notReached ? 'not reached' : v === null ? 'no value' : ''}</td>`;
   }).join('');
   const out = esc(p.outcome || (p.error ? 'error' : 'not run')) + (p.stopped_at !== undefined ? ` at ${fmt(p.stopped_at)} s` : '') +
+    (p.stop_reason ? `<div class="small">${esc(p.stop_reason)}</div>` : '') + (p.manifest_missing ? '<div class="small nr">no manifest.json</div>' : '') +
     (p.error ? `<div class="small nr">${esc(p.error)}</div>` : '') + (p.skipped ? `<div class="small muted">${esc(p.skipped)}</div>` : '');
-  return `<tr><td>${esc(p.point || '')}</td>${swept.map(s => `<td>${esc(par[s] || '')}</td>`).join('')}<td>${out}</td>${cells}` +
+  return `<tr><td>${esc(p.point ?? '')}</td>${swept.map(s => `<td>${esc(par[s] || '')}</td>`).join('')}<td>${out}</td>${cells}` +
     `<td>${p.report ? `<a href="${esc(p.report)}">report</a>` : ''}</td></tr>`;
 }).join('');
-app.appendChild(el('div', {id: 'points'}, `<table>${head}${body}</table>`));
+app.appendChild(el('div', {id: 'points'}, `<table class="data">${head}${body}</table>`));
+app.appendChild(el('p', {class: 'small muted'}, 'To overlay points, report their directories together: <code>stylephase report ' +
+  esc(points.filter(p => p.report).slice(0, 2).map(p => p.dir).join(' ')) + ' ...</code> (one page, their figures overlaid).'));
 SP.ready = true;
