@@ -20,7 +20,7 @@ namespace {
 using json = nlohmann::ordered_json;
 
 // The replay is resampled to this many frames per simulated second (it interpolates between).
-constexpr double kReplayRate = 30.0;
+constexpr double kReplayRate = 25.0;
 
 struct Table {
   std::vector<std::string> names;
@@ -88,6 +88,27 @@ bool parse_csv(const std::string& text, Table* out, bool* cut_row, std::string* 
   return true;
 }
 
+// The alphabet of the page's base-85 text: printable ASCII without " \\ ' ` < > & $ %, so
+// that the text needs no escaping in a JSON string or a script element (no "</").
+constexpr char kB85[] = "!#()*+,-./0123456789:;=?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[]^_abcdefghijklmnopqrstuvwxyz{|}~";
+static_assert(sizeof(kB85) == 86);
+
+// Base 85: each 4 bytes (big-endian) as 5 digits; a last group of k < 4 bytes as k + 1 digits
+// (zero-padded, as Ascii85 does). 25 % longer than the bytes (base64: 33 %).
+std::string base85(const std::string& bytes) {
+  std::string out;
+  out.reserve(bytes.size() / 4 * 5 + 5);
+  for (size_t i = 0; i < bytes.size(); i += 4) {
+    const size_t k = std::min<size_t>(4, bytes.size() - i);
+    uint32_t v = 0;
+    for (size_t j = 0; j < 4; ++j) v = (v << 8) | (j < k ? uint8_t(bytes[i + j]) : 0u);
+    char d[5];
+    for (int j = 4; j >= 0; --j) d[j] = kB85[v % 85], v /= 85;
+    out.append(d, k + 1);
+  }
+  return out;
+}
+
 std::string base64(const std::string& bytes) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -109,10 +130,12 @@ std::string base64(const std::string& bytes) {
 }
 
 // The page's numbers: one buffer of columns, each stored as little-endian words of width W
-// (8: float64, 4: float32, 2: int16), delta-coded (each word minus the previous, modulo
-// 2^(8W)) and split into byte planes (every word's byte 0, then every byte 1, ...), so that
-// deflate finds the runs that smooth signals have in their high bytes. Lossless: the page
-// undoes both (common.js, unpack). The whole buffer is deflated (zlib) and base64-encoded.
+// (8: float64, 4: float32, 2: int16) and split into byte planes (every word's byte 0, then
+// every byte 1, ...), so that deflate finds the runs that smooth signals have in their high
+// bytes. Before that, float64 words are delta-coded (each minus the previous, modulo 2^64);
+// float32 and int16 words are replaced by the zigzag-coded difference from the linear
+// prediction 2 w[i-1] - w[i-2] (modulo 2^(8W)). Lossless: the page undoes it (common.js,
+// unpack). The whole buffer is deflated (zlib) and base-85-encoded (base85).
 class Packer {
  public:
   json add_f64(const std::vector<double>& v) {
@@ -134,13 +157,22 @@ class Packer {
 
  private:
   json add(const std::vector<uint64_t>& w, int width) {
-    const uint64_t mask = width == 8 ? ~uint64_t(0) : (uint64_t(1) << (8 * width)) - 1;
+    const int bits = 8 * width;
+    const uint64_t mask = width == 8 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
     const size_t off = buf_.size(), n = w.size();
     buf_.resize(off + n * width);
-    uint64_t prev = 0;
+    uint64_t p1 = 0, p2 = 0;
     for (size_t i = 0; i < n; ++i) {
-      const uint64_t d = (w[i] - prev) & mask;
-      prev = w[i];
+      uint64_t d;
+      if (width == 8) {
+        d = w[i] - p1;
+      } else {   // zigzag of the signed residual of the linear prediction, in `bits` bits
+        uint64_t r = (w[i] - 2 * p1 + p2) & mask;
+        const int64_t sr = (r >> (bits - 1)) ? int64_t(r) - int64_t(mask) - 1 : int64_t(r);
+        d = ((uint64_t(sr) << 1) ^ uint64_t(sr >> 63)) & mask;
+      }
+      p2 = p1;
+      p1 = w[i];
       for (int b = 0; b < width; ++b) buf_[off + b * n + i] = static_cast<char>((d >> (8 * b)) & 0xff);
     }
     return {{"off", off}, {"n", n}, {"w", width}};
@@ -222,9 +254,9 @@ bool have_libraries(std::string* error) {
   return false;
 }
 
-// three.js, deflated and base64-encoded once per process (a sweep writes many pages).
+// three.js, deflated and base-85-encoded once per process (a sweep writes many pages).
 const std::string& three_packed() {
-  static const std::string packed = base64(deflate_bytes(assets::kThreeJs));
+  static const std::string packed = base85(deflate_bytes(assets::kThreeJs));
   return packed;
 }
 
@@ -387,7 +419,9 @@ static bool make_run_data(const std::string& run_dir, json* out, bool* replay, s
   }
   Packer pk;
   json data;
-  data["manifest"] = manifest;
+  json shown = manifest;
+  shown.erase("report");   // it is DATA.report (the page shows the two together)
+  data["manifest"] = shown;
   data["metrics"] = metrics;
   data["report"] = report;
   data["rows"] = rows;
@@ -405,7 +439,8 @@ static bool make_run_data(const std::string& run_dir, json* out, bool* replay, s
     *error = "could not compress the data of " + run_dir;
     return false;
   }
-  data["blob"] = base64(packed);
+  data["blob"] = base85(packed);
+  data["blob_len"] = packed.size();
   data["blob_bytes"] = pk.bytes().size();
   data["dir"] = run_dir;
   *out = std::move(data);

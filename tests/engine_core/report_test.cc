@@ -76,8 +76,21 @@ std::string unbase64(const std::string& s) {
 }
 
 // The page's inflated data buffer (DATA.blob: base64 of zlib-deflated bytes).
+std::string unbase85(const std::string& s) {
+  const std::string k = "!#()*+,-./0123456789:;=?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[]^_abcdefghijklmnopqrstuvwxyz{|}~";
+  std::string out;
+  for (size_t i = 0; i < s.size(); i += 5) {
+    const size_t digits = std::min<size_t>(5, s.size() - i);
+    uint64_t v = 0;
+    for (size_t j = 0; j < 5; ++j) v = v * 85 + (j < digits ? k.find(s[i + j]) : 84);
+    for (size_t j = 0; j + 1 < digits; ++j) out += char((v >> (24 - 8 * j)) & 0xff);
+  }
+  return out;
+}
+
 std::string inflated(const json& d) {
-  const std::string z = unbase64(d["blob"].get<std::string>());
+  const std::string z = unbase85(d["blob"].get<std::string>());
+  EXPECT_EQ(z.size(), d["blob_len"].get<size_t>());
   std::string out(d["blob_bytes"].get<size_t>(), '\0');
   uLongf len = out.size();
   if (uncompress(reinterpret_cast<Bytef*>(out.data()), &len, reinterpret_cast<const Bytef*>(z.data()), z.size()) != Z_OK)
@@ -86,18 +99,28 @@ std::string inflated(const json& d) {
   return out;
 }
 
-// One column {off, n, w} of the buffer: byte planes joined, deltas summed (as common.js does).
+// One column {off, n, w} of the buffer: byte planes joined, float64 deltas summed, float32
+// and int16 zigzag residuals added to the prediction 2 w[i-1] - w[i-2] (as common.js does).
 template <typename T>
 std::vector<T> decode(const std::string& buf, const json& c) {
   const size_t off = c["off"], n = c["n"], w = c["w"];
   EXPECT_EQ(w, sizeof(T));
+  const uint64_t mask = w == 8 ? ~uint64_t(0) : (uint64_t(1) << (8 * w)) - 1;
   std::vector<T> v(n);
-  uint64_t prev = 0;
+  uint64_t p1 = 0, p2 = 0;
   for (size_t i = 0; i < n; ++i) {
     uint64_t d = 0;
     for (size_t b = 0; b < w; ++b) d |= uint64_t(uint8_t(buf[off + b * n + i])) << (8 * b);
-    prev = w == 8 ? prev + d : (prev + d) & ((uint64_t(1) << (8 * w)) - 1);
-    std::memcpy(&v[i], &prev, sizeof(T));   // little-endian
+    uint64_t x;
+    if (w == 8) {
+      x = p1 + d;
+    } else {
+      const uint64_t r = (d >> 1) ^ (~(d & 1) + 1);   // zigzag back to a residual (modulo 2^64)
+      x = (r + 2 * p1 - p2) & mask;
+    }
+    p2 = p1;
+    p1 = x;
+    std::memcpy(&v[i], &x, sizeof(T));   // little-endian
   }
   return v;
 }
@@ -162,20 +185,20 @@ TEST_F(ReportTest, NoThreeJsWithoutLinkPositionsAndTheReplayResampled) {
   ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
   EXPECT_EQ(three_src(html), "") << "nothing to replay: no three.js";
   EXPECT_TRUE(page_data(html)["replay"].is_null());
-  // 1 ms rows for 1 s: the replay holds 30 frames a second (and the last row), interpolated
+  // 1 ms rows for 1 s: the replay holds 25 frames a second (and the last row), interpolated
   std::string csv = "t,robot.pelvis.pos[0],robot.pelvis.pos[1],robot.pelvis.pos[2]\n";
   for (int r = 0; r <= 1000; ++r) csv += std::to_string(r * 0.001) + "," + std::to_string(r * 0.001) + ",0,0.8\n";
   write("signals.csv", csv);
   ASSERT_TRUE(make_html_report(dir_, &html, &err)) << err;
   json d = page_data(html);
   const std::string buf = inflated(d);
-  EXPECT_EQ(d["replay"]["rows"], 31);
+  EXPECT_EQ(d["replay"]["rows"], 26);
   auto ft = decode<double>(buf, d["replay"]["t"]);
-  ASSERT_EQ(ft.size(), 31u);
-  EXPECT_NEAR(ft[1], 1.0 / 30, 1e-12);
+  ASSERT_EQ(ft.size(), 26u);
+  EXPECT_NEAR(ft[1], 1.0 / 25, 1e-12);
   const json& q = d["replay"]["cols"]["robot.pelvis.pos[0]"];
   auto raw = decode<int16_t>(buf, q);
-  EXPECT_NEAR(q["lo"].get<double>() + (raw[1] + 32767) * q["scale"].get<double>(), 1.0 / 30, 1e-4)
+  EXPECT_NEAR(q["lo"].get<double>() + (raw[1] + 32767) * q["scale"].get<double>(), 1.0 / 25, 1e-4)
       << "x = t, interpolated at the frame's time";
   EXPECT_GT(three_src(html).size(), 100000u);
 }

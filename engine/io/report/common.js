@@ -9,17 +9,44 @@ function b64bytes(s) {
   for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
   return out;
 }
+const B85 = '!#()*+,-./0123456789:;=?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[]^_abcdefghijklmnopqrstuvwxyz{|}~';
+// engine/io/report.cc's base 85: 5 digits per 4 bytes (big-endian), k + 1 digits for a last k bytes.
+function b85bytes(s) {
+  const len = Math.floor(s.length / 5) * 4 + (s.length % 5 ? s.length % 5 - 1 : 0);
+  const val = new Uint8Array(128);
+  for (let i = 0; i < 85; i++) val[B85.charCodeAt(i)] = i;
+  const out = new Uint8Array(len);
+  for (let i = 0, o = 0; o < len; i += 5) {
+    const k = Math.min(4, len - o);
+    let v = 0;
+    for (let j = 0; j < 5; j++) v = v * 85 + (j <= k ? val[s.charCodeAt(i + j)] : 84);
+    for (let j = 0; j < k; j++) out[o + j] = (v / 2 ** (24 - 8 * j)) & 0xff;
+    o += k;
+  }
+  return out;
+}
 async function inflate(bytes) {   // zlib (RFC 1950) data, as engine/io/report.cc deflates it
   const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
   return new Uint8Array(await new Response(stream).arrayBuffer());
 }
-// One column of the inflated buffer {off, n, w}: byte planes joined, then the deltas summed
-// (modulo 2^(8w)); returns Float64Array (w 8), Float32Array (w 4) or Int16Array (w 2).
+// One column of the inflated buffer {off, n, w} (engine/io/report.cc, Packer): byte planes
+// joined, then float64 deltas summed, or float32 and int16 zigzag residuals added to the
+// linear prediction 2 w[i-1] - w[i-2], modulo 2^(8w); returns Float64Array (w 8), Float32Array
+// (w 4) or Int16Array (w 2).
 function unpack(buf, c) {
   const {off, n, w} = c, bytes = new Uint8Array(n * w);
   for (let b = 0; b < w; b++) { const p = off + b * n; for (let i = 0; i < n; i++) bytes[i * w + b] = buf[p + i]; }
-  if (w === 2) { const u = new Uint16Array(bytes.buffer); for (let i = 1; i < n; i++) u[i] += u[i - 1]; return new Int16Array(bytes.buffer); }
-  if (w === 4) { const u = new Uint32Array(bytes.buffer); for (let i = 1; i < n; i++) u[i] += u[i - 1]; return new Float32Array(bytes.buffer); }
+  if (w === 2 || w === 4) {
+    const z = w === 2 ? new Uint16Array(bytes.buffer) : new Uint32Array(bytes.buffer);
+    const out = w === 2 ? new Int16Array(bytes.buffer) : new Int32Array(bytes.buffer);
+    let p1 = 0, p2 = 0;
+    for (let i = 0; i < n; i++) {
+      const q = z[i], d = (q >>> 1) ^ -(q & 1), v = d + 2 * p1 - p2;
+      out[i] = v;   // the typed array wraps it to 16 or 32 bits
+      p2 = p1; p1 = out[i];
+    }
+    return w === 2 ? out : new Float32Array(bytes.buffer);
+  }
   const u = new Uint32Array(bytes.buffer);   // 64-bit words as (low, high) pairs, with the carry
   for (let i = 1; i < n; i++) {
     const lo = u[2 * i] + u[2 * i - 2];

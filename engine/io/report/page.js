@@ -10,7 +10,7 @@ const RUNS = OVERLAY ? DATA.runs : [DATA];
 const app = document.getElementById('app');
 
 async function unpackRun(D) {
-  const buf = D.blob ? await inflate(b64bytes(D.blob)) : new Uint8Array(0);
+  const buf = D.blob ? await inflate(b85bytes(D.blob)) : new Uint8Array(0);
   const T = D.t ? unpack(buf, D.t) : new Float64Array(0);
   const S = {};
   for (const [k, c] of Object.entries(D.series || {})) S[k] = unpack(buf, c);
@@ -509,7 +509,7 @@ function build(U) {
   app.appendChild(el('h2', {}, 'Manifest'));
   RUNS.forEach((D, j) => {
     const det = el('details', {}, `<summary>manifest.json${OVERLAY ? ' of ' + esc(runLabels[j]) : ''}</summary>`);
-    det.appendChild(el('pre', {}, esc(JSON.stringify(D.manifest || {}, null, 2))));
+    det.appendChild(el('pre', {}, esc(JSON.stringify(D.report ? {...(D.manifest || {}), report: D.report} : (D.manifest || {}), null, 2))));
     app.appendChild(det);
   });
   SP.ready = true;

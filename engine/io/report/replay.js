@@ -16,7 +16,7 @@ function side(name) {
 function hex(c) { return '#' + c.toString(16).padStart(6, '0'); }
 
 async function loadThree() {   // deflated and base64-encoded in the page (engine/io/report.cc)
-  const src = new TextDecoder().decode(await inflate(b64bytes(document.getElementById('three-src').textContent.trim())));
+  const src = new TextDecoder().decode(await inflate(b85bytes(document.getElementById('three-src').textContent.trim())));
   const url = URL.createObjectURL(new Blob([src], {type: 'text/javascript'}));
   try { return await import(url); } finally { URL.revokeObjectURL(url); }
 }
