@@ -5,6 +5,7 @@
 import {createRequire} from 'node:module';
 import path from 'node:path';
 import fs from 'node:fs';
+import * as colour from './colour.mjs';
 
 const [src, runPage, sweepPage, twoPage, shotDir] = process.argv.slice(2);
 const require = createRequire(path.join(src, 'engine/io/report/package.json'));
@@ -114,6 +115,156 @@ try {
     const rp = await page.$('#replay');
     if (rp) { await page.evaluate(() => SP.replay && SP.replay.setTime(DATA.manifest.experiment.duration * 0.8)); await page.waitForTimeout(200); await rp.screenshot({path: path.join(shotDir, 'report-replay.png')}); }
   }
+
+  // ---- issue 26: zoom link, legend, hover, contrast, palette, keyboard, export, link ----
+  const xr = () => page.evaluate(() => SP.charts.filter(c => c.u).map(c => [c.u.scales.x.min, c.u.scales.x.max]));
+  const drag = async (i, a, b) => {
+    const o = await page.evaluate(i => { const r = SP.charts[i].u.over.getBoundingClientRect(); return {x: r.x, y: r.y, w: r.width, h: r.height}; }, i);
+    await page.mouse.move(o.x + o.w * a, o.y + o.h / 2);
+    await page.mouse.down();
+    await page.mouse.move(o.x + o.w * b, o.y + o.h / 2, {steps: 5});
+    await page.mouse.up();
+    await page.waitForTimeout(50);
+    return o;
+  };
+  await page.evaluate(() => { SP.charts[0].u.over.scrollIntoView(); });
+  await page.uncheck('#linkx');
+  const full0 = await xr();
+  const o0 = await drag(0, 0.2, 0.4);
+  let now = await xr();
+  check('unticked "zoom all charts together": a drag zooms only its chart', now[0][1] - now[0][0] < 0.5 * (full0[0][1] - full0[0][0]) &&
+        now.slice(1).every((r, i) => r[0] === full0[i + 1][0] && r[1] === full0[i + 1][1]), JSON.stringify(now.slice(0, 2)));
+  await page.mouse.move(o0.x + o0.w * 0.5, o0.y + o0.h / 2);
+  await page.mouse.wheel(0, -300);
+  await page.waitForTimeout(100);
+  now = await xr();
+  check('unticked: the wheel zooms only its chart', now.slice(1).every((r, i) => r[0] === full0[i + 1][0] && r[1] === full0[i + 1][1]));
+  await page.mouse.dblclick(o0.x + o0.w * 0.5, o0.y + o0.h / 2);
+  await page.check('#linkx');
+  await page.waitForTimeout(50);
+  // legend: a dash sample per series; no two series of a chart look alike; no table CSS from the page
+  const legends = await page.evaluate(() => SP.charts.filter(c => c.u).map(c => {
+    const rows = [...c.u.root.querySelectorAll('.u-legend .u-series')].slice(1);
+    const samples = rows.map(r => { const l = r.querySelector('.u-marker svg line'); return l ? `${l.getAttribute('stroke')} ${l.getAttribute('stroke-dasharray') || 'solid'}` : null; });
+    const td = c.u.root.querySelector('.u-legend td, .u-legend th');
+    return {name: c.name, samples, border: td ? getComputedStyle(td).borderTopWidth : '0px', bg: td ? getComputedStyle(td).backgroundColor : ''};
+  }));
+  check('every legend entry has a line sample with its dash', legends.every(l => l.samples.every(s => s !== null)), legends.map(l => l.samples.join('|')).join(' / ').slice(0, 300));
+  check('no two series of a chart have the same colour and dash', legends.every(l => new Set(l.samples).size === l.samples.length));
+  const styles = legends.find(l => /style/.test(l.name));
+  check('a vector\'s elements share a colour with different dashes (style[0], style[1])', styles && new Set(styles.samples.map(s => s.split(' ')[0])).size < styles.samples.length &&
+        new Set(styles.samples.map(s => s.split(' ').slice(1).join(' '))).size > 1, styles && styles.samples.join(', '));
+  check('the page\'s table CSS does not reach the legend', legends.every(l => l.border === '0px' && (l.bg === 'rgba(0, 0, 0, 0)' || l.bg === 'transparent')), legends[0].border + ' ' + legends[0].bg);
+  // hovering must not change the layout
+  const layout = () => page.evaluate(() => [document.documentElement.scrollHeight, ...[...document.querySelectorAll('.fig')].map(f => f.getBoundingClientRect().height)].join(','));
+  const beforeHover = await layout();
+  for (const f of [0.1, 0.5, 0.9]) { await page.mouse.move(o0.x + o0.w * f, o0.y + o0.h / 2); await page.waitForTimeout(30); }
+  const duringHover = await layout();
+  const hoverVal = await page.evaluate(() => SP.charts[0].u.root.querySelectorAll('.u-legend .u-value')[1].textContent);
+  await page.mouse.move(5, 5);
+  check('hovering a chart does not change the page\'s layout', beforeHover === duringHover && /\d/.test(hoverVal), `${beforeHover.split(',')[0]} px -> ${duringHover.split(',')[0]} px; legend value ${hoverVal}`);
+  // contrast of every visible text against its background (WCAG AA: 4.5:1)
+  const textColours = await page.evaluate(() => {
+    const out = [];
+    const bgOf = e => { for (; e; e = e.parentElement) { const b = getComputedStyle(e).backgroundColor; if (b && b !== 'transparent' && !/rgba\(.*, 0\)$/.test(b)) return b; } return 'rgb(255, 255, 255)'; };
+    for (const e of document.querySelectorAll('body *')) {
+      if (!e.offsetParent && getComputedStyle(e).position !== 'fixed') continue;
+      if (![...e.childNodes].some(n => n.nodeType === 3 && n.textContent.trim())) continue;
+      const cs = getComputedStyle(e);
+      if (cs.visibility === 'hidden' || +cs.opacity === 0) continue;
+      out.push({tag: e.tagName.toLowerCase() + (e.className ? '.' + String(e.className).split(' ')[0] : ''), fg: cs.color, bg: bgOf(e), text: e.textContent.trim().slice(0, 30)});
+    }
+    return out;
+  });
+  const low = textColours.map(t => ({...t, ratio: colour.contrast(colour.parse(t.fg), colour.parse(t.bg))})).sort((a, b) => a.ratio - b.ratio);
+  check('every text has a contrast of at least 4.5:1 with its background', low.length > 20 && low[0].ratio >= 4.5,
+        `${low.length} texts, lowest ${low[0].ratio.toFixed(2)}:1 (${low[0].tag} "${low[0].text}" ${low[0].fg} on ${low[0].bg})`);
+  // the charts' colours stay apart for colour-blind readers
+  const strokes = await page.evaluate(() => SP.charts.filter(c => c.u).map(c => ({name: c.name, s: [...new Set(c.u.series.slice(1).map(s => s._stroke || s.stroke))]})));
+  const worst = strokes.filter(s => s.s.length > 1).map(s => ({name: s.name, ...colour.worstPair(s.s)})).sort((a, b) => a.d - b.d)[0];
+  check('the colours of a chart stay apart under protan-, deutan- and tritanopia (CIE76 Delta E >= 15)', worst && worst.d >= 15,
+        worst && `worst ${worst.d.toFixed(1)} (${worst.name}: ${worst.pair.join(' vs ')}, ${worst.vision})`);
+  // keyboard: Tab reaches the controls, a chart, an export button, the replay; keys work there
+  await page.evaluate(() => { document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0); });
+  const reached = new Set();
+  for (let i = 0; i < 80; i++) {
+    await page.keyboard.press('Tab');
+    reached.add(await page.evaluate(() => { const a = document.activeElement; if (!a) return ''; return a.id ? '#' + a.id : a.classList.contains('u-over') ? 'chart' : a.dataset.export ? 'export' : a.tagName === 'CANVAS' ? 'canvas' : a.tagName.toLowerCase(); }));
+  }
+  check('Tab reaches the zoom link box, a chart, an export button, copy link and the replay\'s play button and view',
+        ['#linkx', 'chart', 'export', '#copylink', '#rp-play', 'canvas'].every(k => reached.has(k)), [...reached].join(' '));
+  await page.evaluate(() => SP.charts[0].u.over.focus());
+  const k0 = await xr();
+  await page.keyboard.press('+'); await page.keyboard.press('+');
+  await page.waitForTimeout(50);
+  const k1 = await xr();
+  await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(50);
+  const k2 = await xr();
+  await page.keyboard.press('0');
+  await page.waitForTimeout(50);
+  const k3 = await xr();
+  check('on a focused chart + zooms, an arrow pans, 0 shows all', k1[0][1] - k1[0][0] < 0.7 * (k0[0][1] - k0[0][0]) && k2[0][0] > k1[0][0] && k3[0][0] === k0[0][0] && k3[0][1] === k0[0][1],
+        `${JSON.stringify(k0[0])} -> ${JSON.stringify(k1[0])} -> ${JSON.stringify(k2[0])} -> ${JSON.stringify(k3[0])}`);
+  if (!rerr) {
+    await page.evaluate(() => { SP.replay.setTime(1); SP.replay.canvas.focus(); });
+    const f0 = await page.evaluate(() => SP.replay.time()), rate = await page.evaluate(() => DATA.replay.rate);
+    await page.keyboard.press('ArrowRight');
+    const f1 = await page.evaluate(() => SP.replay.time());
+    await page.keyboard.press(' ');
+    const p1 = await page.evaluate(() => SP.replay.playing());
+    await page.keyboard.press(' ');
+    const p2 = await page.evaluate(() => SP.replay.playing());
+    check('on the focused replay Right steps one frame and Space plays and pauses', f1 > f0 && f1 - f0 <= 1 / rate + 1e-9 && p1 && !p2, `${f0} -> ${f1} s`);
+  }
+  // the page's data is the recorded data (float32 of signals.csv)
+  const csvPath = path.join(path.dirname(runPage), 'signals.csv');
+  if (fs.existsSync(csvPath)) {
+    const lines = fs.readFileSync(csvPath, 'utf8').trim().split('\n'), hdr = lines[0].split(',');
+    const col = hdr.indexOf('pg.phase');
+    const rec = lines.slice(1).map(l => l.split(',')).map(r => [+r[0], +r[col]]);
+    const got = await page.evaluate(() => { const c = SP.charts.find(c => c.u); return null; });
+    const page_ = await page.evaluate(() => ({t: Array.from(SP.data.T), v: Array.from(SP.data.cols['pg.phase'])}));
+    const bad = rec.findIndex((r, i) => page_.t[i] !== r[0] || Math.abs(page_.v[i] - r[1]) > 1e-6 * Math.max(1, Math.abs(r[1])));
+    check('the page holds every row of signals.csv (t exactly, values as float32)', page_.t.length === rec.length && bad < 0, `${page_.t.length} of ${rec.length} rows, first difference at ${bad}`);
+  }
+  // export: PNG, SVG and CSV of the visible range of fig9_phases
+  await page.evaluate(() => { for (const c of SP.charts) if (c.u) c.u.setScale('x', {min: 1, max: 2}); });
+  await page.waitForTimeout(50);
+  const exp = {};
+  for (const kind of ['png', 'svg', 'csv']) {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`.fig[data-figure="fig9_phases"] button[data-export="${kind}"]`)]);
+    exp[kind] = {name: dl.suggestedFilename(), bytes: fs.readFileSync(await dl.path())};
+  }
+  const png = exp.png.bytes;
+  check('PNG export: a PNG of the chart', exp.png.name === 'fig9_phases.png' && png.slice(1, 4).toString() === 'PNG' && png.readUInt32BE(16) >= 320 && png.readUInt32BE(20) >= 260,
+        `${exp.png.name}, ${png.length} bytes, ${png.readUInt32BE(16)} x ${png.readUInt32BE(20)}`);
+  const svgInfo = await page.evaluate(text => {
+    const d = new DOMParser().parseFromString(text, 'image/svg+xml');
+    return {error: !!d.querySelector('parsererror'), root: d.documentElement.tagName, lines: d.querySelectorAll('polyline').length,
+            series: SP.charts.find(c => c.name === 'fig9_phases').u.series.length - 1};
+  }, exp.svg.bytes.toString());
+  check('SVG export: valid SVG with a line per series', !svgInfo.error && svgInfo.root === 'svg' && svgInfo.lines >= svgInfo.series && svgInfo.series > 0, JSON.stringify(svgInfo));
+  const csvRows = exp.csv.bytes.toString().trim().split('\n');
+  const csvWant = await page.evaluate(() => { const c = SP.charts.find(c => c.name === 'fig9_phases'); const T = SP.data.T; let n = 0, first = -1;
+    for (let i = 0; i < T.length; i++) if (T[i] >= 1 && T[i] <= 2) { n++; if (first < 0) first = i; }
+    return {n, series: c.u.series.length - 1, t: T[first], v: c.cols[0][first]}; });
+  const firstRow = csvRows[1].split(',').map(Number);
+  check('CSV export: every recorded row of the visible range [1 s, 2 s], a column per series', csvRows.length - 1 === csvWant.n && csvRows[0].split(',').length === csvWant.series + 1 &&
+        firstRow[0] === csvWant.t && Math.abs(firstRow[1] - csvWant.v) < 1e-6, `${csvRows.length - 1} rows (want ${csvWant.n}), header ${csvRows[0].slice(0, 60)}`);
+  // copy link: zoom and time restored from the address
+  if (!rerr) await page.evaluate(() => SP.replay.setTime(1.5));
+  await page.click('#copylink');
+  const link = await page.$eval('#link-out', e => e.value);
+  const page2 = await browser.newPage({viewport: {width: 1280, height: 900}});
+  await page2.goto(link);
+  await page2.waitForFunction(() => window.SP && window.SP.ready && (window.SP.replay || window.SP.replayError), null, {timeout: 30000});
+  await page2.waitForTimeout(100);
+  const restored = await page2.evaluate(() => ({x: SP.charts.filter(c => c.u).map(c => [c.u.scales.x.min, c.u.scales.x.max]), t: SP.replay && SP.replay.time ? SP.replay.time() : SP.time}));
+  await page2.close();
+  check('"copy link" gives an address that restores the zoom and the time', /#x=1,2&t=1\.5$/.test(link) && restored.x.every(r => Math.abs(r[0] - 1) < 1e-9 && Math.abs(r[1] - 2) < 1e-9) &&
+        Math.abs(restored.t - 1.5) < 1e-9, `${link.split('#')[1]} -> ${JSON.stringify(restored.x[0])}, t ${restored.t}`);
+  await page.evaluate(() => { for (const c of SP.charts) if (c.u) c.u.setScale('x', {min: SP.range[0], max: SP.range[1]}); });
   check('the run report logs no console errors', errors.length === 0, errors.join(' | '));
 
   // ---- the sweep report ----

@@ -108,6 +108,7 @@ function build(U) {
   const t0 = T.length ? T[0] : 0;
   const tEnd = Math.max(T.length ? T[T.length - 1] : 0, ...RUNS.map(stopOf).filter(v => v !== null));
   SP.range = [t0, tEnd];
+  SP.data = {T, cols: COLS};
 
   // Events on every chart and the replay's scrubber: the scene's node times before the stop, and the stop.
   const EVENTS = (R.events || []).filter(e => stoppedAt === null || e.t <= stoppedAt).map(e => ({...e}));

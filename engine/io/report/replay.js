@@ -182,8 +182,9 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   // Couplings (cuffs): a helical spring between the two attachment points.
   // A point on a link: rotated by the recorded orientation of the link (B.LINK.quat), else by
   // an estimate of it from recorded positions: the rotation that takes the zero pose's limb
-  // segment (the link to its nearest recorded descendant, or its recorded ancestor to it) and
-  // the hips' left-right axis to the recorded ones (the manifest's report.bodies[].rest).
+  // segment (the link to its nearest recorded descendant) and the hips' left-right axis to
+  // the recorded ones (the manifest's report.bodies[].rest); an end link (no recorded
+  // descendant) turns with the body's heading.
   const springs = [];
   const restOf = {};
   for (const rb of R.bodies || []) if (rb.rest) restOf[rb.name] = rb.rest;
@@ -207,14 +208,8 @@ async function startReplay(box, DATA, decoded, EVENTS) {
         if (cands.length) best = cands.map(n => ({n, s: latRest ? V(...rest[n]).sub(V(...rest[l])).normalize().cross(latRest).length() : 1}))
                                      .sort((a, c) => c.s - a.s)[0].n;
       }
-      if (best) seg = {from: l, to: best};
-      else {
-        const byName = {};
-        for (const x of body.all) byName[x.name] = x;
-        let p = byName[l] ? byName[l].parent : null;
-        while (p && !(rec(p) && far(p))) p = byName[p] ? byName[p].parent : null;
-        if (p) seg = {from: p, to: l};
-      }
+      // an end link (a foot, a forearm): turned with the body's heading, as the feet are drawn
+      seg = best ? {from: l, to: best} : {heading: true};
     }
     return (segments[key] = seg);
   }
@@ -234,6 +229,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   function estimatedRotation(b, l, k) {
     const seg = segmentOf(b, l);
     if (!seg) return null;
+    if (seg.heading) return new THREE.Quaternion().setFromAxisAngle(V(0, 0, 1), heading(b, k));
     const rest = restOf[b], a = V(...rest[seg.to]).sub(V(...rest[seg.from])), now = pos(b, seg.to, k).sub(pos(b, seg.from, k));
     if (!Number.isFinite(now.x) || now.length() < 1e-6) return null;
     const lat = lateral(b);
@@ -460,15 +456,17 @@ async function startReplay(box, DATA, decoded, EVENTS) {
     // Where the coupling points are drawn at replay frame k, and (for links with a recorded
     // orientation) how far the estimate from positions alone is from them [m].
     cuffCheck(k) {
-      let worst = 0, n = 0;
+      let worst = 0, unrotated = 0, n = 0;
+      const each = [];
       for (const sp of springs) for (const end of [sp.c.a, sp.c.b]) {
-        if (!quat(end.body, end.link, k)) continue;
-        const d = linkPoint(end.body, end.link, end.point, k).distanceTo(linkPoint(end.body, end.link, end.point, k, true));
-        const off = V(...end.point).length();
-        if (off < 1e-6) continue;
-        worst = Math.max(worst, d); n++;
+        if (!quat(end.body, end.link, k) || V(...end.point).length() < 1e-6) continue;
+        const exact = linkPoint(end.body, end.link, end.point, k);
+        const d = exact.distanceTo(linkPoint(end.body, end.link, end.point, k, true));
+        const u = exact.distanceTo(pos(end.body, end.link, k).add(V(...end.point)));
+        worst = Math.max(worst, d); unrotated = Math.max(unrotated, u); n++;
+        each.push({link: end.body + '.' + end.link, d, u, seg: segmentOf(end.body, end.link)});
       }
-      return {worst, n, frames: T.length};
+      return {worst, unrotated, n, frames: T.length, each};
     },
     visible: b => groups[b] && groups[b].visible,
     opacity: b => bodyMats[b] && bodyMats[b].length ? bodyMats[b][0].opacity : null,
