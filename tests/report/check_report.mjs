@@ -327,6 +327,121 @@ try {
     await (await page.$('#replay')).screenshot({path: path.join(shotDir, 'report-two-body-replay.png')});
   }
   check('the two-body report logs no console errors', errors.length === 0, errors.join(' | '));
+
+  // ---- issue 26: pages made for its defects (tests/cli/report_browser.sh writes them) ----
+  const X = process.env.SP_EXTRA;
+  if (X) {
+    const open = async (f, replay = true) => {
+      errors.length = 0;
+      const t0 = Date.now();
+      await page.goto('file://' + path.resolve(X, f));
+      await page.waitForFunction(r => window.SP && window.SP.ready && (!r || window.SP.replay || window.SP.replayError), replay, {timeout: 60000});
+      return Date.now() - t0;
+    };
+    // a fall after the last recorded row; 13 events, three after the fall
+    await open('fall/report.html');
+    const fall = await page.evaluate(() => {
+      const stop = DATA.manifest.stopped_at, dpr = devicePixelRatio || 1;
+      return {stop, last: SP.data.T[SP.data.T.length - 1], charts: SP.charts.filter(c => c.u).map(c => {
+        const u = c.u, px = Math.round(u.valToPos(stop, 'x', true)), d = u.ctx.getImageData(px - 1, u.bbox.top, 3, u.bbox.height).data;
+        let red = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i] > 150 && d[i + 1] < 60 && d[i + 2] < 60) red++;
+        const L = u._spLabels || [], left = u.bbox.left / dpr, right = (u.bbox.left + u.bbox.width) / dpr;
+        const overlap = L.some((a, i) => L.some((b, j) => j > i && a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1));
+        return {name: c.name, max: u.scales.x.max, red, labels: L.length, full: L.filter(l => !/^\[\d+\]$/.test(l.text)).length,
+                stopLabel: L.some(l => l.stop), overlap, inside: L.every(l => l.x0 >= left - 0.5 && l.x1 <= right + 0.5),
+                after: L.filter(l => !l.stop && SP.events.find(e => e.n === l.n).t > stop).length};
+      }),
+      listed: [...document.querySelectorAll('#events a')].map(a => a.textContent), replayListed: [...document.querySelectorAll('#rp-events a')].map(a => a.textContent),
+      cut: document.querySelector('#metrics td[data-metric="E_cut"]').parentElement.textContent, late: document.querySelector('#metrics td[data-metric="E_late"]').textContent,
+      unit: document.querySelector('#metrics td[data-unit="E_cut"]').textContent};
+    });
+    check('the fall (at 1.2345 s, after the last row at 1.23 s) is inside every chart\'s x range', fall.stop > fall.last && fall.charts.every(c => c.max >= fall.stop), `stop ${fall.stop}, last row ${fall.last}`);
+    check('the fall line is drawn (red) on every chart, and labelled', fall.charts.every(c => c.red >= 50 && c.stopLabel), fall.charts.map(c => `${c.name}: ${c.red} red px`).join(', '));
+    check('13 event labels: none overlaps another, none leaves the plot', fall.charts.every(c => !c.overlap && c.inside && c.labels >= 5),
+          fall.charts.map(c => `${c.name}: ${c.labels} labels (${c.full} in full)`).join(', '));
+    check('events after the fall are neither drawn nor listed (in the event list and the replay)', fall.charts.every(c => c.after === 0) &&
+          fall.listed.length === 11 && fall.replayListed.length === 11 && !fall.listed.some(t => /node_1[012]/.test(t)), fall.listed.join(', '));
+    check('a metric whose window the fall cut says so; one past the fall reads not reached; units shown', /window cut at 1\.2345 s/.test(fall.cut) && fall.late === 'not reached' && fall.unit === 'dimensionless',
+          `${fall.cut} | ${fall.late} | ${fall.unit}`);
+    check('the fall page logs no console errors', errors.length === 0, errors.join(' | '));
+    // truncated and partial data
+    for (const [dir, want] of [['trunc', /data truncated.*200 of the 401 rows/s], ['cut', /data truncated.*cut short/s],
+                               ['nomanifest', /manifest\.json is missing/], ['interrupted', /covers only part.*stopped: interrupted \(stop requested/s]]) {
+      await open(dir + '/report.html', false);
+      const b = await page.evaluate(() => ({text: document.getElementById('banner').textContent, cls: document.getElementById('banner').className,
+        drawn: SP.charts.filter(c => c.u && c.u.data[1] && c.u.data[1].some(v => v !== null)).length, failed: SP.failed || null}));
+      check(`${dir}: the banner says so, not "completed", and the charts are drawn`, want.test(b.text) && !/^completed/.test(b.text) && !/\bcompleted\b/.test(b.cls) && b.drawn > 0 && !b.failed,
+            `${b.cls}: ${b.text.slice(0, 160)}; ${b.drawn} charts`);
+      check(`${dir}: no console errors`, errors.length === 0, errors.join(' | '));
+      if (dir === 'nomanifest') {
+        const nomani = await page.evaluate(() => ({three: document.getElementById('three-src').textContent.length, noReplay: !!SP.noReplay}));
+        check('a page with nothing to replay (no bodies known) embeds no three.js', nomani.three === 0 && nomani.noReplay, JSON.stringify(nomani));
+      }
+    }
+    // cuffs on their limbs while walking
+    await open('cuff/report.html');
+    const cuff = await page.evaluate(() => {
+      if (!SP.replay || !SP.replay.cuffCheck) return null;
+      let worst = 0, unrot = 0, n = 0, at = null;
+      for (let k = 0; k < SP.replay.cuffCheck(0).frames; k++) { const c = SP.replay.cuffCheck(k); if (c.worst > worst) { worst = c.worst; at = k; } unrot = Math.max(unrot, c.unrotated); n = c.n; }
+      return {worst, unrot, n, at, springs: SP.replay.stats.springs};
+    });
+    check('cuffs on thighs, shanks, upper arms and feet placed from positions alone within 1 cm of where the recorded orientations put them (walking limbs: up to >= 3 cm without the rotation)',
+          cuff && cuff.n === 16 && cuff.worst <= 0.01 && cuff.unrot >= 0.03, cuff && `worst ${(cuff.worst * 100).toFixed(2)} cm at frame ${cuff.at}, without rotation ${(cuff.unrot * 100).toFixed(1)} cm, ${cuff.n} ends, ${cuff.springs} cuffs`);
+    const vis = await page.evaluate(async () => {
+      const show = document.querySelector('input[data-show="exo"]'), clear = document.querySelector('input[data-clear="user"]');
+      show.click(); clear.click();
+      return {exo: SP.replay.visible('exo'), user: SP.replay.visible('user'), opacity: SP.replay.opacity('user')};
+    });
+    check('a body can be hidden and made see-through', vis.exo === false && vis.user === true && vis.opacity < 1, JSON.stringify(vis));
+    check('the cuff page logs no console errors', errors.length === 0, errors.join(' | '));
+    // the 60 s two-body page: size, decimated charts, every row one click away
+    const size = fs.statSync(path.join(X, 'assist/report.html')).size;
+    const ms = await open('assist/report.html');
+    const tm = await page.evaluate(() => SP.timing);
+    console.log(`60 s assist_fig12a page: ${(size / 1e6).toFixed(2)} MB, ready in ${ms} ms; in the page: charts drawn ${tm.charts.toFixed(0)} ms, replay ready ${(tm.replay || 0).toFixed(0)} ms`);
+    check('the 60 s two-body page (scenes/assist_fig12a.sps) is at most 2 MB', size <= 2e6, `${size} bytes`);
+    const dec = await page.evaluate(async () => {
+      const c = SP.charts.find(c => c.name === 'phases'), u = c.u, w = u.bbox.width / (devicePixelRatio || 1);
+      const env = s => { const v = u.data[s].filter(x => x !== null); return [Math.min(...v), Math.max(...v)]; };
+      const fullEnv = s => { let a = Infinity, b = -Infinity; for (const v of c.cols[s - 1]) if (Number.isFinite(v)) { a = Math.min(a, v); b = Math.max(b, v); } return [a, b]; };
+      const r = {rows: SP.data.T.length, width: Math.round(w), drawn: u.data[0].length, env: env(1), full: fullEnv(1)};
+      document.getElementById('fulldata').click();
+      await new Promise(res => setTimeout(res, 50));
+      r.all = u.data[0].length;
+      document.getElementById('fulldata').click();
+      u.setScale('x', {min: 30, max: 31});
+      await new Promise(res => setTimeout(res, 50));
+      const T = SP.data.T;
+      let i0 = 0; while (T[i0] < 30) i0++;
+      r.zoomed = u.data[0].length;
+      r.exact = u.data[0].every((t, i) => { const k = T.indexOf(t); return k >= 0 && (u.data[1][i] === null ? !Number.isFinite(c.cols[0][k]) : u.data[1][i] === c.cols[0][k]); });
+      return r;
+    });
+    check('charts are decimated for display: at most 2 points per pixel column, with the same envelope', dec.drawn <= 2 * dec.width + 4 && dec.drawn < dec.rows &&
+          dec.env[0] === dec.full[0] && dec.env[1] === dec.full[1], `${dec.rows} rows drawn as ${dec.drawn} points on ${dec.width} px`);
+    check('"draw every row" draws every row; zoomed to 1 s every recorded value is drawn as it is', dec.all === dec.rows && dec.zoomed >= 101 && dec.zoomed <= 103 && dec.exact,
+          `all: ${dec.all} points; 30-31 s: ${dec.zoomed} points, exact ${dec.exact}`);
+    check('the 60 s page logs no console errors', errors.length === 0, errors.join(' | '));
+    // sweep: point 0's index, the fallen point marked, metric units on the y axes
+    await open(path.relative(X, sweepPage), false);
+    const sw2 = await page.evaluate(() => ({first: document.querySelector('#points tr:nth-child(2) td').textContent,
+      fallen: SP.charts.map(c => c.fallen), ylabels: SP.charts.map(c => c.u.axes[1].label), cut: [...document.querySelectorAll('#points td.cut')].map(t => t.textContent)}));
+    if (sw2.ylabels.some(l => /^E_mean/.test(l))) {
+      check("the sweep table shows point 0's index", sw2.first === '0', sw2.first);
+      check('the point that fell is drawn marked (not as a completed point), its cut window said', sw2.fallen.some(n => n >= 1) && sw2.cut.some(t => /window cut at 0\.6/.test(t)), `${sw2.fallen.join(',')}; ${sw2.cut.join(' | ')}`);
+      check('sweep plots\' y axes carry the metric\'s unit', sw2.ylabels.includes('height [m]') && sw2.ylabels.includes('E_mean (dimensionless)'), sw2.ylabels.join(', '));
+    }
+    // two runs overlaid
+    await open('compare.html', false);
+    const ov = await page.evaluate(() => ({banners: document.querySelectorAll('.banner').length, runs: DATA.runs.length,
+      phases: (SP.charts.find(c => c.name === 'fig9_phases') || {series: []}).series, cols: document.querySelectorAll('#metrics tr:first-child th').length,
+      drawn: SP.charts.filter(c => c.u).every(c => c.u.data.slice(1).every(s => s.some(v => v !== null)))}));
+    check('report A B: both runs\' banners, each figure\'s signals of both runs, a metrics column per run', ov.runs === 2 && ov.banners === 2 &&
+          ov.phases.some(l => /^imitation: pg\.phase/.test(l)) && ov.phases.some(l => /^fall: pg\.phase/.test(l)) && ov.cols === 5 && ov.drawn, JSON.stringify(ov).slice(0, 300));
+    check('the overlay page logs no console errors', errors.length === 0, errors.join(' | '));
+  }
 } finally {
   await browser.close();
 }

@@ -161,10 +161,10 @@ function build(U) {
     if (v === null || v === undefined) {
       const notReached = end !== null && (d ? d.from >= end : stop !== null);
       return {value: `<span class="nr">${notReached ? 'not reached' : 'no value'}</span>`,
-              note: notReached ? (stop !== null ? `the run stopped at ${fmt(stop)} s, before the window` : `the run ended at ${fmt(end)} s, before the window`) : ''};
+              note: notReached ? (stop !== null ? `the run stopped at ${fmt(stop, 6)} s, before the window` : `the run ended at ${fmt(end)} s, before the window`) : ''};
     }
     return {value: fmt(v, 5) + (OVERLAY && unit ? `&nbsp;<span class="unit">${esc(unit)}</span>` : ''),
-            note: stop !== null && d && to > stop ? `window cut at ${fmt(stop)} s (the run stopped)` : ''};
+            note: stop !== null && d && to > stop ? `window cut at ${fmt(stop, 6)} s (the run stopped)` : ''};
   }
   const metricNames = [...new Set(RUNS.flatMap(D => Object.keys(D.metrics || {})))];
   app.appendChild(el('h2', {}, 'Metrics'));
@@ -234,7 +234,7 @@ function build(U) {
     '<label><input type="checkbox" id="fulldata"> draw every row (no decimation)</label> ' +
     '<button id="copylink" type="button">copy link</button> <input id="link-out" class="small" readonly aria-label="link to this view" size="40" hidden>'));
   if (EVENTS.length) app.appendChild(el('div', {class: 'small events', id: 'events'}, 'Events: ' + EVENTS.map(e =>
-    `<a href="#" data-t="${e.t}" class="${e.stop ? 'stop' : ''}">[${e.n}] ${esc(e.label)} (${(+e.t).toFixed(2)} s)</a>`).join(', ')));
+    `<a href="#" data-t="${e.t}" class="${e.stop ? 'stop' : ''}">[${e.n}] ${esc(e.label)} (${fmt(+e.t, 6)} s)</a>`).join(', ')));
   const figBox = el('div', {id: 'figures'});
   app.appendChild(figBox);
   const linked = () => document.getElementById('linkx').checked;

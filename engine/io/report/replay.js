@@ -276,7 +276,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   const evs = document.createElement('div');
   evs.className = 'small muted';
   evs.id = 'rp-events';
-  evs.innerHTML = 'Events: ' + (EVENTS.length ? EVENTS.map(e => `<a href="#" data-t="${e.t}">[${e.n}] ${esc(e.label)} (${(+e.t).toFixed(2)} s)</a>`).join(', ') : 'none') +
+  evs.innerHTML = 'Events: ' + (EVENTS.length ? EVENTS.map(e => `<a href="#" data-t="${e.t}">[${e.n}] ${esc(e.label)} (${fmt(+e.t, 6)} s)</a>`).join(', ') : 'none') +
     '. Drag to orbit, wheel to zoom, right-drag to pan; with the keyboard (Tab to the view): Space plays or pauses, ' +
     'Left and Right step one frame (Shift: one second), +/− zoom. ' +
     (springs.some(s => s.estimated) ? 'Couplings on links whose orientation is not recorded are placed by an estimate of it from the recorded positions. ' : '');
