@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
+#include <cstdio>
+#include <memory>
+#include <string_view>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -24,67 +28,90 @@ constexpr double kReplayRate = 25.0;
 
 struct Table {
   std::vector<std::string> names;
-  std::vector<std::vector<double>> cols;
+  std::vector<double> t;                 // column 0
+  std::vector<std::vector<float>> cols;  // columns 1.. (cols[0] unused): chart data is float32
 };
 
-// Parses signals.csv (header row, then numbers) into columns. A last row cut short (no
-// newline after it: a file that was being written, or was cut) is dropped and *cut_row set;
-// any other malformed row is an error.
-bool parse_csv(const std::string& text, Table* out, bool* cut_row, std::string* error) {
+// Reads signals.csv (header row, then numbers) in chunks, into columns. A last row cut short
+// (no newline after it: a file that was being written, or was cut) is dropped and *cut_row
+// set; any other malformed row is an error. *exists is false when the file cannot be opened.
+bool parse_csv_file(const std::string& path, Table* out, bool* cut_row, bool* exists, std::string* error) {
   *cut_row = false;
-  const size_t header_end = text.find('\n');
-  // Every row the recorder writes ends in a newline: text after the last one is a row cut short.
-  size_t end = text.size();
-  if (header_end != std::string::npos && text.back() != '\n') {
-    end = text.rfind('\n') + 1;
-    *cut_row = true;
-  }
-  const std::string line0 = text.substr(0, header_end == std::string::npos ? text.size() : header_end);
-  if (line0.empty()) {
-    *error = "signals.csv is empty";
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  *exists = f != nullptr;
+  if (!f) {
+    *error = "cannot open " + path;
     return false;
   }
-  for (size_t a = 0;;) {
-    const size_t b = line0.find(',', a);
-    out->names.push_back(line0.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  if (out->names.empty() || out->names[0] != "t") {
-    *error = "signals.csv: the first column is not t";
-    return false;
-  }
-  const size_t ncols = out->names.size();
-  out->cols.assign(ncols, {});
-  size_t row = 0;
-  // One pass over the text; strtod stops at the comma or newline after each number.
-  const char* p = text.c_str() + (header_end == std::string::npos ? text.size() : header_end + 1);
-  const char* const stop = text.c_str() + end;
-  while (p < stop) {
-    if (*p == '\n') {
-      ++p;
-      continue;
+  bool header = false;
+  size_t row = 0, ncols = 0;
+  auto parse_header = [&](std::string_view h) {
+    for (size_t a = 0;;) {
+      const size_t b = h.find(',', a);
+      out->names.emplace_back(h.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a));
+      if (b == std::string_view::npos) break;
+      a = b + 1;
     }
+    header = true;
+    ncols = out->names.size();
+    out->cols.assign(ncols, {});
+  };
+  auto parse_row = [&](const char* p, const char* e) {
     size_t i = 0;   // values parsed
-    for (; i < ncols; ++i) {
-      char* e = nullptr;
-      const double v = std::strtod(p, &e);
-      if (e == p) break;
-      out->cols[i].push_back(v);
-      p = e;
-      if (*p != ',' || i + 1 == ncols) {
-        ++i;
-        break;
-      }
-      ++p;
+    while (i < ncols && p < e) {
+      double v;
+      const char* q = p;
+      if (*q == '+') ++q;
+      auto [end, ec] = std::from_chars(q, e, v);
+      if (ec != std::errc() || end == q) break;
+      if (i == 0) out->t.push_back(v);
+      else out->cols[i].push_back(static_cast<float>(v));
+      ++i;
+      p = end;
+      if (p < e && *p == ',' && i < ncols) ++p;
+      else break;
     }
-    if (i != ncols || (*p != '\n' && p != stop)) {
+    if (i != ncols || p != e) {
       *error = "signals.csv: row " + std::to_string(row + 2) + " is not " + std::to_string(ncols) +
                " numbers separated by commas";
       return false;
     }
     ++row;
+    return true;
+  };
+  std::string buf;
+  std::vector<char> chunk(1 << 20);
+  size_t n;
+  while ((n = std::fread(chunk.data(), 1, chunk.size(), f.get())) > 0) {
+    buf.append(chunk.data(), n);
+    size_t start = 0, nl;
+    while ((nl = buf.find('\n', start)) != std::string::npos) {
+      const char* p = buf.data() + start;
+      const char* e = buf.data() + nl;
+      if (e > p && e[-1] == '\r') --e;
+      start = nl + 1;
+      if (!header) {
+        parse_header(std::string_view(p, e - p));
+        continue;
+      }
+      if (e == p) continue;
+      if (!parse_row(p, e)) return false;
+    }
+    buf.erase(0, start);
   }
+  if (!header) {
+    if (buf.empty()) {
+      *error = "signals.csv is empty";
+      return false;
+    }
+    parse_header(buf);   // a header without a newline: no rows
+    buf.clear();
+  }
+  if (out->names.empty() || out->names[0] != "t") {
+    *error = "signals.csv: the first column is not t";
+    return false;
+  }
+  if (!buf.empty()) *cut_row = true;
   return true;
 }
 
@@ -146,6 +173,11 @@ class Packer {
   json add_f32(const std::vector<double>& v) {
     std::vector<uint64_t> w(v.size());
     for (size_t i = 0; i < v.size(); ++i) w[i] = std::bit_cast<uint32_t>(static_cast<float>(v[i]));
+    return add(w, 4);
+  }
+  json add_f32(const std::vector<float>& v) {
+    std::vector<uint64_t> w(v.size());
+    for (size_t i = 0; i < v.size(); ++i) w[i] = std::bit_cast<uint32_t>(v[i]);
     return add(w, 4);
   }
   json add_i16(const std::vector<int16_t>& v) {
@@ -318,7 +350,7 @@ bool interpolated(const std::string& col) {
 // The replay's frames: kReplayRate per simulated second from the first row to the last (the
 // last row is always a frame); all rows when they are sparser than that.
 json replay_data(Packer& pk, const Table& tab, const json& bodies) {
-  const std::vector<double>& t = tab.cols[0];
+  const std::vector<double>& t = tab.t;
   std::vector<double> ft;
   const double span = t.empty() ? 0.0 : t.back() - t.front();
   if (t.size() < 2 || span <= 0 || double(t.size() - 1) / span <= kReplayRate) {
@@ -339,12 +371,12 @@ json replay_data(Packer& pk, const Table& tab, const json& bodies) {
   json cols = json::object();
   for (size_t c = 1; c < tab.names.size(); ++c) {
     if (!replay_wants(tab.names[c], bodies)) continue;
-    const std::vector<double>& v = tab.cols[c];
+    const std::vector<float>& v = tab.cols[c];
     const bool lerp = interpolated(tab.names[c]);
     std::vector<double> fv(ft.size());
     for (size_t k = 0; k < ft.size(); ++k) {
       const size_t r = row[k];
-      fv[k] = lerp && w[k] > 0 ? v[r] + w[k] * (v[r + 1] - v[r]) : v[r];
+      fv[k] = lerp && w[k] > 0 ? double(v[r]) + w[k] * (double(v[r + 1]) - double(v[r])) : double(v[r]);
     }
     cols[tab.names[c]] = q16(pk, fv);
   }
@@ -376,8 +408,14 @@ static bool make_run_data(const std::string& run_dir, json* out, bool* replay, s
   const bool have_manifest = manifest.is_object();
   if (!have_manifest) manifest = json::object();
   if (!read_json(run_dir + "/metrics.json", &metrics, error, true)) return false;
-  std::string csv, csv_error;
-  const bool have_csv = read_file(run_dir + "/signals.csv", &csv, &csv_error);
+  Table tab;
+  bool cut_row = false, have_csv = false;
+  std::string csv_error;
+  const bool csv_ok = parse_csv_file(run_dir + "/signals.csv", &tab, &cut_row, &have_csv, &csv_error);
+  if (have_csv && !csv_ok) {
+    *error = run_dir + "/" + csv_error;
+    return false;
+  }
   if (!have_manifest && !have_csv) {
     *error = run_dir + " has neither manifest.json nor signals.csv (is it a run directory?)";
     return false;
@@ -385,19 +423,13 @@ static bool make_run_data(const std::string& run_dir, json* out, bool* replay, s
   if (!have_manifest)
     notes.push_back("manifest.json is missing: the outcome, the experiment's figures, events, units and bodies are "
                     "not known (default figures, units from the signals' names, no replay)");
-  Table tab;
-  bool cut_row = false;
-  if (have_csv) {
-    if (!parse_csv(csv, &tab, &cut_row, error)) {
-      *error = run_dir + "/" + *error;
-      return false;
-    }
-  } else {
+  if (!have_csv) {
+    tab = Table{};
     tab.names = {"t"};
     tab.cols = {{}};
     notes.push_back("signals.csv is missing: no figures and no replay");
   }
-  const size_t rows = tab.cols[0].size();
+  const size_t rows = tab.t.size();
   json state = {{"manifest", have_manifest}, {"signals", have_csv}, {"cut_row", cut_row}, {"truncated", false}};
   if (cut_row) notes.push_back("the last row of signals.csv is cut short (the file was cut or is still being written); it is not shown");
   if (have_csv && manifest.contains("recorded_rows") && manifest["recorded_rows"].is_number()) {
@@ -427,7 +459,7 @@ static bool make_run_data(const std::string& run_dir, json* out, bool* replay, s
   data["rows"] = rows;
   data["state"] = state;
   data["notes"] = notes;
-  data["t"] = pk.add_f64(tab.cols[0]);
+  data["t"] = pk.add_f64(tab.t);
   json series = json::object();
   for (size_t c = 1; c < tab.names.size(); ++c)
     if (!replay_only(tab.names[c], bodies)) series[tab.names[c]] = pk.add_f32(tab.cols[c]);
