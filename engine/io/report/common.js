@@ -77,7 +77,7 @@ function el(tag, attrs = {}, html = '') {
   return e;
 }
 // A legend sample of a series' stroke and dash (an SVG line in place of uPlot's box).
-function dashSamples(u) {
+function dashSamples(u, points = false) {   // points: the series draw markers (the sweep's)
   u.root.querySelectorAll('.u-legend .u-series').forEach((tr, i) => {
     const s = u.series[i], mk = tr.querySelector('.u-marker');
     if (!i || !mk || !s) return;
@@ -86,8 +86,8 @@ function dashSamples(u) {
     mk.className = 'u-marker sp-sample';
     mk.removeAttribute('style');
     mk.innerHTML = `<svg width="30" height="10" aria-hidden="true"><line x1="1" y1="5" x2="29" y2="5" stroke="${esc(stroke)}" ` +
-      `stroke-width="2"${dash ? ` stroke-dasharray="${dash}"` : ''}${s.points && s.points.show && !s.width ? ' stroke-opacity="0"' : ''}/>` +
-      (s.points && s.points.show ? `<circle cx="15" cy="5" r="3" fill="${esc(s.points.fill || stroke)}" stroke="${esc(stroke)}"/>` : '') + '</svg>';
+      `stroke-width="2"${dash ? ` stroke-dasharray="${dash}"` : ''}${points && !s.width ? ' stroke-opacity="0"' : ''}/>` +
+      (points ? `<circle cx="15" cy="5" r="3" fill="${esc(s.points.fill(u, i) || stroke)}" stroke="${esc(stroke)}"/>` : '') + '</svg>';
   });
 }
 // Downloads (figure export): a blob under a file name.
@@ -99,7 +99,7 @@ function download(name, blob) {
 }
 // A chart as SVG: the plot area, the axes' ticks and labels, the drawn (visible) data, the
 // extra lines (events) and the legend. opts: {title, lines: [{x, color, dash, label}], legend}.
-function chartSvg(u, opts = {}) {
+function chartSvg(u, opts = {}) {   // opts.points: the series draw markers (the sweep's)
   const W = u.width, H = u.height + 60, top = 30, bb = u.bbox, dpr = devicePixelRatio || 1;
   const L = bb.left / dpr, T = bb.top / dpr + top, PW = bb.width / dpr, PH = bb.height / dpr;
   const out = [`<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}" font-family="sans-serif" font-size="11">`,
@@ -128,8 +128,8 @@ function chartSvg(u, opts = {}) {
       pts.push(`${(L + u.valToPos(X[i], 'x')).toFixed(2)},${(T + u.valToPos(Y[i], ser.scale)).toFixed(2)}`);
     }
     flush();
-    if (ser.points && ser.points.show) for (let i = 0; i < X.length; i++) if (Y[i] !== null && Y[i] !== undefined)
-      out.push(`<circle cx="${(L + u.valToPos(X[i], 'x')).toFixed(2)}" cy="${(T + u.valToPos(Y[i], ser.scale)).toFixed(2)}" r="3" fill="${esc(ser.points.fill || stroke)}"/>`);
+    if (opts.points) for (let i = 0; i < X.length; i++) if (Y[i] !== null && Y[i] !== undefined)
+      out.push(`<circle cx="${(L + u.valToPos(X[i], 'x')).toFixed(2)}" cy="${(T + u.valToPos(Y[i], ser.scale)).toFixed(2)}" r="3" fill="${esc(ser.points.fill(u, s) || stroke)}"/>`);
   }
   for (const ln of opts.lines || []) {
     const px = L + u.valToPos(ln.x, 'x');

@@ -68,7 +68,8 @@ const marksPlugin = () => ({hooks: {draw: [u => {
     const px = u.valToPos(s.x, 'x', true);
     if (!Number.isFinite(px) || px < u.bbox.left || px > u.bbox.left + u.bbox.width) continue;
     c.beginPath(); c.moveTo(px, u.bbox.top); c.lineTo(px, u.bbox.top + u.bbox.height); c.stroke();
-    c.fillText(s.label, px + 3 * dpr, u.bbox.top + 12 * dpr);
+    const w = c.measureText(s.label).width;   // to the left of its line at the right edge
+    c.fillText(s.label, px + 3 * dpr + w > u.bbox.left + u.bbox.width ? px - 3 * dpr - w : px + 3 * dpr, u.bbox.top + 12 * dpr);
   }
   c.restore();
 }]}});
@@ -101,11 +102,11 @@ if (xName !== undefined && xs.length) {
       cursor: {drag: {x: true, y: false, setScale: true}},
       axes: [{label: `${xName}${xUnit ? ' [' + xUnit.trim() + ']' : ''}${logX ? ' (log scale)' : ''}`, grid: {stroke: '#eee'}},
              {label: `${m}${unit === undefined ? '' : unit === '1' ? ' (dimensionless)' : unit === '' ? ' [unit not known]' : ` [${unit}]`}`,
-              grid: {stroke: '#eee'}, size: 64, values: tickValues}],
+              grid: {stroke: '#eee'}, size: 84, values: tickValues}],
       series: [{label: xName, value: (u, v) => v === null ? '' : fmt(v)}, ...series],
       plugins: [marksPlugin()],
     }, data, box);
-    dashSamples(u);
+    dashSamples(u, true);
     SP.charts.push({name: m, u, fallen: data.slice(1).filter((d, i) => series[i].label.endsWith('did not complete')).reduce((a, d) => a + d.filter(v => v !== null).length, 0)});
     new ResizeObserver(() => { const w = width(); if (Math.abs(w - u.width) > 2) u.setSize({width: w, height: 260}); }).observe(box);
   }
