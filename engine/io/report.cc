@@ -555,7 +555,8 @@ bool make_sweep_report(const std::string& dir, std::string* html, std::vector<st
   }
   json data = {{"scene", sweep.is_object() ? sweep.value("scene", "") : ""},
                {"swept", sweep.is_object() ? sweep.value("swept", json::array()) : json::array()},
-               {"points", rows}};
+               {"points", rows},
+               {"dir", dir}};
   *html = page("sweep", "stylephase sweep: " + dir, data);
   return true;
 }

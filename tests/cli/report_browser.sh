@@ -83,8 +83,8 @@ node -e '
   m.report.events = [0.3, 0.31, 0.32, 0.5, 0.52, 0.55, 0.8, 0.81, 1.0, 1.2, 1.3, 1.5, 1.9].map((t, i) => ({t, label: `node_${i}.switch_at[${i}]`}));
   fs.writeFileSync(f, JSON.stringify(m));' "$x/fall/manifest.json"
 # the 4 s imitation's data cut at a row boundary (the manifest says 401 rows), cut inside a row,
-# without its manifest, and marked interrupted (complete: false with a stop reason)
-for d in trunc cut nomanifest interrupted; do cp -r "$tmp/imitation" "$x/$d"; rm -f "$x/$d/report.html"; done
+# without its manifest, marked interrupted (complete: false with a stop reason) and unfinished
+for d in trunc cut nomanifest interrupted unfinished; do cp -r "$tmp/imitation" "$x/$d"; rm -f "$x/$d/report.html"; done
 head -n 201 "$tmp/imitation/signals.csv" > "$x/trunc/signals.csv"
 head -c 300000 "$tmp/imitation/signals.csv" > "$x/cut/signals.csv"
 rm "$x/nomanifest/manifest.json"
@@ -92,13 +92,19 @@ node -e '
   const fs = require("fs"), f = process.argv[1], m = JSON.parse(fs.readFileSync(f));
   Object.assign(m, {outcome: "error", complete: false, stopped_at: 2.5, outcome_text: "interrupted at 2.5 s", stop_reason: "interrupted (stop requested, e.g. SIGTERM)"});
   fs.writeFileSync(f, JSON.stringify(m));' "$x/interrupted/manifest.json"
+# a manifest written while the run goes on (streaming recorder): complete false, no outcome yet
+node -e '
+  const fs = require("fs"), f = process.argv[1], m = JSON.parse(fs.readFileSync(f));
+  for (const k of ["outcome", "outcome_text", "stopped_at"]) delete m[k];
+  m.complete = false;
+  fs.writeFileSync(f, JSON.stringify(m));' "$x/unfinished/manifest.json"
 # the walking user and exoskeleton with the cuffed links' orientations recorded
 (cd "$src/tests/report" && "$sp" run cuff_walk.sps -q -o "$x/cuff" > "$tmp/cuff.txt" 2>&1)
 check "the cuff walk exits 0" "[ $? -eq 0 ]"
 # the 60 s two-body page of scenes/assist_fig12a.sps (its size, decimated charts)
 (cd "$src/scenes" && "$sp" run assist_fig12a.sps -q -o "$x/assist" > "$tmp/assist.txt" 2>&1)
 check "the 60 s assist_fig12a run exits 0" "[ $? -eq 0 ]"
-for d in fall trunc cut nomanifest interrupted cuff assist; do
+for d in fall trunc cut nomanifest interrupted unfinished cuff assist; do
   "$sp" report "$x/$d" > "$tmp/report_$d.txt" 2>&1
   check "report of $d exits 0" "[ $? -eq 0 ] && [ -s '$x/$d/report.html' ]"
 done

@@ -284,6 +284,15 @@ TEST_F(ReportTest, SweepPageReadsBothSweepFormatsAndLinksEachPoint) {
   d = page_data(html);
   EXPECT_EQ(d["swept"], json::array({"k_h"}));
   EXPECT_EQ(d["points"][0]["params"]["k_h"]["text"], "10 /s");
+  // a point with signals but no manifest gets a (partial) page, said in its row
+  write("p3/signals.csv", "t,a\n0,1\n");
+  write("sweep.json", R"({"swept":["k_h"],"points":[{"point":0,"dir":"p3","params":{"k_h":{"value":1,"text":"1 /s"}}}]})");
+  points.clear();
+  ASSERT_TRUE(make_sweep_report(dir_, &html, &points, &err)) << err;
+  EXPECT_EQ(points, (std::vector<std::string>{dir_ + "/p3"}));
+  d = page_data(html);
+  EXPECT_EQ(d["points"][0]["manifest_missing"], true);
+  EXPECT_EQ(d["points"][0]["report"], "p3/report.html");
   write("sweep.json", R"({"points": 3})");
   EXPECT_FALSE(make_sweep_report(dir_, &html, &points, &err));
   EXPECT_NE(err.find("\"points\" is not a list"), std::string::npos) << err;

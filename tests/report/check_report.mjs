@@ -367,7 +367,7 @@ try {
     check('the fall page logs no console errors', errors.length === 0, errors.join(' | '));
     // truncated and partial data
     for (const [dir, want] of [['trunc', /data truncated.*200 of the 401 rows/s], ['cut', /data truncated.*cut short/s],
-                               ['nomanifest', /manifest\.json is missing/], ['interrupted', /covers only part.*stopped: interrupted \(stop requested/s]]) {
+                               ['nomanifest', /manifest\.json is missing/], ['interrupted', /covers only part.*stopped: interrupted \(stop requested/s], ['unfinished', /^incomplete run.*covers only part/s]]) {
       await open(dir + '/report.html', false);
       const b = await page.evaluate(() => ({text: document.getElementById('banner').textContent, cls: document.getElementById('banner').className,
         drawn: SP.charts.filter(c => c.u && c.u.data[1] && c.u.data[1].some(v => v !== null)).length, failed: SP.failed || null}));

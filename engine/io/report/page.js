@@ -57,6 +57,7 @@ function decimate(T, cols, min, max, width, full) {
 function wrapPi(v) { return v - TAU * Math.floor((v + Math.PI) / TAU); }
 const basename = p => String(p || '').replace(/\/+$/, '').split('/').pop();
 
+if (!OVERLAY && DATA.replay && typeof threeModule === 'function') threeModule().catch(() => {});   // early (replay.js)
 (async () => {
   const U = await Promise.all(RUNS.map(unpackRun));
   SP.timing.data = performance.now();
@@ -138,6 +139,11 @@ function build(U) {
       head = `data truncated` + (m.outcome ? ` (the manifest says: ${esc(m.outcome_text || m.outcome)})` : '');
       outcome = 'truncated';
     } else if (st.manifest === false) { head = 'outcome unknown: manifest.json is missing'; outcome = 'partial'; }
+    else if (m.complete === false && (!m.outcome || m.outcome === 'completed')) {
+      // a manifest written for a run that did not end (interrupted, or still running)
+      head = 'incomplete run' + (m.outcome_text && m.outcome_text !== 'completed' ? ': ' + esc(m.outcome_text) : '');
+      outcome = 'partial';
+    }
     const reason = m.stop_reason || m.stopped_because || m.interrupted;
     const incomplete = m.complete === false || st.truncated || st.manifest === false;
     const b = el('div', {class: 'banner ' + esc(outcome), id: j ? 'banner-' + j : 'banner', role: 'status'},

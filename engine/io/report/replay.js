@@ -15,6 +15,10 @@ function side(name) {
 }
 function hex(c) { return '#' + c.toString(16).padStart(6, '0'); }
 
+// three.js as a module, loaded once: page.js starts this before it decodes its data and draws
+// its charts, so that the inflating and compiling overlap them.
+let THREE_PROMISE = null;
+function threeModule() { return THREE_PROMISE || (THREE_PROMISE = loadThree()); }
 async function loadThree() {   // deflated and base64-encoded in the page (engine/io/report.cc)
   const src = new TextDecoder().decode(await inflate(b85bytes(document.getElementById('three-src').textContent.trim())));
   const url = URL.createObjectURL(new Blob([src], {type: 'text/javascript'}));
@@ -34,7 +38,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
       '(add e.g. <code>robot.pelvis.pos, robot.l_foot.pos, ...</code> to <code>record</code>).</p>';
     return {time: () => null, frames: () => 0, hover() {}, setTime() {}, play() {}, pause() {}, playing: () => false, stats: {bodies: 0}};
   }
-  const THREE = await loadThree();
+  const THREE = await threeModule();
   const canvas = document.createElement('canvas');
   box.appendChild(canvas);
   let renderer;

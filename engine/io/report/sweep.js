@@ -134,5 +134,5 @@ const body = rows.map(({p, par}) => {
 }).join('');
 app.appendChild(el('div', {id: 'points'}, `<table class="data">${head}${body}</table>`));
 app.appendChild(el('p', {class: 'small muted'}, 'To overlay points, report their directories together: <code>stylephase report ' +
-  esc(points.filter(p => p.report).slice(0, 2).map(p => p.dir).join(' ')) + ' ...</code> (one page, their figures overlaid).'));
+  esc(points.filter(p => p.report).slice(0, 2).map(p => (DATA.dir ? DATA.dir.replace(/\/+$/, '') + '/' : '') + p.dir).join(' ')) + ' ...</code> (one page, their figures overlaid).'));
 SP.ready = true;
