@@ -2,6 +2,7 @@
 // sweep directory (its index page, and each point's report beside the point's data); with
 // several run directories, one page that overlays their figures.
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/commands.h"
 #include "engine/io/atomic_file.h"
@@ -59,8 +60,17 @@ void add_report_command(CLI::App& app, int* exit_code) {
       for (const auto& p : points) {
         if (!write_report(p, p + "/report.html", &err)) return fail();
       }
+      // the points overlaid, for the index to pick from (beside it, as its links expect)
+      const bool compare = points.size() >= 2 && points.size() <= io::kMaxOverlaidPoints;
+      if (compare) {
+        std::string overlay;
+        const std::string cpath = (std::filesystem::path(path).parent_path() / "compare.html").string();
+        if (!io::make_overlay_report(points, &overlay, &err) || !io::write_file_atomic(cpath, overlay, &err))
+          return fail();
+      }
       if (!io::write_file_atomic(path, html, &err)) return fail();
-      std::printf("wrote %s (and the reports of %zu points)\n", path.c_str(), points.size());
+      std::printf("wrote %s (and the reports of %zu points%s)\n", path.c_str(), points.size(),
+                  compare ? ", compare.html overlaying them" : "");
     } else {
       if (!write_report(dir, path, &err)) return fail();
       std::printf("wrote %s\n", path.c_str());

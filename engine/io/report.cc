@@ -556,7 +556,9 @@ bool make_sweep_report(const std::string& dir, std::string* html, std::vector<st
   json data = {{"scene", sweep.is_object() ? sweep.value("scene", "") : ""},
                {"swept", sweep.is_object() ? sweep.value("swept", json::array()) : json::array()},
                {"points", rows},
-               {"dir", dir}};
+               {"dir", dir},
+               {"compare", point_dirs->size() >= 2 && point_dirs->size() <= kMaxOverlaidPoints ? json("compare.html")
+                                                                                                 : json(nullptr)}};
   *html = page("sweep", "stylephase sweep: " + dir, data);
   return true;
 }

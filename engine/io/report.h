@@ -25,6 +25,10 @@ bool make_overlay_report(const std::vector<std::string>& run_dirs, std::string* 
 /// True if `dir` holds a sweep (DIR/sweep.json).
 bool is_sweep_dir(const std::string& dir);
 
+/// A sweep with 2 to this many points that have pages also gets DIR/compare.html, all of them
+/// overlaid (make_overlay_report); its index page picks which to show.
+constexpr size_t kMaxOverlaidPoints = 16;
+
 /// Builds the index page of a sweep directory; *point_dirs receives the run directories of
 /// the points that have a manifest (their reports are linked as DIR/<point>/report.html).
 bool make_sweep_report(const std::string& dir, std::string* html, std::vector<std::string>* point_dirs,

@@ -273,6 +273,7 @@ TEST_F(ReportTest, SweepPageReadsBothSweepFormatsAndLinksEachPoint) {
   ASSERT_EQ(d["points"].size(), 2u);
   EXPECT_EQ(d["points"][0]["report"], "p1/report.html");
   EXPECT_EQ(d["points"][1]["outcome"], "fell") << "outcome read from the point's manifest";
+  EXPECT_EQ(d["compare"], "compare.html") << "two points with pages: they are overlaid beside the index";
   EXPECT_EQ(d["points"][1]["end"], 1.5);
   EXPECT_TRUE(d["points"][1]["metrics"]["E"].is_null()) << "metrics read from the point's metrics.json";
   EXPECT_EQ(d["points"][0]["windows"][0]["name"], "E");

@@ -301,6 +301,23 @@ try {
     await page.goBack();
     await page.waitForFunction(() => window.SP && window.SP.ready, null, {timeout: 30000});
   }
+  if (testSweep) {
+    // the sweep page overlays the points ticked in its table (compare.html#runs=...)
+    const picks = await page.$$('#points input.pick');
+    check('the sweep page offers each point with a page for the overlay', picks.length === sw.points, `${picks.length} checkboxes`);
+    if (picks.length === 3) {
+      await picks[0].check(); await picks[2].check();
+      const href = await page.$eval('#compare-link', a => a.getAttribute('href'));
+      await page.click('#compare-link');
+      await page.waitForFunction(() => window.SP && window.SP.ready, null, {timeout: 30000});
+      const cmp = await page.evaluate(() => ({runs: DATA.runs.length, shown: SP.charts.filter(c => c.u).map(c => c.runOf.map((r, i) => `${r}:${c.u.series[i + 1].show ? 1 : 0}`).join(' ')),
+        boxes: [...document.querySelectorAll('#runs input')].map(i => i.checked)}));
+      check('the overlay of the ticked points 0 and 2 draws those two of the 3 points on every chart', href === 'compare.html#runs=0,2' && cmp.runs === 3 &&
+            cmp.shown.every(s => /0:1/.test(s) && /2:1/.test(s) && /1:0/.test(s) && !/0:0|2:0|1:1/.test(s)) && cmp.boxes.join() === 'true,false,true', `${href}: ${cmp.shown[0]}`);
+      await page.goBack();
+      await page.waitForFunction(() => window.SP && window.SP.ready, null, {timeout: 30000});
+    }
+  }
   if (shotDir) {
     const h = await page.$('.fig');
     if (h) await h.screenshot({path: path.join(shotDir, 'report-sweep.png')});

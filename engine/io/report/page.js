@@ -157,6 +157,12 @@ function build(U) {
     app.appendChild(b);
   });
 
+  // overlay: each run shown or hidden on every chart (#runs=0,2 shows runs 0 and 2 only)
+  if (OVERLAY) {
+    const box = el('div', {id: 'runs', class: 'small'}, 'Runs shown: ' + runLabels.map((l, j) =>
+      `<label><input type="checkbox" data-run="${j}" checked> ${esc(l)}</label>`).join(' '));
+    app.appendChild(box);
+  }
   function metricCell(D, name) {
     const m = D.manifest || {}, xx = m.experiment || {}, values = D.metrics || {}, stop = stopOf(D);
     const d = ((D.report || {}).metrics || []).find(q => q.name === name);
@@ -348,7 +354,7 @@ function build(U) {
     // (overlay: each run its own dash, each signal its own colour).
     const sigs = [];   // {name, colour index, dash}
     fig.signals.forEach((s, i) => expand(s).forEach((n, j, all) => sigs.push({n, ci: all.length > 1 ? i : sigs.length, dash: all.length > 1 ? DASH[j % DASH.length] : []})));
-    let keys = [], style = [], labels = [], cols = [];
+    let keys = [], style = [], labels = [], cols = [], runOf = [];
     if (fig.differences) {
       RUNS.forEach((D, r) => {
         const ref = COLS[keyOf(r, sigs.length ? sigs[0].n : '')];
@@ -358,7 +364,7 @@ function build(U) {
           if (!c) return;
           const d = new Float32Array(T.length);
           for (let k = 0; k < T.length; k++) d[k] = wrapPi(c[k] - ref[k]);
-          keys.push(keyOf(r, s.n)); cols.push(d);
+          keys.push(keyOf(r, s.n)); cols.push(d); runOf.push(r);
           labels.push((OVERLAY ? runLabels[r] + ': ' : '') + `${s.n} \u2212 ${sigs[0].n}`);
           style.push({stroke: COLORS[i % COLORS.length], dash: OVERLAY ? DASH[r % DASH.length] : []});
         });
@@ -367,7 +373,7 @@ function build(U) {
       RUNS.forEach((D, r) => sigs.forEach((s, i) => {
         const k = keyOf(r, s.n);
         if (!COLS[k]) return;
-        keys.push(k); cols.push(COLS[k]); labels.push(LABEL[k]);
+        keys.push(k); cols.push(COLS[k]); labels.push(LABEL[k]); runOf.push(r);
         style.push(OVERLAY ? {stroke: COLORS[i % COLORS.length], dash: DASH[r % DASH.length]} : {stroke: COLORS[s.ci % COLORS.length], dash: s.dash});
       }));
     }
@@ -381,7 +387,7 @@ function build(U) {
     head.appendChild(tools);
     const yLabel = fig.differences ? axisLabel(keys, 'difference') : axisLabel(keys);
     const width = () => Math.max(320, box.clientWidth - 16);
-    const ch = {name: fig.name, fig, keys, cols, series: labels};
+    const ch = {name: fig.name, fig, keys, cols, series: labels, runOf};
     const opts = {
       width: width(), height: 260,
       cursor: {sync: {key: 'sp-time', setSeries: false, filters: {pub: type => type !== 'mousedown' && type !== 'mouseup' && type !== 'dblclick'}},
@@ -463,6 +469,7 @@ function build(U) {
     if (c) parts.push(`x=${+c.u.scales.x.min.toPrecision(10)},${+c.u.scales.x.max.toPrecision(10)}`);
     const t = SP.replay && SP.replay.time() !== null ? SP.replay.time() : SP.time;
     if (typeof t === 'number') parts.push(`t=${+t.toPrecision(10)}`);
+    if (OVERLAY) parts.push('runs=' + [...document.querySelectorAll('#runs input[data-run]:checked')].map(x => x.dataset.run).join(','));
     return location.href.split('#')[0] + '#' + parts.join('&');
   };
   document.getElementById('copylink').addEventListener('click', () => {
@@ -473,8 +480,16 @@ function build(U) {
     linkOut.select();
     if (navigator.clipboard) navigator.clipboard.writeText(url).catch(() => {});
   });
+  SP.showRuns = shown => {   // overlay: the runs (indices) whose series are drawn
+    document.querySelectorAll('#runs input[data-run]').forEach(i => { i.checked = shown.includes(+i.dataset.run); });
+    for (const c of SP.charts) if (c.u) c.runOf.forEach((r, i) => { const show = shown.includes(r); if (c.u.series[i + 1].show !== show) c.u.setSeries(i + 1, {show}); });
+  };
+  document.querySelectorAll('#runs input[data-run]').forEach(i => i.addEventListener('change', () =>
+    SP.showRuns([...document.querySelectorAll('#runs input[data-run]:checked')].map(x => +x.dataset.run))));
   function applyHash() {
     const h = new URLSearchParams(location.hash.slice(1));
+    const runs = (h.get('runs') || '').split(',').filter(v => v !== '').map(Number).filter(Number.isInteger);
+    if (OVERLAY && runs.length) SP.showRuns(runs);
     const xr = (h.get('x') || '').split(',').map(Number);
     if (xr.length === 2 && xr.every(Number.isFinite) && xr[1] > xr[0]) {
       for (const c of SP.charts) if (c.u) c.u.setScale('x', {min: xr[0], max: xr[1]});

@@ -115,7 +115,8 @@ if (xName !== undefined && xs.length) {
 // ---- the table ----
 app.appendChild(el('h2', {}, 'Points'));
 const head = `<tr><th>point</th>${swept.map(s => `<th>${esc(s)}</th>`).join('')}<th>outcome</th>` +
-  metricNames.map(m => `<th>${esc(m)}</th>`).join('') + '<th>report</th></tr>';
+  metricNames.map(m => `<th>${esc(m)}</th>`).join('') + '<th>report</th>' + (DATA.compare ? '<th>overlay</th>' : '') + '</tr>';
+let pageIndex = 0;   // a point's place among those with pages: its run in compare.html
 const body = rows.map(({p, par}) => {
   const fell = p.outcome && p.outcome !== 'completed';
   const cells = metricNames.map(m => {
@@ -130,9 +131,22 @@ const body = rows.map(({p, par}) => {
     (p.stop_reason ? `<div class="small">${esc(p.stop_reason)}</div>` : '') + (p.manifest_missing ? '<div class="small nr">no manifest.json</div>' : '') +
     (p.error ? `<div class="small nr">${esc(p.error)}</div>` : '') + (p.skipped ? `<div class="small muted">${esc(p.skipped)}</div>` : '');
   return `<tr><td>${esc(p.point ?? '')}</td>${swept.map(s => `<td>${esc(par[s] || '')}</td>`).join('')}<td>${out}</td>${cells}` +
-    `<td>${p.report ? `<a href="${esc(p.report)}">report</a>` : ''}</td></tr>`;
+    `<td>${p.report ? `<a href="${esc(p.report)}">report</a>` : ''}</td>` +
+    (DATA.compare ? `<td>${p.report ? `<label><input type="checkbox" class="pick" data-run="${pageIndex++}"> overlay</label>` : ''}</td>` : '') + '</tr>';
 }).join('');
 app.appendChild(el('div', {id: 'points'}, `<table class="data">${head}${body}</table>`));
-app.appendChild(el('p', {class: 'small muted'}, 'To overlay points, report their directories together: <code>stylephase report ' +
+if (DATA.compare) {
+  // compare.html (beside this page) overlays every point that has a page; #runs= shows the picked ones
+  const cmp = el('p', {id: 'compare'}, '<a id="compare-link" href="' + esc(DATA.compare) + '">overlay every point\u2019s figures</a> ' +
+    '<span class="small muted">(tick points in the table to overlay only those)</span>');
+  app.appendChild(cmp);
+  const link = cmp.querySelector('a');
+  document.querySelectorAll('#points input.pick').forEach(i => i.addEventListener('change', () => {
+    const picked = [...document.querySelectorAll('#points input.pick:checked')].map(x => x.dataset.run);
+    link.href = DATA.compare + (picked.length ? '#runs=' + picked.join(',') : '');
+    link.textContent = picked.length ? `overlay the ${picked.length} ticked points` : 'overlay every point\u2019s figures';
+  }));
+}
+app.appendChild(el('p', {class: 'small muted'}, 'To overlay any runs, report their directories together: <code>stylephase report ' +
   esc(points.filter(p => p.report).slice(0, 2).map(p => (DATA.dir ? DATA.dir.replace(/\/+$/, '') + '/' : '') + p.dir).join(' ')) + ' ...</code> (one page, their figures overlaid).'));
 SP.ready = true;
