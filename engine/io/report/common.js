@@ -15,13 +15,18 @@ function b85bytes(s) {
   const len = Math.floor(s.length / 5) * 4 + (s.length % 5 ? s.length % 5 - 1 : 0);
   const val = new Uint8Array(128);
   for (let i = 0; i < 85; i++) val[B85.charCodeAt(i)] = i;
-  const out = new Uint8Array(len);
-  for (let i = 0, o = 0; o < len; i += 5) {
-    const k = Math.min(4, len - o);
+  const c = new TextEncoder().encode(s);   // ASCII: one byte per digit
+  const out = new Uint8Array(len), full = Math.floor(len / 4);
+  for (let g = 0, i = 0; g < full; g++, i += 5) {
+    const v = (((val[c[i]] * 85 + val[c[i + 1]]) * 85 + val[c[i + 2]]) * 85 + val[c[i + 3]]) * 85 + val[c[i + 4]];
+    out[4 * g] = v >>> 24; out[4 * g + 1] = (v >>> 16) & 0xff; out[4 * g + 2] = (v >>> 8) & 0xff; out[4 * g + 3] = v & 0xff;
+  }
+  const k = len - 4 * full;
+  if (k) {   // the last k bytes: k + 1 digits, padded with the highest digit
+    const i = 5 * full;
     let v = 0;
-    for (let j = 0; j < 5; j++) v = v * 85 + (j <= k ? val[s.charCodeAt(i + j)] : 84);
-    for (let j = 0; j < k; j++) out[o + j] = (v / 2 ** (24 - 8 * j)) & 0xff;
-    o += k;
+    for (let j = 0; j < 5; j++) v = v * 85 + (j <= k ? val[c[i + j]] : 84);
+    for (let j = 0; j < k; j++) out[4 * full + j] = Math.floor(v / 2 ** (24 - 8 * j)) & 0xff;
   }
   return out;
 }
