@@ -158,7 +158,20 @@ json report_info(const spec::Scene& sc, const std::vector<Recorder::Column>& col
         for (int k = 0; k < 3; ++k) at[k] += b.links[j].origin[k];
       rest[b.links[i].name] = vec3(at);
     }
-    bodies.push_back({{"name", b.name}, {"contacts", contacts}, {"rest", rest}});
+    // The links' collision shapes (link frame; capsules and cylinders along z): the replay's volumes.
+    json shapes = json::array();
+    for (const auto& l : b.links) {
+      using K = spec::Shape::Kind;
+      const K k = l.shape.kind;
+      if (k == K::None) continue;
+      shapes.push_back({{"link", l.name},
+                        {"kind", k == K::Box ? "box" : k == K::Capsule ? "capsule" : k == K::Sphere ? "sphere" : "cylinder"},
+                        {"size", vec3(l.shape.size)},
+                        {"radius", l.shape.radius},
+                        {"length", l.shape.length},
+                        {"offset", vec3(l.shape_offset)}});
+    }
+    bodies.push_back({{"name", b.name}, {"contacts", contacts}, {"rest", rest}, {"shapes", shapes}});
   }
   info["bodies"] = bodies;
   json couplings = json::array();

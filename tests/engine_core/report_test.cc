@@ -375,6 +375,10 @@ TEST(ReportInfo, EventsFigureAndMetricWindows) {
   robot.links[1].name = "l_knee";
   robot.links[1].parent = 0;
   robot.links[1].origin = {0, 0.1, -0.4};
+  robot.links[1].shape.kind = spec::Shape::Kind::Capsule;
+  robot.links[1].shape.radius = 0.05;
+  robot.links[1].shape.length = 0.3;
+  robot.links[1].shape_offset = {0, 0, -0.2};
   robot.links[1].joint.type = spec::Joint::Type::Revolute;
   robot.links[2].name = "r_knee";
   robot.links[2].parent = 0;
@@ -414,6 +418,11 @@ TEST(ReportInfo, EventsFigureAndMetricWindows) {
   EXPECT_EQ(info["metrics"][3]["unit"], "");
   EXPECT_EQ(info["bodies"][0]["rest"]["l_knee"], json::array({0.0, 0.1, -0.4})) << "zero-pose link origins";
   EXPECT_EQ(info["bodies"][0]["rest"]["pelvis"], json::array({0.0, 0.0, 0.0}));
+  ASSERT_EQ(info["bodies"][0]["shapes"].size(), 1u) << "only links with a shape";
+  EXPECT_EQ(info["bodies"][0]["shapes"][0]["link"], "l_knee");
+  EXPECT_EQ(info["bodies"][0]["shapes"][0]["kind"], "capsule");
+  EXPECT_EQ(info["bodies"][0]["shapes"][0]["length"], 0.3);
+  EXPECT_EQ(info["bodies"][0]["shapes"][0]["offset"], json::array({0.0, 0.0, -0.2}));
   EXPECT_EQ(info["units"]["pg.phase"], "rad");
   EXPECT_EQ(info["units"]["t"], "s");
 }

@@ -406,6 +406,18 @@ try {
     });
     check('cuffs on thighs, shanks, upper arms and feet placed from positions alone within 1 cm of where the recorded orientations put them (walking limbs: up to >= 3 cm without the rotation)',
           cuff && cuff.n === 16 && cuff.worst <= 0.01 && cuff.unrot >= 0.03, cuff && `worst ${(cuff.worst * 100).toFixed(2)} cm at frame ${cuff.at}, without rotation ${(cuff.unrot * 100).toFixed(1)} cm, ${cuff.n} ends, ${cuff.springs} cuffs`);
+    // link volumes from the bodies' shapes, drawn and toggled
+    const vols = await page.evaluate(() => SP.replay.stats.volumes);
+    const cv = await page.$('#replay canvas');
+    await cv.scrollIntoViewIfNeeded();
+    await page.evaluate(() => SP.replay.setTime(4.5));
+    await page.waitForTimeout(300);
+    const withVol = await cv.screenshot();
+    await page.uncheck('#rp-volumes');
+    await page.waitForTimeout(300);
+    const withoutVol = await cv.screenshot();
+    await page.check('#rp-volumes');
+    check('every link of both bodies is drawn as a volume from its shape, and they can be turned off', vols === 52 && !withVol.equals(withoutVol), `${vols} volumes`);
     const vis = await page.evaluate(async () => {
       const show = document.querySelector('input[data-show="exo"]'), clear = document.querySelector('input[data-clear="user"]');
       show.click(); clear.click();

@@ -265,6 +265,27 @@ async function startReplay(box, DATA, decoded, EVENTS) {
                   estimated: !quat(c.a.body, c.a.link, 0) || !quat(c.b.body, c.b.link, 0)});
   }
 
+  // Link volumes: each link's collision shape (report.bodies[].shapes), see-through, placed by
+  // the link's recorded orientation or, without one, by the estimate that places the cuffs.
+  const volumes = [];
+  for (const b of bodies) {
+    const pal = BODY_COLORS[b.index % BODY_COLORS.length];
+    for (const sh of ((R.bodies || []).find(x => x.name === b.name) || {}).shapes || []) {
+      if (!C[`${b.name}.${sh.link}.pos[0]`]) continue;
+      let geo, base = new THREE.Quaternion();
+      if (sh.kind === 'box') geo = new THREE.BoxGeometry(...sh.size);
+      else if (sh.kind === 'sphere') geo = new THREE.SphereGeometry(sh.radius, 16, 12);
+      else {   // three's capsules and cylinders are along y; the scene's along z
+        geo = sh.kind === 'capsule' ? new THREE.CapsuleGeometry(sh.radius, sh.length, 4, 12) : new THREE.CylinderGeometry(sh.radius, sh.radius, sh.length, 16);
+        base = new THREE.Quaternion().setFromAxisAngle(V(1, 0, 0), Math.PI / 2);
+      }
+      const m = new THREE.Mesh(geo, new THREE.MeshLambertMaterial({color: pal[side(sh.link)], transparent: true, opacity: 0.35, depthWrite: false}));
+      groups[b.name].add(m);
+      volumes.push({body: b.name, link: sh.link, offset: V(...sh.offset), base, mesh: m});
+    }
+  }
+  const linkRotation = (b, l, k) => { const q = quat(b, l, k); return q ? q.normalize() : (estimatedRotation(b, l, k) || new THREE.Quaternion()); };
+
   // ---- controls ----
   const ctl = document.createElement('div');
   ctl.className = 'controls';
@@ -274,6 +295,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
     '<button id="rp-next" title="one frame on (Right arrow)" aria-label="one frame on">|&#x25B6;&#xFE0E;</button>' +
     '<input id="rp-scrub" type="range" min="0" max="1000" value="0" aria-label="replay time"><span id="rp-time" class="small"></span>' +
     '<label class="small"><input type="checkbox" id="rp-follow" checked> camera follows</label>' +
+    (volumes.length ? '<label class="small"><input type="checkbox" id="rp-volumes" checked> link volumes</label>' : '') +
     bodies.map(b => `<span class="small bodyctl">${esc(b.name)}: <label><input type="checkbox" data-show="${esc(b.name)}" checked> shown</label> ` +
                     `<label><input type="checkbox" data-clear="${esc(b.name)}"> see-through</label></span>`).join('');
   box.appendChild(ctl);
@@ -292,7 +314,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   box.appendChild(lg);
   const t0 = T[0], t1 = T[T.length - 1];
   const scrub = ctl.querySelector('#rp-scrub'), label = ctl.querySelector('#rp-time'), playBtn = ctl.querySelector('#rp-play');
-  const speedSel = ctl.querySelector('#rp-speed'), follow = ctl.querySelector('#rp-follow');
+  const speedSel = ctl.querySelector('#rp-speed'), follow = ctl.querySelector('#rp-follow'), volCheck = ctl.querySelector('#rp-volumes');
 
   // Orbit camera about a target that follows the base.
   const orbit = {az: -Math.PI / 2 + 0.5, el: 0.35, dist: 3.2, pan: V(0, 0, 0)};
@@ -390,6 +412,17 @@ async function startReplay(box, DATA, decoded, EVENTS) {
       }
       arr.needsUpdate = true;
     }
+    const showVolumes = !volCheck || volCheck.checked;
+    for (const v of volumes) {
+      v.mesh.visible = showVolumes;
+      if (!showVolumes) continue;
+      const o = lerpV(j => pos(v.body, v.link, j), k, w);
+      let q = linkRotation(v.body, v.link, k);
+      if (w > 0 && k + 1 < T.length) q = q.slerp(linkRotation(v.body, v.link, k + 1), w);
+      if (!Number.isFinite(o.x) || !Number.isFinite(q.w)) { v.mesh.visible = false; continue; }
+      v.mesh.position.copy(o.add(v.offset.clone().applyQuaternion(q)));
+      v.mesh.quaternion.copy(q).multiply(v.base);
+    }
     if (follow.checked) { const b = lerpV(basePos, k, w); if (Number.isFinite(b.x)) target = V(b.x, b.y, gz + 0.6 * (b.z - gz)); }
     const tgt = target.clone().add(orbit.pan);
     camera.position.set(tgt.x + orbit.dist * Math.cos(orbit.el) * Math.cos(orbit.az),
@@ -430,6 +463,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   scrub.oninput = () => { time = t0 + (t1 - t0) * (+scrub.value) / 1000; dirty = true; };
   speedSel.onchange = () => { last = null; };
   follow.onchange = () => { dirty = true; };
+  if (volCheck) volCheck.onchange = () => { dirty = true; };
   evs.querySelectorAll('a[data-t]').forEach(a => a.onclick = e => { e.preventDefault(); time = +a.dataset.t; dirty = true; });
   // frame stepping: to the previous or next recorded replay frame
   const step = n => { const [k, w] = frameAt(time); const j = Math.min(T.length - 1, Math.max(0, n < 0 ? (w > 0 ? k : k - 1) : k + 1)); setPlaying(false); time = T[j]; dirty = true; };
@@ -453,6 +487,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   ctl.querySelectorAll('input[data-show]').forEach(i => i.onchange = () => { groups[i.dataset.show].visible = i.checked; dirty = true; });
   ctl.querySelectorAll('input[data-clear]').forEach(i => i.onchange = () => {
     for (const m of bodyMats[i.dataset.clear]) { m.transparent = i.checked; m.opacity = i.checked ? 0.3 : 1; m.depthWrite = !i.checked; m.needsUpdate = true; }
+    for (const v of volumes) if (v.body === i.dataset.clear) { v.mesh.material.opacity = i.checked ? 0.12 : 0.35; v.mesh.material.needsUpdate = true; }
     dirty = true;
   });
   requestAnimationFrame(loop);
@@ -480,6 +515,6 @@ async function startReplay(box, DATA, decoded, EVENTS) {
     hover(t) { if (!playing) { time = Math.min(t1, Math.max(t0, t)); dirty = true; } },
     canvas,
     stats: {bodies: bodies.length, links: drawn.filter(d => d.kind === 'joint').length, feet: feet.length,
-            cops: cops.length, polygons: polys.length, springs: springs.length},
+            cops: cops.length, polygons: polys.length, springs: springs.length, volumes: volumes.length},
   };
 }
