@@ -260,12 +260,18 @@ bool replay_only(const std::string& col, const json& bodies) {
   return false;
 }
 
-// Columns the replay draws: link positions and orientations, CoP and support polygon.
+// Columns the replay draws: link positions and orientations, CoP and support polygon, and
+// each contact link's ground force and its centre of pressure (the force arrows).
 bool replay_wants(const std::string& col, const json& bodies) {
   if (replay_only(col, bodies)) return true;
   const std::string base = col.substr(0, col.find('['));
   for (const auto& b : bodies) {
     const std::string bn = b.value("name", "");
+    if (b.contains("links"))
+      for (const auto& l : b["links"]) {
+        const std::string ln = bn + "." + l.value("name", "");
+        if (base == ln + ".force" || base == ln + ".cop") return true;
+      }
     if (base == bn + ".cop" || base == bn + ".support.polygon" || base == bn + ".support.count" ||
         base == bn + ".base.pos")
       return true;

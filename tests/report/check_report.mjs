@@ -418,6 +418,10 @@ try {
     const withoutVol = await cv.screenshot();
     await page.check('#rp-volumes');
     check('every link of both bodies is drawn as a volume from its shape, and they can be turned off', vols === 52 && !withVol.equals(withoutVol), `${vols} volumes`);
+    const arrows = await page.evaluate(() => SP.replay.forceArrows());
+    check('the recorded feet\'s ground forces are drawn as arrows from their CoP, 1 mm per newton', arrows.length === 2 && arrows.some(a => a.visible) &&
+          arrows.every(a => !a.visible || (Math.abs(a.length - a.force * 0.001) < 1e-6 && Math.abs(a.at[0] - a.cop[0]) < 1e-9 && Math.abs(a.at[1] - a.cop[1]) < 1e-9)),
+          arrows.map(a => `${a.link}: ${a.force.toFixed(0)} N, ${a.visible ? a.length.toFixed(3) + ' m' : 'hidden'}`).join(', '));
     const vis = await page.evaluate(async () => {
       const show = document.querySelector('input[data-show="exo"]'), clear = document.querySelector('input[data-clear="user"]');
       show.click(); clear.click();

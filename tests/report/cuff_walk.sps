@@ -2,7 +2,7 @@
 # orientation of the thigh, shank and upper-arm links recorded as well as every link's
 # position: tests/report/check_report.mjs compares where the replay puts those cuffs from the
 # positions alone (its estimate of the links' rotation) with where the recorded orientation
-# puts them. tests/cli/report_browser.sh runs it.
+# puts them; and draws the exoskeleton's ground forces. tests/cli/report_browser.sh runs it.
 import "../../scenes/user_gait_grid.sps"
 import "../../scenes/user_model.sps"
 param user_sequence = [1, 4, 7]
@@ -28,6 +28,7 @@ experiment cuff_walk {
             user.l_shoulder_yaw.quat, user.r_shoulder_yaw.quat,
             exo.l_hip_pitch.quat, exo.r_hip_pitch.quat, exo.l_knee.quat, exo.r_knee.quat,
             exo.l_shoulder_yaw.quat, exo.r_shoulder_yaw.quat,
-            user.l_foot.quat, user.r_foot.quat, exo.l_foot.quat, exo.r_foot.quat, user.cop, exo.cop]
+            user.l_foot.quat, user.r_foot.quat, exo.l_foot.quat, exo.r_foot.quat, user.cop, exo.cop,
+            exo.l_foot.force, exo.l_foot.cop, exo.r_foot.force, exo.r_foot.cop]
   fall when user.base.height < 0.5 m || exo.base.height < 0.5 m
 }

@@ -284,6 +284,18 @@ async function startReplay(box, DATA, decoded, EVENTS) {
       volumes.push({body: b.name, link: sh.link, offset: V(...sh.offset), base, mesh: m});
     }
   }
+  // Ground forces: an arrow per contact link whose force (B.<link>.force) and centre of
+  // pressure (B.<link>.cop) are recorded, from the CoP on the ground, 1 mm per newton.
+  const arrows = [];
+  const FORCE_SCALE = 0.001;
+  for (const b of bodies) for (const l of b.links) {
+    const n = `${b.name}.${l.name}`;
+    if (!C[`${n}.force[0]`] || !C[`${n}.cop[0]`]) continue;
+    const a = new THREE.ArrowHelper(V(0, 0, 1), V(0, 0, 0), 0.1, 0x6a3d9a, 0.05, 0.03);
+    groups[b.name].add(a);
+    arrows.push({body: b.name, link: l.name, n, arrow: a});
+  }
+  const forceAt = (a, k) => V(get(`${a.n}.force[0]`, k), get(`${a.n}.force[1]`, k), get(`${a.n}.force[2]`, k));
   const linkRotation = (b, l, k) => { const q = quat(b, l, k); return q ? q.normalize() : (estimatedRotation(b, l, k) || new THREE.Quaternion()); };
 
   // ---- controls ----
@@ -296,6 +308,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
     '<input id="rp-scrub" type="range" min="0" max="1000" value="0" aria-label="replay time"><span id="rp-time" class="small"></span>' +
     '<label class="small"><input type="checkbox" id="rp-follow" checked> camera follows</label>' +
     (volumes.length ? '<label class="small"><input type="checkbox" id="rp-volumes" checked> link volumes</label>' : '') +
+    (arrows.length ? '<label class="small"><input type="checkbox" id="rp-forces" checked> ground forces</label>' : '') +
     bodies.map(b => `<span class="small bodyctl">${esc(b.name)}: <label><input type="checkbox" data-show="${esc(b.name)}" checked> shown</label> ` +
                     `<label><input type="checkbox" data-clear="${esc(b.name)}"> see-through</label></span>`).join('');
   box.appendChild(ctl);
@@ -309,12 +322,12 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   box.appendChild(evs);
   const lg = document.createElement('div');
   lg.className = 'legend3d';
-  lg.innerHTML = legend.join('') + '<span><i style="background:#6a3d9a"></i>CoP, support polygon</span><span><i style="background:#1b7a2e"></i>couplings</span>' +
+  lg.innerHTML = legend.join('') + '<span><i style="background:#6a3d9a"></i>CoP, support polygon' + (arrows.length ? ', ground forces (1 mm/N)' : '') + '</span><span><i style="background:#1b7a2e"></i>couplings</span>' +
     (notes.length ? `<div class="small muted">${notes.join('; ')}</div>` : '');
   box.appendChild(lg);
   const t0 = T[0], t1 = T[T.length - 1];
   const scrub = ctl.querySelector('#rp-scrub'), label = ctl.querySelector('#rp-time'), playBtn = ctl.querySelector('#rp-play');
-  const speedSel = ctl.querySelector('#rp-speed'), follow = ctl.querySelector('#rp-follow'), volCheck = ctl.querySelector('#rp-volumes');
+  const speedSel = ctl.querySelector('#rp-speed'), follow = ctl.querySelector('#rp-follow'), volCheck = ctl.querySelector('#rp-volumes'), forceCheck = ctl.querySelector('#rp-forces');
 
   // Orbit camera about a target that follows the base.
   const orbit = {az: -Math.PI / 2 + 0.5, el: 0.35, dist: 3.2, pan: V(0, 0, 0)};
@@ -412,6 +425,14 @@ async function startReplay(box, DATA, decoded, EVENTS) {
       }
       arr.needsUpdate = true;
     }
+    for (const a of arrows) {
+      const f = forceAt(a, k), len = f.length() * FORCE_SCALE;
+      a.arrow.visible = (!forceCheck || forceCheck.checked) && Number.isFinite(len) && len > 0.005;
+      if (!a.arrow.visible) continue;
+      a.arrow.position.set(get(`${a.n}.cop[0]`, k), get(`${a.n}.cop[1]`, k), gz + 0.003);
+      a.arrow.setDirection(f.clone().normalize());
+      a.arrow.setLength(len, Math.min(0.05, 0.3 * len), Math.min(0.03, 0.2 * len));
+    }
     const showVolumes = !volCheck || volCheck.checked;
     for (const v of volumes) {
       v.mesh.visible = showVolumes;
@@ -464,6 +485,7 @@ async function startReplay(box, DATA, decoded, EVENTS) {
   speedSel.onchange = () => { last = null; };
   follow.onchange = () => { dirty = true; };
   if (volCheck) volCheck.onchange = () => { dirty = true; };
+  if (forceCheck) forceCheck.onchange = () => { dirty = true; };
   evs.querySelectorAll('a[data-t]').forEach(a => a.onclick = e => { e.preventDefault(); time = +a.dataset.t; dirty = true; });
   // frame stepping: to the previous or next recorded replay frame
   const step = n => { const [k, w] = frameAt(time); const j = Math.min(T.length - 1, Math.max(0, n < 0 ? (w > 0 ? k : k - 1) : k + 1)); setPlaying(false); time = T[j]; dirty = true; };
@@ -507,6 +529,12 @@ async function startReplay(box, DATA, decoded, EVENTS) {
       }
       return {worst, unrotated, n, frames: T.length, each};
     },
+    // the force arrows as drawn at the current time: [{link, visible, length [m], force [N]}]
+    forceArrows() {
+      const [k] = frameAt(time);
+      return arrows.map(a => ({link: a.n, visible: a.arrow.visible, length: a.arrow.visible ? a.arrow.line.scale.y + a.arrow.cone.scale.y : 0,
+                               force: forceAt(a, k).length(), at: [a.arrow.position.x, a.arrow.position.y], cop: [get(`${a.n}.cop[0]`, k), get(`${a.n}.cop[1]`, k)]}));
+    },
     visible: b => groups[b] && groups[b].visible,
     opacity: b => bodyMats[b] && bodyMats[b].length ? bodyMats[b][0].opacity : null,
     time: () => time, frames: () => frames, playing: () => playing,
@@ -515,6 +543,6 @@ async function startReplay(box, DATA, decoded, EVENTS) {
     hover(t) { if (!playing) { time = Math.min(t1, Math.max(t0, t)); dirty = true; } },
     canvas,
     stats: {bodies: bodies.length, links: drawn.filter(d => d.kind === 'joint').length, feet: feet.length,
-            cops: cops.length, polygons: polys.length, springs: springs.length, volumes: volumes.length},
+            cops: cops.length, polygons: polys.length, springs: springs.length, volumes: volumes.length, arrows: arrows.length},
   };
 }
