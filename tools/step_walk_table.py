@@ -153,7 +153,7 @@ def main():
       "ankle about 10 deg dorsiflexion to 20 deg plantarflexion.")
     w("")
     for name, sets in families:
-        w(f"## Gait `{name}` ({sets.strip() or 'the scene defaults'}), 10 initial conditions (sole height 0-9 mm)")
+        w(f"## Gait `{name}` ({sets.strip() or 'the scene defaults'}), 10 initial conditions (the scene's `ic` 0-9: controller phase 0-5.65 rad and soles 0-9 mm up at t = 0)")
         w("")
         w("| omega_h | gains | completed | omega [rad/s] | speed [m/s] | step [m] | cadence [1/min] | duty | width [m] | drift [m] | Froude | hip flex/ext [deg] | knee [deg] | ankle [deg] | abs(u) [N m] | RMSE [rad] |")
         w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -186,7 +186,7 @@ def main():
         w("")
         w("Goal (issue 22; worst of the 10 initial conditions, high gains): " + "; ".join(goals) + ".")
         w("")
-    w("## Levers: outcome against omega_h (high gains, drop 0)")
+    w("## Levers: outcome against omega_h (high gains, ic 0)")
     w("")
     w("Each row changes the `normal` gait (the scene defaults) by its overrides; a cell is \"forward distance @ "
       "speed over 30-60 s\" for a completed 60 s walk, or the outcome and the time it stopped.")

@@ -192,10 +192,6 @@ class LipmWalkerNode : public engine::Node {
   engine::SignalSlot y_, pattern_, phase_out_, speed_out_, offsets_out_;
 };
 
-Ramp read_ramp(controllers::NodeParams& r, const std::string& prefix, Ramp fallback) {
-  return {r.number(prefix + "_start", fallback.start), r.number(prefix + "_ramp", fallback.duration)};
-}
-
 // The leg geometry from the body: the knee and ankle joint origins, the hip joint's lateral
 // offset, the sole contacts of the left foot.
 bool leg_geometry(controllers::NodeParams& r, const spec::Body& b, LegGeometry* g) {
@@ -271,10 +267,7 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   p.arm_swing = r.number("arm_swing", d.arm_swing);
   p.elbow_bias = r.number("elbow_bias", d.elbow_bias);
   p.shoulder_roll_bias = r.number("shoulder_roll_bias", d.shoulder_roll_bias);
-  p.posture = read_ramp(r, "posture", d.posture);
-  p.sway = read_ramp(r, "sway", d.sway);
-  p.step = read_ramp(r, "step", d.step);
-  p.walk = read_ramp(r, "walk", d.walk);
+  read_walker_ramps(r, &p);
   if (!(p.double_support >= 0.0 && p.double_support <= 0.4))
     r.error("double_support", "double_support must be in [0, 0.4] (a fraction of the cycle in each double support)");
   if (!(p.pelvis_height > geo.ankle_height && p.pelvis_height < geo.ankle_height + geo.thigh + geo.shank))

@@ -61,11 +61,11 @@ class SineWalkerNode : public engine::Node {
   engine::SignalSlot y_, pattern_, phase_out_;
 };
 
+}  // namespace
+
 Ramp read_ramp(controllers::NodeParams& r, const std::string& prefix, Ramp fallback) {
   return {r.number(prefix + "_start", fallback.start), r.number(prefix + "_ramp", fallback.duration)};
 }
-
-}  // namespace
 
 BalanceGains read_balance_gains(controllers::NodeParams& r) {
   BalanceGains g;
@@ -96,10 +96,7 @@ bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p) {
   p->lift_threshold = r.number("lift_threshold", d.lift_threshold);
   if (!(p->lift_threshold >= 0.0 && p->lift_threshold < 1.0))
     r.error("lift_threshold", "lift_threshold must be in [0, 1) (0: the leg lifts over its whole half-wave)");
-  p->posture = read_ramp(r, "posture", d.posture);
-  p->sway = read_ramp(r, "sway", d.sway);
-  p->step = read_ramp(r, "step", d.step);
-  p->walk = read_ramp(r, "walk", d.walk);
+  read_walker_ramps(r, p);
   return r.ok();
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "controllers/common/node_params.h"
 #include "controllers/walking/balance.h"
@@ -16,6 +17,20 @@ bool walker_body(controllers::NodeParams& r, BodyJoints* body, WalkerJoints* joi
 
 /// Reads balance_roll, balance_roll_rate, balance_pitch, balance_pitch_rate (default 0).
 BalanceGains read_balance_gains(controllers::NodeParams& r);
+
+/// Reads a ramp's `<prefix>_start` and `<prefix>_ramp` (fallback: `fallback`'s).
+Ramp read_ramp(controllers::NodeParams& r, const std::string& prefix, Ramp fallback);
+
+/// Reads the four ramps of a walking pattern (posture, sway, step, walk) into p, the defaults
+/// being a default-constructed P's.
+template <class P>
+void read_walker_ramps(controllers::NodeParams& r, P* p) {
+  const P d;
+  p->posture = read_ramp(r, "posture", d.posture);
+  p->sway = read_ramp(r, "sway", d.sway);
+  p->step = read_ramp(r, "step", d.step);
+  p->walk = read_ramp(r, "walk", d.walk);
+}
 
 /// Reads every sine_pattern parameter of a node (angles rad, times s); false after errors.
 bool read_sine_pattern(controllers::NodeParams& r, SinePatternParams* p);

@@ -24,14 +24,5 @@ is "$(metric high drift)" "<" 0.5 || bad "lateral drift $(metric high drift) m >
 run low human_step.sps --set t_ss=20s --set experiment.duration=40s --set "kp=800N*m/rad" --set "kd=5N*m*s/rad"
 [ "$(outcome low)" = fell ] || bad "low gains: $(outcome low), not a fall"
 
-n=0
-while read -r name rest; do
-  [[ -z "$name" || "$name" == \#* ]] && continue
-  rest=${rest%%#*}
-  n=$((n + 1))
-  sets=()
-  for kv in $rest; do sets+=(--set "$kv"); done
-  "$exe" check scenes/human_step.sps "${sets[@]}" >"$tmp/check.out" 2>&1 || bad "step_styles.txt $name: $(head -3 "$tmp/check.out")"
-done < scenes/training/step_styles.txt
-[ "$n" -eq 26 ] || bad "step_styles.txt has $n walks, not 26"
+check_styles human_step.sps scenes/training/step_styles.txt 26
 exit $fail

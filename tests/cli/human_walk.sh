@@ -20,14 +20,5 @@ if [ "$(outcome low)" = completed ]; then
     bad "low gains completed with RMSE $(metric low rmse) rad < 2 x $(metric high rmse)"
 fi
 
-n=0
-while read -r name rest; do
-  [[ -z "$name" || "$name" == \#* ]] && continue
-  rest=${rest%%#*}
-  n=$((n + 1))
-  sets=()
-  for kv in $rest; do sets+=(--set "$kv"); done
-  "$exe" check scenes/human_walk.sps "${sets[@]}" >"$tmp/check.out" 2>&1 || bad "human_styles.txt $name: $(head -3 "$tmp/check.out")"
-done < scenes/training/human_styles.txt
-[ "$n" -eq 26 ] || bad "human_styles.txt has $n walks, not 26"
+check_styles human_walk.sps scenes/training/human_styles.txt 26
 exit $fail

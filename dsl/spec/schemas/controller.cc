@@ -43,6 +43,27 @@ void append_balance_params(NodeSchema* s) {
     s->params.push_back(std::move(p));
 }
 
+// A walking pattern's phase source (controllers/walking/walker_phase.h), shared by sine_walker
+// and lipm_walker; omega's default and meaning are the kind's.
+void append_walker_phase_params(NodeSchema* s, double omega, const std::string& omega_doc) {
+  for (ParamSchema p : {name_param("phase", Value::Kind::Signal, false, "the controller phase (an oscillator coupled to the CoP phase)"),
+                        name_param("cop_phase", Value::Kind::Signal, false, "instead of phase: the CoP phase the node's own oscillator couples to"),
+                        number("omega", dims::frequency, omega, omega_doc),
+                        number("k_r", dims::frequency, 0.0, "own oscillator: CoP coupling gain [1/s]"),
+                        number("cop_offset", dims::none, 0.0, "own oscillator: locked phase difference cop_phase - phase [rad]"),
+                        number("initial_phase", dims::none, 0.0, "own oscillator: phase at t = 0 [rad]")})
+    s->params.push_back(std::move(p));
+}
+
+// The four ramps of a walking pattern (sine_pattern.h's Ramp): posture, sway, step, walk.
+void append_walker_ramps(NodeSchema* s) {
+  for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
+                                   std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
+    s->params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
+    s->params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
+  }
+}
+
 NodeSchema sine_walker_schema() {
   NodeSchema s;
   s.kind = "sine_walker";
@@ -50,12 +71,6 @@ NodeSchema sine_walker_schema() {
   s.doc = "Sinusoidal walking pattern (Morimoto et al. 2008) of a phase signal: joint targets y for a pd node";
   s.params = {
       name_param("body", Value::Kind::String, true, "the body whose joints are driven"),
-      name_param("phase", Value::Kind::Signal, false, "the controller phase (an oscillator coupled to the CoP phase)"),
-      name_param("cop_phase", Value::Kind::Signal, false, "instead of phase: the CoP phase the node's own oscillator couples to"),
-      number("omega", dims::frequency, 2 * 3.141592653589793, "own oscillator: natural frequency [rad/s]"),
-      number("k_r", dims::frequency, 0.0, "own oscillator: CoP coupling gain [1/s]"),
-      number("cop_offset", dims::none, 0.0, "own oscillator: locked phase difference cop_phase - phase [rad]"),
-      number("initial_phase", dims::none, 0.0, "own oscillator: phase at t = 0 [rad]"),
       number("roll_amplitude", dims::none, 0.0, "lateral sway: hip roll +A sin(phi), ankle roll -A sin(phi)"),
       number("lift_amplitude", dims::none, 0.0, "foot lift in the leg's half-wave (hip -A, knee +2A, ankle -A)"),
       number("step_amplitude", dims::none, 0.0, "hip pitch swing +-A cos(phi), the ankle compensating"),
@@ -73,12 +88,9 @@ NodeSchema sine_walker_schema() {
       number("elbow_bias", dims::none, 0.0, "elbow angle"),
       number("lift_threshold", dims::none, 0.0, "a leg lifts while +-sin(phi + lift_offset) exceeds it (0: the whole half-wave)"),
   };
+  append_walker_phase_params(&s, 2 * 3.141592653589793, "own oscillator: natural frequency [rad/s]");
   append_balance_params(&s);
-  for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
-                                   std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
-    s.params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
-    s.params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
-  }
+  append_walker_ramps(&s);
   s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
                {"pattern", -1, "y without the balance feedback: the pattern of the phase alone [rad]"},
                {"phase", 1, "the controller phase used [rad]"}};
@@ -92,12 +104,6 @@ NodeSchema lipm_walker_schema() {
   s.doc = "Stepping pattern (footprints, LIPM centre of mass over a ZMP reference, leg inverse kinematics) of a phase: joint targets y for a pd node";
   s.params = {
       name_param("body", Value::Kind::String, true, "the body whose joints are driven"),
-      name_param("phase", Value::Kind::Signal, false, "the controller phase (an oscillator coupled to the CoP phase)"),
-      name_param("cop_phase", Value::Kind::Signal, false, "instead of phase: the CoP phase the node's own oscillator couples to"),
-      number("omega", dims::frequency, 4.2, "cycle frequency: the own oscillator's and the LIPM solution's [rad/s]"),
-      number("k_r", dims::frequency, 0.0, "own oscillator: CoP coupling gain [1/s]"),
-      number("cop_offset", dims::none, 0.0, "own oscillator: locked phase difference cop_phase - phase [rad]"),
-      number("initial_phase", dims::none, 0.0, "own oscillator: phase at t = 0 [rad]"),
       number("step_length", dims::length, 0.3, "distance between successive footprints [m]"),
       number("step_width", dims::length, 0.17, "lateral distance between the feet's ankles [m]"),
       number("pelvis_height", dims::length, 0.78, "hip joints above the ground [m]"),
@@ -136,12 +142,9 @@ NodeSchema lipm_walker_schema() {
       number("swing_level", dims::none, 0.0, "share of the base roll and pitch a swing leg's hips take out of its foot's path (1: all)"),
       bool_param("balance_stance_only", false, "ankle strategy on stance legs only (default false: both ankles, as sine_walker)"),
   };
+  append_walker_phase_params(&s, 4.2, "cycle frequency: the own oscillator's and the LIPM solution's [rad/s]");
   append_balance_params(&s);
-  for (auto [what, start, ramp] : {std::tuple{"posture", 0.0, 1.0}, std::tuple{"sway", 5.0, 3.0},
-                                   std::tuple{"step", 10.0, 3.0}, std::tuple{"walk", 20.0, 3.0}}) {
-    s.params.push_back(number(std::string(what) + "_start", dims::time, start, std::string("when the ") + what + " starts"));
-    s.params.push_back(number(std::string(what) + "_ramp", dims::time, ramp, std::string("how long the ") + what + " ramps in"));
-  }
+  append_walker_ramps(&s);
   s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
                {"pattern", -1, "y without the feedbacks: the pattern of the phase alone [rad]"},
                {"phase", 1, "the controller phase used [rad]"},
