@@ -61,33 +61,45 @@ LipmPattern::LipmPattern(const LipmGaitParams& p, const LegGeometry& g, double g
   // The three ZMP references over a cycle (right foot u = s, left foot u = s + 1/2): per metre
   // of step length (feet positions), per metre of heel-to-toe shift, per metre of lateral
   // amplitude (+1 on the left foot).
+  // The three at cycle fraction s:
+  auto zmp = [&](double s, double* zl, double* zs, double* zy) {
+    const double xr = foot_x_unit(s), xl = foot_x_unit(s + 0.5);
+    auto cross = [&](double q, double trail_x, double lead_x, double trail_y, double lead_y) {
+      *zl = (1 - q) * trail_x + q * lead_x;
+      *zs = (1 - q) * 0.5 - q * 0.5;
+      *zy = (1 - q) * trail_y + q * lead_y;
+    };
+    auto single = [&](double q, double x, double y) {
+      *zl = x;
+      *zs = q - 0.5;
+      *zy = y;
+    };
+    if (s < d) cross(s / d, xl, xr, 1.0, -1.0);
+    else if (s < 0.5) single((s - d) / (0.5 - d), xr, -1.0);
+    else if (s < 0.5 + d) cross((s - 0.5) / d, xr, xl, -1.0, 1.0);
+    else single((s - 0.5 - d) / (0.5 - d), xl, 1.0);
+  };
+  // Sample n (at s = n / N) is the mean of the references a quarter sample either side of it,
+  // so that a switch that falls on a sample is seen there and not half a sample early.
   std::vector<double> zl(kSamples), zs(kSamples), zy(kSamples);
   for (int n = 0; n < kSamples; ++n) {
-    const double s = double(n) / kSamples;
-    const double xr = foot_x_unit(s), xl = foot_x_unit(s + 0.5);
-    auto cross = [&](double q, double trail_x, double lead_x, double trail_y, double lead_y, int k) {
-      zl[k] = (1 - q) * trail_x + q * lead_x;
-      zs[k] = (1 - q) * 0.5 - q * 0.5;
-      zy[k] = (1 - q) * trail_y + q * lead_y;
-    };
-    auto single = [&](double q, double x, double y, int k) {
-      zl[k] = x;
-      zs[k] = q - 0.5;
-      zy[k] = y;
-    };
-    if (s < d) cross(s / d, xl, xr, 1.0, -1.0, n);
-    else if (s < 0.5) single((s - d) / (0.5 - d), xr, -1.0, n);
-    else if (s < 0.5 + d) cross((s - 0.5) / d, xr, xl, -1.0, 1.0, n);
-    else single((s - 0.5 - d) / (0.5 - d), xl, 1.0, n);
+    double l0, s0, y0, l1, s1, y1;
+    zmp(frac((n - 0.25) / kSamples), &l0, &s0, &y0);
+    zmp(frac((n + 0.25) / kSamples), &l1, &s1, &y1);
+    zl[n] = 0.5 * (l0 + l1);
+    zs[n] = 0.5 * (s0 + s1);
+    zy[n] = 0.5 * (y0 + y1);
   }
   // Periodic LIPM solution x'' = w0^2 (x - p): harmonic k of p (frequency k omega) passed with
   // w0^2 / (w0^2 + (k omega)^2); the rate per rad of phase is i k times the harmonic.
   const double w02 = gravity / std::max(p_.com_height, 1e-3);
+  std::vector<std::complex<double>> twiddle(kSamples);  // e^(2 pi i m / N)
+  for (int m = 0; m < kSamples; ++m) twiddle[m] = std::polar(1.0, 2.0 * M_PI * m / kSamples);
   auto solve = [&](const std::vector<double>& z, Table* out) {
     std::vector<std::complex<double>> c(kSamples / 2 + 1);
     for (int k = 0; k <= kSamples / 2; ++k) {
       std::complex<double> sum = 0.0;
-      for (int n = 0; n < kSamples; ++n) sum += z[n] * std::polar(1.0, -2.0 * M_PI * k * n / kSamples);
+      for (int n = 0; n < kSamples; ++n) sum += z[n] * std::conj(twiddle[(k * n) % kSamples]);
       const double gain = w02 / (w02 + std::pow(k * p_.omega, 2));
       c[k] = sum / double(kSamples) * gain * ((k == 0 || k == kSamples / 2) ? 1.0 : 2.0);
     }
@@ -95,7 +107,7 @@ LipmPattern::LipmPattern(const LipmGaitParams& p, const LegGeometry& g, double g
     out->dv.assign(kSamples, 0.0);
     for (int n = 0; n < kSamples; ++n) {
       for (int k = 0; k <= kSamples / 2; ++k) {
-        const std::complex<double> e = c[k] * std::polar(1.0, 2.0 * M_PI * k * n / kSamples);
+        const std::complex<double> e = c[k] * twiddle[(k * n) % kSamples];
         out->v[n] += e.real();
         out->dv[n] += (std::complex<double>(0.0, k) * e).real();
       }
