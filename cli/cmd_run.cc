@@ -25,6 +25,7 @@ struct RunOptions {
   bool array_task = false;  ///< --array-task: the points of Slurm array task $SLURM_ARRAY_TASK_ID
   long per_task = 1;        ///< --per-task P: points per array task
   bool collect = false;     ///< --collect: run nothing, write sweep.json/csv of what is there
+  RunIntoOptions run;       ///< --format, --flush-every
 };
 
 int usage_error(const std::string& msg) {
@@ -58,13 +59,14 @@ int run_command(RunOptions o) {
   if (!load_plugins(o.sweep.plugins)) return 2;
   if (o.out.empty()) o.out = "runs/" + std::filesystem::path(o.sweep.file).stem().string();
   if (o.jobs < 1) return usage_error("-j expects a number of processes >= 1");
+  if (!(o.run.flush_every > 0)) return usage_error("--flush-every expects a positive number of seconds");
   if (o.no_sweep) {
     if (o.point >= 0 || o.list_points || o.array_task || o.collect || !o.sweep.sweeps.empty())
       return usage_error("--no-sweep cannot be used with --point, --list-points, --array-task, --collect or --sweep");
     auto first = load_scene_only(o.sweep.file, o.sweep.sets);
     if (!first.scene) return first.exit_code;
     if (!check_writable(o.out, "run")) return 1;
-    return run_into(o.sweep.file, o.sweep.sets, o.out, o.quiet, nullptr);
+    return run_into(o.sweep.file, o.sweep.sets, o.out, o.quiet, nullptr, o.run);
   }
   int code = 0;
   auto grid = build_grid(o.sweep, &code);
@@ -78,7 +80,7 @@ int run_command(RunOptions o) {
       return usage_error(std::string(o.list_points ? "--list-points" : o.point >= 0 ? "--point" : o.collect ? "--collect" : "--array-task") +
                          ": the experiment of " + o.sweep.file + " has no sweep");
     if (!check_writable(o.out, "run")) return 1;
-    return run_into(o.sweep.file, o.sweep.sets, o.out, o.quiet, nullptr);
+    return run_into(o.sweep.file, o.sweep.sets, o.out, o.quiet, nullptr, o.run);
   }
   if (o.list_points) {
     for (const auto& p : grid->points) std::printf("%ld\t%s\t%s/%s\n", p.index, p.name.c_str(), o.out.c_str(), p.dir.c_str());
@@ -115,6 +117,7 @@ int run_command(RunOptions o) {
   eo.force = o.force;
   eo.quiet = o.quiet;
   eo.collect_only = o.collect;
+  eo.run = o.run;
   ExecResult r = execute(o.sweep, *grid, which, eo);
   bool wrote = false;
   if (whole) {
@@ -154,6 +157,10 @@ void add_run_command(CLI::App& app, int* exit_code) {
   sub->add_flag("--collect", opts->collect,
                 "run nothing: write sweep.json and sweep.csv from the points done (the rest: missing)");
   sub->add_flag("--list-points", opts->list_points, "print the sweep's points (index, name, directory) and exit");
+  sub->add_option("--format", opts->run.format, "signals file: csv (signals.csv, the default) or hdf5 (signals.h5)")
+      ->check(CLI::IsMember({"csv", "hdf5"}));
+  sub->add_option("--flush-every", opts->run.flush_every,
+                  "seconds of simulated time between chunks of rows streamed to disk (default 1)");
   sub->callback([opts, exit_code] { *exit_code = run_command(*opts); });
 }
 

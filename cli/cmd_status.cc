@@ -1,8 +1,13 @@
 // stylephase status DIR: the points of the sweep in DIR (its arguments are in DIR/batch.json):
 // done, running, failed, missing and stale ones, time and memory per point, and for a Slurm
 // submission the array tasks to resubmit. Exit 0 when every point is done, 1 otherwise.
+// DIR a single run's directory: whether it is complete, running, interrupted (by a signal) or
+// killed (its manifest still says running and no process holds it), and how many rows of
+// signals.csv are readable. Exit 0 when complete, 1 otherwise.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -10,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/slurm.h"
 #include "cli/sweep.h"
+#include "engine/batch/claim.h"
 #include "engine/io/atomic_file.h"
 
 namespace sp::cli {
@@ -20,10 +26,99 @@ struct StatusOptions {
   bool all = false;
 };
 
+// The readable rows of a streamed signals.csv: complete lines after the header, and the time
+// of the last one (a line cut off by a kill -9 in the middle of a write is not counted).
+struct CsvExtent {
+  long rows = 0;
+  double last_t = 0;
+  bool cut_line = false;
+};
+bool csv_extent(const std::string& path, CsvExtent* e) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  std::vector<char> buf(1 << 20);
+  long lines = 0;
+  char last = '\n';
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+    lines += long(std::count(buf.data(), buf.data() + n, '\n'));
+    last = buf[n - 1];
+  }
+  e->cut_line = last != '\n';
+  e->rows = std::max(0L, lines - 1);
+  // The last complete line: read the file's tail.
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  const long from = std::max(0L, size - 65536);
+  std::fseek(f, from, SEEK_SET);
+  std::string tail(size_t(size - from), '\0');
+  tail.resize(std::fread(tail.data(), 1, tail.size(), f));
+  std::fclose(f);
+  const size_t end = tail.rfind('\n');
+  if (e->rows > 0 && end != std::string::npos) {
+    const size_t start = end == 0 ? 0 : tail.rfind('\n', end - 1);
+    e->last_t = std::strtod(tail.c_str() + (start == std::string::npos ? 0 : start + 1), nullptr);
+  }
+  return true;
+}
+
+int run_status(const StatusOptions& o) {
+  using json = nlohmann::json;
+  std::string text, err;
+  json m;
+  if (!io::read_file(o.dir + "/manifest.json", &text, &err)) return -1;
+  try {
+    m = json::parse(text);
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "stylephase status: error: %s/manifest.json: %s\n", o.dir.c_str(), ex.what());
+    return 2;
+  }
+  const std::string outcome = m.value("outcome", "");
+  const std::string file = m.value("signals_file", "signals.csv");
+  const double duration = m.contains("experiment") ? m["experiment"].value("duration", 0.0) : 0.0;
+  std::string scene;
+  if (m.contains("scene_files") && !m["scene_files"].empty()) scene = m["scene_files"][0].value("path", "");
+  std::printf("%s: a run of %s (%s)\n", o.dir.c_str(), scene.c_str(), file.c_str());
+  std::string holder;
+  const bool held = batch::claimed_by_other(o.dir + "/.claim", &holder);
+  const bool complete = m.value("complete", false);
+  std::string state;
+  if (outcome == "running") state = held ? "running" : "killed";
+  else if (outcome == "interrupted") state = "interrupted";
+  else state = complete ? "complete" : outcome;
+  if (state == "running") {
+    std::printf("  running   in %s\n", holder.c_str());
+  } else if (state == "killed") {
+    std::printf("  killed    the manifest still says running and no process holds the directory: the run was "
+                "killed (kill -9, a crash, the machine stopped) before it finished\n");
+  } else {
+    std::printf("  %-9s %s\n", state.c_str(), m.value("outcome_text", outcome).c_str());
+  }
+  CsvExtent e;
+  if (file == "signals.csv" && csv_extent(o.dir + "/" + file, &e)) {
+    std::printf("  %s: %ld rows readable, t = 0 to %.4f s of %.4f s%s\n", file.c_str(), e.rows, e.last_t, duration,
+                e.cut_line ? " (a last line cut off in the middle is not counted)" : "");
+  } else if (m.contains("progress")) {
+    std::printf("  %s: %ld rows flushed, t = 0 to %.4f s of %.4f s (as of the manifest)\n", file.c_str(),
+                m["progress"].value("rows", 0L), m["progress"].value("t", 0.0), duration);
+  } else {
+    std::printf("  %s: %ld rows\n", file.c_str(), m.value("recorded_rows", 0L));
+  }
+  if (state == "killed" || state == "running")
+    std::printf("  metrics.json: not written yet (it is written when the run ends)\n");
+  else if (!complete)
+    std::printf("  metrics.json: over the windows reached (manifest.json \"metric_windows\" says which are partial)\n");
+  return complete ? 0 : 1;
+}
+
 int status_command(const StatusOptions& o) {
   SweepArgs args;
   long per_task = 1;
   std::string err;
+  if (!std::filesystem::exists(o.dir + "/batch.json") && std::filesystem::exists(o.dir + "/manifest.json")) {
+    const int rc = run_status(o);
+    if (rc >= 0) return rc;
+  }
   if (!read_batch_json(o.dir, &args, &per_task, &err)) {
     std::fprintf(stderr, "stylephase status: error: %s (not a sweep directory written by `run` or `submit`)\n", err.c_str());
     return 2;
@@ -95,9 +190,9 @@ int status_command(const StatusOptions& o) {
 }  // namespace
 
 void add_status_command(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("status", "List the done, running, failed and missing points of a sweep directory");
+  auto* sub = app.add_subcommand("status", "A sweep's done, running, failed and missing points; a run's progress");
   auto o = std::make_shared<StatusOptions>();
-  sub->add_option("dir", o->dir, "sweep directory (run -o DIR or submit -o DIR)")->required();
+  sub->add_option("dir", o->dir, "sweep or run directory (run -o DIR or submit -o DIR)")->required();
   sub->add_flag("--all", o->all, "list every point of each kind");
   sub->callback([o, exit_code] { *exit_code = status_command(*o); });
 }

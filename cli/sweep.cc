@@ -148,7 +148,7 @@ volatile sig_atomic_t g_signal = 0;
 void on_parent_signal(int s) { g_signal = s; }
 void on_child_signal(int s) {
   g_signal = s;
-  run::request_stop();
+  run::request_stop(s);
 }
 
 struct SignalScope {
@@ -283,14 +283,14 @@ void trim_error(batch::PointRecord& r) {
 
 // A point's process: the run, its record, a clean end on SIGTERM (and when the parent dies).
 [[noreturn]] void child_main(const SweepArgs& args, const GridPoint& p, const std::string& pdir, pid_t parent,
-                             const std::vector<int>& other_fds) {
+                             const std::vector<int>& other_fds, const RunIntoOptions& run_options) {
   SignalScope sig(on_child_signal);
   if (g_signal) run::request_stop();  // a signal that came between fork() and here
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(128 + SIGTERM);
   for (int fd : other_fds) ::close(fd);
   batch::PointRecord rec = blank_record(p);
-  int rc = run_into(args.file, p.sets, pdir, true, &rec);
+  int rc = run_into(args.file, p.sets, pdir, true, &rec, run_options);
   std::fflush(stdout);
   std::fflush(stderr);
   ::_exit(rc);
@@ -440,8 +440,12 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
 }
 
 int run_into(const std::string& file, const std::vector<std::string>& sets, const std::string& dir, bool quiet,
-             batch::PointRecord* record) {
+             batch::PointRecord* record, const RunIntoOptions& options) {
   const auto t0 = Clock::now();
+  // A single run stops at the end of a step on SIGTERM, SIGINT or SIGHUP and writes what it has
+  // (a sweep point's process has its own handler: child_main).
+  std::optional<SignalScope> single_signals;
+  if (!record) single_signals.emplace(on_child_signal);
   std::string errors;
   auto finish = [&](int rc) {
     if (!record) return rc;
@@ -457,6 +461,14 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
     }
     return rc;
   };
+  auto failed = [&](const std::string& why, int rc) {
+    std::fprintf(stderr, "stylephase run: error: %s\n", why.c_str());
+    if (record) {
+      record->outcome = "failed";
+      record->error = why;
+    }
+    return finish(rc);
+  };
   auto loaded = load_and_compile(file, sets, &errors);
   if (!loaded.model) {
     if (record) {
@@ -466,17 +478,20 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
     return finish(loaded.exit_code ? loaded.exit_code : 1);
   }
   const run::Model& model = *loaded.model;
-  if (const std::string refusal = run::overwritten_input(dir, model.scene); !refusal.empty()) {   // before the run
-    std::fprintf(stderr, "stylephase run: error: %s\n", refusal.c_str());
-    if (record) {
-      record->outcome = "failed";
-      record->error = refusal;
-    }
-    return finish(1);
+  if (const std::string refusal = run::overwritten_input(dir, model.scene); !refusal.empty())   // before the run
+    return failed(refusal, 1);
+  // One process writes a run directory at a time (a sweep's point directories are claimed by
+  // the sweep); the claim also tells `status` whether a run that says "running" still is.
+  batch::Claim claim;
+  if (!record) {
+    std::string holder, err;
+    if (!io::make_dirs(dir, &err)) return failed(err, 1);
+    if (!claim.take(dir + "/.claim", batch::claimant_text(), &holder, &err))
+      return failed(holder.empty() ? err : dir + " is being written by another run (" + holder + ")", 1);
   }
-  run::State state = run::make_state(model);
-  io::Recorder rec = run::make_recorder(model);
-  run::RunResult result = run::run(model, state, rec);
+  run::StreamOptions so;
+  so.format = options.format == "hdf5" ? run::RecordFormat::Hdf5 : run::RecordFormat::Csv;
+  so.flush_every = options.flush_every;
   run::RunInfo info;
   info.versions = {{"stylephase", STYLEPHASE_VERSION},
                    {"bullet", STYLEPHASE_BULLET_VERSION},
@@ -485,17 +500,20 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
                    {"eigen", STYLEPHASE_EIGEN_VERSION}};
   info.command_line = {"stylephase", "run", file};
   for (const auto& s : sets) info.command_line.push_back("--set=" + s);
+  if (options.format != "csv") info.command_line.push_back("--format=" + options.format);
+  run::State state = run::make_state(model);
+  io::Recorder rec = run::make_recorder(model);
+  run::RunWriter writer(model, info);
   std::string err;
-  if (!run::write_run_dir(dir, model, rec, result, info, &err)) {
-    std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
-    if (record) {
-      record->outcome = "failed";
-      record->error = err;
-    }
-    return finish(1);
-  }
-  const bool interrupted = run::stop_requested() && result.outcome.kind == run::Outcome::Kind::Error;
-  if (!quiet && !result.outcome.complete() && !interrupted) {   // the failure is printed once, below
+  if (!writer.begin(dir, rec, so, &err)) return failed(err, 1);
+  run::RunResult result = run::run(model, state, rec);
+  if (!writer.finish(rec, result, &err)) return failed(err, 1);
+  const bool interrupted = result.outcome.kind == run::Outcome::Kind::Interrupted;
+  const int sig = result.outcome.signal ? result.outcome.signal : int(g_signal ? g_signal : SIGTERM);
+  if (interrupted && !record) {   // also with -q: the run did not finish
+    std::fprintf(stderr, "%s: %s; wrote the %zu rows up to then, the metrics over the windows reached and a manifest "
+                 "saying complete: false to %s\n", file.c_str(), result.outcome.describe().c_str(), rec.rows(), dir.c_str());
+  } else if (!quiet && !result.outcome.complete() && !interrupted) {   // the failure is printed once, below
     std::printf("%s: the incomplete run is in %s\n", file.c_str(), dir.c_str());
   } else if (!quiet) {
     const double sim = state.t;
@@ -514,7 +532,7 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
     record->complete = result.outcome.complete();
     if (interrupted) {
       char b[96];
-      std::snprintf(b, sizeof b, "interrupted at %.3f s by signal %d", state.t, int(g_signal ? g_signal : SIGTERM));
+      std::snprintf(b, sizeof b, "interrupted at %.3f s by signal %d", state.t, sig);
       record->error = b;
     } else if (!result.outcome.complete()) {
       record->error = result.outcome.describe();
@@ -523,7 +541,7 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
       record->metrics.emplace_back(m.name, m.defined && std::isfinite(m.value) ? std::optional<double>(m.value)
                                                                                : std::nullopt);
   }
-  if (interrupted) return finish(128 + int(g_signal ? g_signal : SIGTERM));
+  if (interrupted) return finish(128 + sig);
   if (!result.outcome.complete()) print_run_failure(result.outcome);
   return finish(result.outcome.complete() ? 0 : 1);
 }
@@ -633,7 +651,7 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
       progress.finished("failed", -1);
       return false;
     }
-    if (pid == 0) child_main(args, p, pdir, self, other_fds);
+    if (pid == 0) child_main(args, p, pdir, self, other_fds, o.run);
     active.push_back({pid, i, std::move(claim), Clock::now()});
     if (o.jobs == 1 || which.size() == 1) progress.line(point_label(i) + ": started");
     return true;

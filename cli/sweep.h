@@ -54,12 +54,19 @@ const std::string& build_id();
 /// Creates `dir` and checks that a file can be written there; prints the error otherwise.
 bool check_writable(const std::string& dir, const char* command);
 
+/// How a run writes its directory (docs/long-runs.md).
+struct RunIntoOptions {
+  std::string format = "csv";   ///< "csv" or "hdf5"
+  double flush_every = 1.0;     ///< [s] simulated time per streamed chunk of rows
+};
+
 struct ExecOptions {
   std::string out;           ///< the sweep directory
   int jobs = 1;              ///< points run at once
   bool force = false;        ///< rerun points even when a matching result exists
   bool quiet = false;        ///< no progress, errors only
   bool collect_only = false; ///< run nothing: records of what is there (running / absent: missing)
+  RunIntoOptions run;        ///< how each point writes its directory
 };
 
 struct ExecResult {
@@ -87,9 +94,11 @@ bool write_sweep_records(const std::string& out, const Grid& grid, const std::ve
 bool write_batch_json(const std::string& out, const SweepArgs& args, long per_task);
 bool read_batch_json(const std::string& out, SweepArgs* args, long* per_task, std::string* error);
 
-/// One run of FILE with SETS into DIR (the run directory files, then, when `record` is given,
-/// DIR/point.json). Returns the exit status (0 completed or fell).
+/// One run of FILE with SETS into DIR (the run directory files, streamed as the run goes, then,
+/// when `record` is given, DIR/point.json). Without `record` (a single `stylephase run`) it
+/// claims DIR and stops cleanly on SIGTERM, SIGINT and SIGHUP. Returns the exit status (0
+/// completed or fell, 1 failed or diverged, 128+N interrupted by signal N).
 int run_into(const std::string& file, const std::vector<std::string>& sets, const std::string& dir, bool quiet,
-             batch::PointRecord* record);
+             batch::PointRecord* record, const RunIntoOptions& options = {});
 
 }  // namespace sp::cli

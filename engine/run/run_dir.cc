@@ -1,11 +1,13 @@
 #include "engine/run/run_dir.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/report_info.h"
+#include "engine/io/row_sinks.h"
 #include "engine/io/sha256.h"
 
 namespace sp::run {
@@ -19,6 +21,7 @@ const char* outcome_name(Outcome::Kind k) {
     case Outcome::Kind::Fell: return "fell";
     case Outcome::Kind::Diverged: return "diverged";
     case Outcome::Kind::Error: return "error";
+    case Outcome::Kind::Interrupted: return "interrupted";
   }
   return "error";
 }
@@ -48,26 +51,33 @@ std::string overwritten_input(const std::string& dir, const spec::Scene& sc) {
   return {};
 }
 
-bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
-                   const RunResult& result, const RunInfo& info, std::string* error) {
-  if (std::string refusal = overwritten_input(dir, model.scene); !refusal.empty()) {
-    if (error) *error = std::move(refusal);
-    return false;
-  }
-  if (!io::make_dirs(dir, error)) return false;
-  if (!io::write_file_atomic(dir + "/signals.csv", recorder.csv(), error)) return false;
+namespace {
 
-  json metrics = json::object();
-  for (const auto& m : result.metrics) metrics[m.name] = m.defined ? number_or_null(m.value) : json(nullptr);
-  if (!io::write_file_atomic(dir + "/metrics.json", metrics.dump(2) + "\n", error)) return false;
-
+// The manifest. `result` null: the run is still going (or was killed): outcome "running",
+// complete false and `progress`.
+json manifest_json(const Model& model, const std::vector<io::Recorder::Column>& columns, const RunInfo& info,
+                   const RunResult* result, size_t rows, RecordFormat format, const json& progress) {
   const spec::Scene& sc = model.scene;
   json manifest;
   manifest["format"] = "stylephase-run/1";
-  manifest["outcome"] = outcome_name(result.outcome.kind);
-  manifest["outcome_text"] = result.outcome.describe();
-  if (result.outcome.kind != Outcome::Kind::Completed) manifest["stopped_at"] = result.outcome.t;
-  manifest["complete"] = result.outcome.complete();
+  if (result) {
+    manifest["outcome"] = outcome_name(result->outcome.kind);
+    manifest["outcome_text"] = result->outcome.describe();
+    if (result->outcome.kind != Outcome::Kind::Completed) manifest["stopped_at"] = result->outcome.t;
+    if (result->outcome.kind == Outcome::Kind::Interrupted && result->outcome.signal)
+      manifest["stop_signal"] = result->outcome.signal;
+    manifest["complete"] = result->outcome.complete();
+  } else {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "incomplete: the run had reached %.4f s of %.4f s (%zu rows in %s) when this was written; "
+                  "`stylephase status` tells whether it is still running",
+                  progress.value("t", 0.0), sc.experiment.duration, rows, signals_file_name(format));
+    manifest["outcome"] = "running";
+    manifest["outcome_text"] = b;
+    manifest["complete"] = false;
+    manifest["progress"] = progress;
+  }
   json files = json::array();
   for (const auto& f : sc.files)
     files.push_back({{"path", f.path}, {"sha256", f.sha256.empty() ? io::sha256_file(f.path) : f.sha256}});
@@ -79,19 +89,22 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
                             {"seed", sc.experiment.seed}};
   manifest["parameters"] = sc.parameters;
   manifest["overrides"] = sc.overrides;
-  manifest["recorded_rows"] = recorder.rows();
-  // Why a metric may be null in metrics.json: its window (docs/language.md, "The experiment").
-  json windows = json::object();
-  for (size_t i = 0; i < result.metrics.size() && i < model.metrics.size(); ++i) {
-    const MetricValue& v = result.metrics[i];
-    const CompiledMetric& m = model.metrics[i];
-    windows[v.name] = {{"reducer", m.reducer},
-                       {"from", m.from},
-                       {"to", number_or_null(m.to)},
-                       {"window", MetricValue::window_name(v.window)},
-                       {"samples", v.samples}};
+  manifest["recorded_rows"] = rows;
+  manifest["signals_file"] = signals_file_name(format);
+  if (result) {
+    // Why a metric may be null in metrics.json: its window (docs/language.md, "The experiment").
+    json windows = json::object();
+    for (size_t i = 0; i < result->metrics.size() && i < model.metrics.size(); ++i) {
+      const MetricValue& v = result->metrics[i];
+      const CompiledMetric& m = model.metrics[i];
+      windows[v.name] = {{"reducer", m.reducer},
+                         {"from", m.from},
+                         {"to", number_or_null(m.to)},
+                         {"window", MetricValue::window_name(v.window)},
+                         {"samples", v.samples}};
+    }
+    manifest["metric_windows"] = windows;
   }
-  manifest["metric_windows"] = windows;
   // The bodies' link trees, so that reports can draw recorded link positions.
   json bodies = json::array();
   for (const auto& b : sc.bodies) {
@@ -101,12 +114,127 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
     bodies.push_back({{"name", b.name}, {"links", links}});
   }
   manifest["bodies"] = bodies;
-  manifest["report"] = io::report_info(sc, recorder.columns());   // figures, events, units (docs/report.md)
+  manifest["report"] = io::report_info(sc, columns);   // figures, events, units (docs/report.md)
   manifest["versions"] = info.versions;
   manifest["command_line"] = info.command_line;
   // The only field that differs between two runs of the same scene, seed and build.
-  manifest["wall_time_s"] = result.wall_time;
+  if (result) manifest["wall_time_s"] = result->wall_time;
+  return manifest;
+}
+
+// Rows per streamed chunk: one flush interval of recorded rows.
+size_t chunk_rows(const Model& model, double flush_every) {
+  const double every = model.step * double(std::max(1L, long(model.record_stride)));
+  return size_t(std::max(1.0, std::round(flush_every / every)));
+}
+
+std::unique_ptr<io::RowSink> open_sink(const std::string& path, RecordFormat format, const Model& model,
+                                      const std::vector<io::Recorder::Column>& columns, size_t chunk,
+                                      std::string* error) {
+#ifdef STYLEPHASE_HAVE_HDF5
+  if (format == RecordFormat::Hdf5) {
+    const json units = io::report_info(model.scene, columns).value("units", json::object());
+    std::vector<std::string> u;
+    for (const auto& c : columns) u.push_back(units.value(c.name, ""));
+    return io::open_hdf5_sink(path, columns, u, chunk, error);
+  }
+#else
+  (void)model;
+  (void)format;
+  (void)chunk;
+#endif
+  return io::open_csv_sink(path, columns, error);
+}
+
+std::string metrics_text(const RunResult& result) {
+  json metrics = json::object();
+  for (const auto& m : result.metrics) metrics[m.name] = m.defined ? number_or_null(m.value) : json(nullptr);
+  return metrics.dump(2) + "\n";
+}
+
+}  // namespace
+
+bool format_available(RecordFormat f) {
+#ifdef STYLEPHASE_HAVE_HDF5
+  return true;
+#else
+  return f == RecordFormat::Csv;
+#endif
+}
+
+const char* signals_file_name(RecordFormat f) { return f == RecordFormat::Hdf5 ? "signals.h5" : "signals.csv"; }
+
+bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
+                   const RunResult& result, const RunInfo& info, std::string* error) {
+  if (std::string refusal = overwritten_input(dir, model.scene); !refusal.empty()) {
+    if (error) *error = std::move(refusal);
+    return false;
+  }
+  if (!io::make_dirs(dir, error)) return false;
+  if (!io::write_file_atomic(dir + "/signals.csv", recorder.csv(), error)) return false;
+  if (!io::write_file_atomic(dir + "/metrics.json", metrics_text(result), error)) return false;
+  const json manifest = manifest_json(model, recorder.columns(), info, &result, recorder.rows(), RecordFormat::Csv, {});
   return io::write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n", error);
+}
+
+bool RunWriter::begin(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, std::string* error) {
+  if (std::string refusal = overwritten_input(dir, model_.scene); !refusal.empty()) {
+    *error = std::move(refusal);
+    return false;
+  }
+  if (!format_available(options.format)) {
+    *error = std::string("this build of stylephase cannot write ") + signals_file_name(options.format) +
+             " (it was built without HDF5)";
+    return false;
+  }
+  dir_ = dir;
+  options_ = options;
+  recorder_ = &recorder;
+  started_ = std::chrono::steady_clock::now();
+  if (!io::make_dirs(dir, error)) return false;
+  // First the manifest that says "running": from here on the directory is never taken for a
+  // finished run, whatever it held before.
+  const json manifest = manifest_json(model_, recorder.columns(), info_, nullptr, 0, options.format,
+                                      json{{"t", 0.0}, {"rows", 0}, {"wall_s", 0.0}});
+  if (!io::write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n", error)) return false;
+  last_progress_ = std::chrono::steady_clock::now();
+  for (const char* stale : {"metrics.json", "signals.csv", "signals.h5"}) std::filesystem::remove(dir + "/" + stale);
+  const size_t chunk = chunk_rows(model_, options.flush_every);
+  std::unique_ptr<io::RowSink> sink = open_sink(dir + "/" + signals_file_name(options.format), options.format,
+                                                model_, recorder.columns(), chunk, error);
+  if (!sink) return false;
+  recorder.stream_to(std::move(sink), chunk,
+                     [this](size_t rows, double t) { progress(rows, t, false); });
+  return true;
+}
+
+void RunWriter::progress(size_t rows, double t, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_progress_ < std::chrono::duration<double>(options_.progress_every)) return;
+  last_progress_ = now;
+  const double wall = std::chrono::duration<double>(now - started_).count();
+  const json manifest = manifest_json(model_, recorder_->columns(), info_, nullptr, rows, options_.format,
+                                      json{{"t", t}, {"rows", rows}, {"wall_s", wall}});
+  std::string err;   // a failure here shows in the next write of the rows, which stops the run
+  io::write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n", &err);
+}
+
+bool RunWriter::finish(io::Recorder& recorder, const RunResult& result, std::string* error) {
+  if (!recorder.finish()) {
+    // The rows could not all be written (a full disk, say): the manifest says so, if it can.
+    *error = recorder.error();
+    RunResult failed = result;
+    if (failed.outcome.kind != Outcome::Kind::Error)
+      failed.outcome = {Outcome::Kind::Error, recorder.last_time(), recorder.error(), {}};
+    const json manifest = manifest_json(model_, recorder.columns(), info_, &failed, recorder.flushed_rows(),
+                                        options_.format, {});
+    std::string ignored;
+    io::write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n", &ignored);
+    return false;
+  }
+  if (!io::write_file_atomic(dir_ + "/metrics.json", metrics_text(result), error)) return false;
+  const json manifest = manifest_json(model_, recorder.columns(), info_, &result, recorder.rows(), options_.format, {});
+  return io::write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n", error);
 }
 
 }  // namespace sp::run

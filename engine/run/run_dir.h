@@ -1,9 +1,17 @@
-// The run directory: signals.csv, metrics.json and manifest.json, each written under a
-// temporary name and renamed when complete; the manifest is written last, so a directory
-// with a manifest is a finished run (its "complete" field says whether the data covers the
-// whole experiment).
+// The run directory: signals.csv (or signals.h5), metrics.json and manifest.json.
+//
+// A streamed run (RunWriter) writes manifest.json first, saying "outcome": "running" and
+// "complete": false with how far the run got (rows written, simulated time; rewritten at
+// most once a second of wall time as chunks of rows are flushed), streams the rows into
+// signals.csv as it goes, and at the end writes metrics.json and the final manifest, each
+// under a temporary name and renamed. So the manifest alone says what the directory holds:
+// "complete": true only once the data covers the whole experiment; a run stopped by a signal
+// says "interrupted at t by signal N"; a run killed outright still says "running", and its
+// rows are readable up to the last flushed chunk (`stylephase status DIR` tells the two apart).
+// write_run_dir writes a run held in memory the same way, all at the end.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <string>
 
@@ -21,9 +29,44 @@ struct RunInfo {
 /// node's parameters) that writing the run directory `dir` would replace, and with which file.
 std::string overwritten_input(const std::string& dir, const spec::Scene& scene);
 
-/// Writes the run directory. Returns false and *error naming the file on failure; refuses
-/// (before writing anything) when it would replace an input (overwritten_input).
+/// Writes the run directory of a run recorded in memory. Returns false and *error naming the
+/// file on failure; refuses (before writing anything) when it would replace an input.
 bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
                    const RunResult& result, const RunInfo& info, std::string* error);
+
+/// The result files of a run directory, by format.
+enum class RecordFormat { Csv, Hdf5 };
+const char* signals_file_name(RecordFormat f);   ///< "signals.csv", "signals.h5"
+/// Whether this build writes `f` (HDF5 needs the build to have found libhdf5).
+bool format_available(RecordFormat f);
+
+struct StreamOptions {
+  RecordFormat format = RecordFormat::Csv;
+  double flush_every = 1.0;         ///< [s] of simulated time per chunk of rows
+  double progress_every = 1.0;      ///< [s] of wall time between rewrites of the running manifest
+};
+
+/// A run directory written as the run goes.
+class RunWriter {
+ public:
+  RunWriter(const Model& model, RunInfo info) : model_(model), info_(std::move(info)) {}
+  /// Refuses to replace an input, creates `dir`, writes the running manifest, removes the
+  /// result files of an earlier run there, and makes `recorder` stream into the signals file.
+  bool begin(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, std::string* error);
+  /// After run(): flushes and closes the signals file, writes metrics.json and the final
+  /// manifest. False and *error on failure (the manifest then still says "running").
+  bool finish(io::Recorder& recorder, const RunResult& result, std::string* error);
+  const std::string& dir() const { return dir_; }
+
+ private:
+  void progress(size_t rows, double t, bool force);
+  const Model& model_;
+  RunInfo info_;
+  std::string dir_;
+  StreamOptions options_;
+  const io::Recorder* recorder_ = nullptr;
+  std::chrono::steady_clock::time_point last_progress_{};
+  std::chrono::steady_clock::time_point started_{};
+};
 
 }  // namespace sp::run

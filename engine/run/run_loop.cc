@@ -12,7 +12,9 @@ namespace sp::run {
 namespace {
 
 std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "request_stop() is called from signal handlers");
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "request_stop() is called from signal handlers");
 
 // Online reducer of one metric over its time window [from, to]. The run's samples are the
 // states at t_k = k * step, k = 0 .. the last step (the final state, or the state at a fall).
@@ -61,8 +63,16 @@ std::string format_time(double t) {
 
 }  // namespace
 
-void request_stop() { g_stop.store(true, std::memory_order_relaxed); }
+void request_stop(int signal) {
+  if (signal) g_stop_signal.store(signal, std::memory_order_relaxed);
+  g_stop.store(true, std::memory_order_relaxed);
+}
 bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
+int stop_signal() { return g_stop_signal.load(std::memory_order_relaxed); }
+void clear_stop_request() {
+  g_stop.store(false, std::memory_order_relaxed);
+  g_stop_signal.store(0, std::memory_order_relaxed);
+}
 
 std::string Outcome::describe() const {
   switch (kind) {
@@ -72,6 +82,8 @@ std::string Outcome::describe() const {
     case Kind::Diverged:
       return message.rfind("at t = ", 0) == 0 ? "diverged " + message : "diverged at " + format_time(t) + ": " + message;
     case Kind::Error: return "error at " + format_time(t) + ": " + message;
+    case Kind::Interrupted:
+      return "interrupted at " + format_time(t) + (signal ? " by signal " + std::to_string(signal) : " (stop requested)");
   }
   return "error";
 }
@@ -131,7 +143,7 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     state.t = t;
     ctx.t = t;
     if (stop_requested()) {
-      result.outcome = {Outcome::Kind::Error, t, "interrupted (stop requested, e.g. SIGTERM)", {}};
+      result.outcome = {Outcome::Kind::Interrupted, t, "", {}, stop_signal()};
       break;
     }
     // 1. sensors read the physics state; the network's outputs at t are already published.
@@ -141,7 +153,13 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     // 3. pattern generators and controllers compute references and torques at t.
     if (!run_stage(model.controllers)) break;
     // 4. the recorder samples; metrics accumulate; stop rules are checked.
-    if (state.step % model.record_stride == 0) recorder.sample(t, sig);
+    if (state.step % model.record_stride == 0) {
+      recorder.sample(t, sig);
+      if (recorder.failed()) {   // a streamed chunk could not be written (a full disk, say)
+        result.outcome = {Outcome::Kind::Error, t, recorder.error(), {}};
+        break;
+      }
+    }
     bool stopped = false;
     for (size_t i = 0; i < model.stops.size(); ++i) {
       const auto& s = model.stops[i];

@@ -9,13 +9,16 @@
 namespace sp::run {
 
 struct Outcome {
-  enum class Kind { Completed, Fell, Diverged, Error };
+  /// Interrupted: stopped by request_stop() (SIGTERM, SIGINT, SIGHUP) at the end of a step.
+  enum class Kind { Completed, Fell, Diverged, Error, Interrupted };
   Kind kind = Kind::Completed;
-  double t = 0.0;            ///< when it fell / diverged
+  double t = 0.0;            ///< when it fell / diverged / was interrupted
   std::string message;       ///< the stop rule, or what diverged (body, quantity)
   spec::Span span;           ///< scene location of the stop rule or failing element, if known
+  int signal = 0;            ///< Interrupted: the signal that asked for the stop (0: none named)
   bool complete() const { return kind == Kind::Completed || kind == Kind::Fell; }
-  std::string describe() const;   ///< "completed", "fell at 3.2 s (robot.base.height < 0.5 m)", ...
+  /// "completed", "fell at 3.2000 s (robot.base.height < 0.5 m)", "interrupted at 3.2000 s by signal 15", ...
+  std::string describe() const;
 };
 
 struct MetricValue {
@@ -43,10 +46,14 @@ struct RunResult {
 /// `state` is advanced in place; `recorder` receives the recorded rows.
 RunResult run(const Model& model, State& state, io::Recorder& recorder);
 
-/// Asks every run of this process to end at its next step with Kind::Error "interrupted"
-/// (a signal handler may call it: one lock-free atomic store). Used for SIGTERM.
-void request_stop();
+/// Asks every run of this process to end at its next step with Kind::Interrupted (a signal
+/// handler may call it: lock-free atomic stores). Used for SIGTERM, SIGINT and SIGHUP; `signal`
+/// is named in the outcome.
+void request_stop(int signal = 0);
 bool stop_requested();
+int stop_signal();   ///< the signal given to request_stop (0: none)
+/// Forgets a stop request (tests that interrupt a run and then run another).
+void clear_stop_request();
 
 /// The recorder's columns for a model.
 io::Recorder make_recorder(const Model& model);
