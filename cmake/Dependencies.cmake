@@ -9,6 +9,15 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)   # SHA-256 of scene files (dsl/spec/sha256.cc)
 find_package(urdfdom REQUIRED)   # URDF bodies (dsl/urdf/), Debian liburdfdom-dev
+# HDF5 results (signals.h5, engine/io/hdf5_sink.cc): Debian libhdf5-dev, its serial library (the
+# plain "hdf5" pkg-config name may be an MPI build's). Without it, --format hdf5 is refused.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(HDF5_SERIAL QUIET IMPORTED_TARGET hdf5-serial)
+endif()
+if(NOT HDF5_SERIAL_FOUND)
+  message(STATUS "HDF5 (libhdf5-dev) not found: runs write signals.csv only")
+endif()
 
 # Bullet: the double-precision libraries only. BT_USE_DOUBLE_PRECISION must be defined in
 # every translation unit that includes a Bullet header (engine/world/bullet.h checks it).

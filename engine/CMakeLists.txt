@@ -27,6 +27,10 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/report_assets.cc
   DEPENDS ${SP_REPORT_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/EmbedReportAssets.cmake
   COMMENT "Embedding the report's page and JavaScript libraries")
 target_sources(stylephase_engine_core PRIVATE ${PROJECT_BINARY_DIR}/generated/report_assets.cc)
+if(HDF5_SERIAL_FOUND)
+  target_link_libraries(stylephase_engine_core PRIVATE PkgConfig::HDF5_SERIAL)
+  target_compile_definitions(stylephase_engine_core PUBLIC STYLEPHASE_HAVE_HDF5=1)
+endif()
 sp_add_library(stylephase_world DIRS world sensors
   DEPS stylephase_engine_core stylephase_bullet CGAL::CGAL Eigen3::Eigen)
 sp_add_library(stylephase_network DIRS network

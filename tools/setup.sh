@@ -16,6 +16,8 @@ PACKAGES=(
   libgl-dev libopengl-dev
   # URDF bodies (dsl/urdf/): urdfdom and the TinyXML it parses with
   liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
+  # HDF5 results (--format hdf5: signals.h5) and the h5py that tests/cli/long_runs.sh reads them with
+  libhdf5-dev python3-h5py
   # The HTML report: node (npm ci of engine/io/report's uPlot, three.js and playwright-core)
   # and the browser its test drives (tests/cli/report_browser.sh).
   nodejs chromium

@@ -1,0 +1,191 @@
+// signals.h5: the HDF5 row sink (engine/io/row_sinks.h). Built only with HDF5.
+#ifdef STYLEPHASE_HAVE_HDF5
+#include <fcntl.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+
+#include "engine/io/row_sinks.h"
+
+namespace sp::io {
+namespace {
+
+// Writes a 1-D attribute of variable-length UTF-8 strings.
+bool string_attribute(hid_t obj, const char* name, const std::vector<std::string>& values) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  hsize_t n = values.size();
+  hid_t space = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr);
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  hid_t attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  bool ok = attr >= 0 && H5Awrite(attr, type, ptrs.data()) >= 0;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  return ok;
+}
+
+class Hdf5Sink final : public RowSink {
+ public:
+  struct Group {
+    std::string name;
+    std::vector<size_t> cols;   // indices into the recorder's columns
+    hid_t dset = -1;
+  };
+
+  ~Hdf5Sink() override { close_handles(); }
+
+  bool open(const std::string& path, const std::vector<Recorder::Column>& columns,
+            const std::vector<std::string>& units, size_t chunk_rows, std::string* error) {
+    path_ = path;
+    ncols_ = columns.size();
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0) return fail("create", error);
+    std::vector<std::string> names{"t"};
+    std::map<std::string, size_t> index;
+    for (size_t c = 0; c < columns.size(); ++c) {
+      const std::string& n = columns[c].name;
+      names.push_back(n);
+      const auto dot = n.find('.');
+      std::string g = dot == std::string::npos ? "signals" : n.substr(0, dot);
+      if (g == "t") g = "t_";
+      auto [it, fresh] = index.emplace(g, groups_.size());
+      if (fresh) groups_.push_back({g, {}, -1});
+      groups_[it->second].cols.push_back(c);
+    }
+    hid_t root = H5Gopen2(file_, "/", H5P_DEFAULT);
+    bool ok = string_attribute(root, "format", {"stylephase-signals/1"}) && string_attribute(root, "columns", names);
+    H5Gclose(root);
+    if (!ok) return fail("write", error);
+    t_ = make_dataset("t", 1, chunk_rows, error);
+    if (t_ < 0) return false;
+    if (!string_attribute(t_, "units", {"s"})) return fail("write", error);
+    for (auto& g : groups_) {
+      g.dset = make_dataset(g.name, g.cols.size(), chunk_rows, error);
+      if (g.dset < 0) return false;
+      std::vector<std::string> cn, cu;
+      for (size_t c : g.cols) {
+        cn.push_back(columns[c].name);
+        cu.push_back(c < units.size() ? units[c] : "");
+      }
+      if (!string_attribute(g.dset, "columns", cn) || !string_attribute(g.dset, "units", cu)) return fail("write", error);
+    }
+    return flush(error);
+  }
+
+  bool write_rows(std::span<const double> times, std::span<const double> data, std::string* error) override {
+    const hsize_t n = times.size();
+    if (n == 0) return true;
+    if (!append(t_, 1, times.data(), n)) return fail("write", error);
+    for (auto& g : groups_) {
+      const size_t k = g.cols.size();
+      buf_.resize(n * k);
+      for (size_t r = 0; r < n; ++r)
+        for (size_t j = 0; j < k; ++j) buf_[r * k + j] = data[r * ncols_ + g.cols[j]];
+      if (!append(g.dset, k, buf_.data(), n)) return fail("write", error);
+    }
+    rows_ += n;
+    return true;
+  }
+
+  bool flush(std::string* error) override {
+    if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) return fail("write", error);
+    return true;
+  }
+
+  bool close(std::string* error) override {
+    bool ok = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+    ok = close_handles() && ok;
+    if (ok) {   // the data on disk before the manifest says complete
+      int fd = ::open(path_.c_str(), O_RDONLY);
+      ok = fd >= 0 && ::fsync(fd) == 0;
+      if (fd >= 0) ::close(fd);
+    }
+    if (!ok) return fail("write", error);
+    return true;
+  }
+
+  std::string file_name() const override {
+    auto s = path_.rfind('/');
+    return s == std::string::npos ? path_ : path_.substr(s + 1);
+  }
+
+ private:
+  hid_t make_dataset(const std::string& name, size_t k, size_t chunk_rows, std::string* error) {
+    const int rank = k == 1 && name == "t" ? 1 : 2;
+    hsize_t dims[2] = {0, k}, maxdims[2] = {H5S_UNLIMITED, k};
+    // Chunks of whole flush intervals, at most 1 MiB.
+    hsize_t rows = std::clamp<hsize_t>(chunk_rows, 1, std::max<hsize_t>(1, (1u << 20) / (8 * k)));
+    hsize_t chunk[2] = {rows, k};
+    hid_t space = H5Screate_simple(rank, dims, maxdims);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, rank, chunk);
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 4);
+    H5Pset_obj_track_times(dcpl, 0);   // no time stamps: the same rows give the same file
+    hid_t d = H5Dcreate2(file_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    if (d < 0) fail("create a dataset in", error);
+    return d;
+  }
+
+  bool append(hid_t d, size_t k, const double* values, hsize_t n) {
+    const int rank = d == t_ ? 1 : 2;
+    hsize_t size[2] = {rows_ + n, k};
+    if (H5Dset_extent(d, size) < 0) return false;
+    hid_t fs = H5Dget_space(d);
+    hsize_t start[2] = {rows_, 0}, count[2] = {n, k};
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hid_t ms = H5Screate_simple(rank, count, nullptr);
+    const bool ok = H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, values) >= 0;
+    H5Sclose(ms);
+    H5Sclose(fs);
+    return ok;
+  }
+
+  bool close_handles() {
+    bool ok = true;
+    for (auto& g : groups_)
+      if (g.dset >= 0) {
+        ok = H5Dclose(g.dset) >= 0 && ok;
+        g.dset = -1;
+      }
+    if (t_ >= 0) ok = H5Dclose(t_) >= 0 && ok;
+    t_ = -1;
+    if (file_ >= 0) ok = H5Fclose(file_) >= 0 && ok;
+    file_ = -1;
+    return ok;
+  }
+
+  bool fail(const char* what, std::string* error) {
+    *error = std::string("cannot ") + what + " '" + path_ + "' (HDF5" + (errno ? std::string(": ") + std::strerror(errno) : "") + ")";
+    return false;
+  }
+
+  std::string path_;
+  size_t ncols_ = 0;
+  hid_t file_ = -1, t_ = -1;
+  std::vector<Group> groups_;
+  std::vector<double> buf_;
+  hsize_t rows_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<RowSink> open_hdf5_sink(const std::string& path, const std::vector<Recorder::Column>& columns,
+                                        const std::vector<std::string>& units, size_t chunk_rows, std::string* error) {
+  static const bool quiet = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();   // errors: ours
+  (void)quiet;
+  auto s = std::make_unique<Hdf5Sink>();
+  if (!s->open(path, columns, units, chunk_rows, error)) return nullptr;
+  return s;
+}
+
+}  // namespace sp::io
+#endif
