@@ -17,3 +17,4 @@ if(TARGET bench_sweep)
 endif()
 # The closed-loop bench loads scenes as the CLI does (cli/scene_loading.cc).
 target_sources(bench_assist PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)
+target_sources(bench_long_runs PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)

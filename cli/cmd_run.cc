@@ -25,7 +25,8 @@ struct RunOptions {
   bool array_task = false;  ///< --array-task: the points of Slurm array task $SLURM_ARRAY_TASK_ID
   long per_task = 1;        ///< --per-task P: points per array task
   bool collect = false;     ///< --collect: run nothing, write sweep.json/csv of what is there
-  RunIntoOptions run;       ///< --format, --flush-every
+  RunIntoOptions run;       ///< --format, --flush-every, --checkpoint-every
+  std::string resume;       ///< --resume DIR
 };
 
 int usage_error(const std::string& msg) {
@@ -57,6 +58,22 @@ int summarize(const RunOptions& o, const Grid& grid, const ExecResult& r, bool w
 int run_command(RunOptions o) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach logs as they happen
   if (!load_plugins(o.sweep.plugins)) return 2;
+  if (!o.resume.empty()) {   // continue a single run from its last checkpoint (docs/long-runs.md)
+    if (!o.sweep.file.empty() || !o.sweep.sets.empty() || !o.sweep.sweeps.empty() || !o.out.empty())
+      return usage_error("--resume DIR takes the scene, --set list and options from DIR/checkpoint.bin: give no FILE, -o, --set or --sweep");
+    std::string file, err;
+    std::vector<std::string> sets;
+    RunIntoOptions ro;
+    if (!checkpointed_run(o.resume, &file, &sets, &ro, &err)) {
+      std::fprintf(stderr, "stylephase run: error: %s (nothing to resume)\n", err.c_str());
+      return 1;
+    }
+    return run_into(file, sets, o.resume, o.quiet, nullptr, ro);
+  }
+  if (o.sweep.file.empty()) return usage_error("a scene FILE is required (or --resume DIR)");
+  if (o.run.checkpoint_every < 0) return usage_error("--checkpoint-every expects a number of seconds >= 0");
+  if (o.run.checkpoint_every > 0 && o.run.format != "csv")
+    return usage_error("--checkpoint-every: checkpoints are written for runs that write signals.csv (--format csv)");
   if (o.out.empty()) o.out = "runs/" + std::filesystem::path(o.sweep.file).stem().string();
   if (o.jobs < 1) return usage_error("-j expects a number of processes >= 1");
   if (!(o.run.flush_every > 0)) return usage_error("--flush-every expects a positive number of seconds");
@@ -161,6 +178,11 @@ void add_run_command(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"csv", "hdf5"}));
   sub->add_option("--flush-every", opts->run.flush_every,
                   "seconds of simulated time between chunks of rows streamed to disk (default 1)");
+  sub->add_option("--checkpoint-every", opts->run.checkpoint_every,
+                  "save the whole run state to DIR/checkpoint.bin every this many seconds of simulated time "
+                  "(a stopped run saves one anyway); --resume DIR continues from it");
+  sub->add_option("--resume", opts->resume, "continue the run in DIR from its last checkpoint (same scene, same build)");
+  sub->get_option("file")->required(false);
   sub->callback([opts, exit_code] { *exit_code = run_command(*opts); });
 }
 

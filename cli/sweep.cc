@@ -24,6 +24,7 @@
 #include "engine/batch/claim.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/sha256.h"
+#include "engine/run/checkpoint.h"
 #include "engine/run/run_dir.h"
 #include "stylephase_version.h"
 
@@ -129,6 +130,14 @@ std::string point_diagnostics(const dsl::LoadResult& r, const std::vector<Axis>&
     out += dsl::render_diagnostic(d);
   }
   return out;
+}
+
+// What a checkpoint must be resumed with: the same build, scene files (by content) and overrides.
+std::string checkpoint_key(const spec::Scene& scene, const std::vector<std::string>& sets) {
+  json files = json::array();
+  for (const auto& f : scene.files) files.push_back(f.sha256.empty() ? io::sha256_file(f.path) : f.sha256);
+  json j = {{"format", "stylephase-checkpoint/1"}, {"build", build_id()}, {"scene_files", files}, {"overrides", sets}};
+  return io::sha256_hex(j.dump());
 }
 
 std::string inputs_key(const spec::Scene& scene, const std::vector<std::string>& sets,
@@ -505,8 +514,43 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
   io::Recorder rec = run::make_recorder(model);
   run::RunWriter writer(model, info);
   std::string err;
-  if (!writer.begin(dir, rec, so, &err)) return failed(err, 1);
-  run::RunResult result = run::run(model, state, rec);
+  // Checkpoints (CSV runs): every --checkpoint-every of simulated time, and where a signal stops
+  // the run; the header says what run they are of, for --resume.
+  std::string key;   // computed when needed (it hashes the program)
+  run::Checkpoint ck;
+  if (options.resume) {
+    key = checkpoint_key(model.scene, sets);
+    if (!run::read_checkpoint(dir + "/checkpoint.bin", &ck, &err)) return failed(err, 1);
+    if (ck.header.value("key", "") != key)
+      return failed(dir + "/checkpoint.bin: the scene, its imports, the --set list or the build changed since it was "
+                    "saved; run the scene again without --resume", 1);
+    if (ck.state.world.size() != state.world.size() || ck.state.network.size() != state.network.size() ||
+        ck.state.nodes.size() != state.nodes.size() || ck.state.signals.size() != state.signals.size())
+      return failed(dir + "/checkpoint.bin does not fit the compiled scene", 1);
+    state = ck.state;
+    if (!writer.resume(dir, rec, so, ck, &err)) return failed(err, 1);
+    if (!quiet)
+      std::printf("%s: resuming %s at %.4f s (%zu rows kept)\n", file.c_str(), dir.c_str(), state.t, rec.rows());
+  } else if (!writer.begin(dir, rec, so, &err)) {
+    return failed(err, 1);
+  }
+  nlohmann::ordered_json meta = {{"scene", std::filesystem::absolute(file).string()},
+                                 {"sets", sets},
+                                 {"format", options.format},
+                                 {"flush_every", options.flush_every},
+                                 {"checkpoint_every", options.checkpoint_every}};
+  run::RunHooks hooks;
+  if (so.format == run::RecordFormat::Csv) {
+    hooks.checkpoint = [&](const run::State& st, const run::RunProgress& pr, std::string* e) {
+      if (key.empty()) key = checkpoint_key(model.scene, sets);
+      meta["key"] = key;
+      return writer.checkpoint(st, pr, meta, e);
+    };
+    if (options.checkpoint_every > 0)
+      hooks.checkpoint_every = std::max(1L, std::lround(options.checkpoint_every / model.step));
+  }
+  if (options.resume) hooks.resume = &ck.progress;
+  run::RunResult result = run::run(model, state, rec, &hooks);
   if (!writer.finish(rec, result, &err)) return failed(err, 1);
   const bool interrupted = result.outcome.kind == run::Outcome::Kind::Interrupted;
   const int sig = result.outcome.signal ? result.outcome.signal : int(g_signal ? g_signal : SIGTERM);
@@ -544,6 +588,24 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
   if (interrupted) return finish(128 + sig);
   if (!result.outcome.complete()) print_run_failure(result.outcome);
   return finish(result.outcome.complete() ? 0 : 1);
+}
+
+bool checkpointed_run(const std::string& dir, std::string* file, std::vector<std::string>* sets,
+                      RunIntoOptions* options, std::string* error) {
+  run::Checkpoint ck;
+  if (!run::read_checkpoint(dir + "/checkpoint.bin", &ck, error)) return false;
+  try {
+    *file = ck.header.at("scene").get<std::string>();
+    *sets = ck.header.at("sets").get<std::vector<std::string>>();
+    options->format = ck.header.at("format").get<std::string>();
+    options->flush_every = ck.header.at("flush_every").get<double>();
+    options->checkpoint_every = ck.header.at("checkpoint_every").get<double>();
+  } catch (const std::exception& e) {
+    *error = dir + "/checkpoint.bin: " + e.what();
+    return false;
+  }
+  options->resume = true;
+  return true;
 }
 
 PointState point_state(const std::string& out, const GridPoint& p) {

@@ -58,7 +58,14 @@ bool check_writable(const std::string& dir, const char* command);
 struct RunIntoOptions {
   std::string format = "csv";   ///< "csv" or "hdf5"
   double flush_every = 1.0;     ///< [s] simulated time per streamed chunk of rows
+  double checkpoint_every = 0;  ///< [s] simulated time between checkpoints (0: only when interrupted)
+  bool resume = false;          ///< continue the run of DIR from DIR/checkpoint.bin
 };
+
+/// The run a checkpoint in DIR was saved by (for `run --resume DIR`): its scene file, --set
+/// list and options. False and *error when DIR has no readable checkpoint.
+bool checkpointed_run(const std::string& dir, std::string* file, std::vector<std::string>* sets,
+                      RunIntoOptions* options, std::string* error);
 
 struct ExecOptions {
   std::string out;           ///< the sweep directory

@@ -44,7 +44,22 @@ class Hdf5Sink final : public RowSink {
             const std::vector<std::string>& units, size_t chunk_rows, std::string* error) {
     path_ = path;
     ncols_ = columns.size();
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    // Bounded memory whatever the duration: no chunk cache (every write is of whole chunks, but
+    // the last, and goes straight to the file) and a metadata cache of at most 4 MiB (the chunk
+    // index grows with the rows).
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_cache(fapl, 0, 0, 0, 1.0);
+    H5AC_cache_config_t mdc;
+    mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+    if (H5Pget_mdc_config(fapl, &mdc) >= 0) {
+      mdc.set_initial_size = true;
+      mdc.initial_size = 1 << 20;
+      mdc.min_size = 1 << 20;
+      mdc.max_size = 4 << 20;
+      H5Pset_mdc_config(fapl, &mdc);
+    }
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
     if (file_ < 0) return fail("create", error);
     std::vector<std::string> names{"t"};
     std::map<std::string, size_t> index;
@@ -82,11 +97,11 @@ class Hdf5Sink final : public RowSink {
     const hsize_t n = times.size();
     if (n == 0) return true;
     if (!append(t_, 1, times.data(), n)) return fail("write", error);
-    for (auto& g : groups_) {
+    for (auto& g : groups_) {   // column after column: a chunk holds each signal's run of values
       const size_t k = g.cols.size();
       buf_.resize(n * k);
-      for (size_t r = 0; r < n; ++r)
-        for (size_t j = 0; j < k; ++j) buf_[r * k + j] = data[r * ncols_ + g.cols[j]];
+      for (size_t j = 0; j < k; ++j)
+        for (size_t r = 0; r < n; ++r) buf_[j * n + r] = data[r * ncols_ + g.cols[j]];
       if (!append(g.dset, k, buf_.data(), n)) return fail("write", error);
     }
     rows_ += n;
@@ -116,12 +131,14 @@ class Hdf5Sink final : public RowSink {
   }
 
  private:
+  // `t`: (rows); a group's dataset: (columns, rows), so that each signal's values lie together
+  // (they compress better). Chunks of whole flush intervals, at most 1 MiB.
   hid_t make_dataset(const std::string& name, size_t k, size_t chunk_rows, std::string* error) {
-    const int rank = k == 1 && name == "t" ? 1 : 2;
-    hsize_t dims[2] = {0, k}, maxdims[2] = {H5S_UNLIMITED, k};
-    // Chunks of whole flush intervals, at most 1 MiB.
-    hsize_t rows = std::clamp<hsize_t>(chunk_rows, 1, std::max<hsize_t>(1, (1u << 20) / (8 * k)));
-    hsize_t chunk[2] = {rows, k};
+    const bool is_t = name == "t";
+    const int rank = is_t ? 1 : 2;
+    const hsize_t rows = std::clamp<hsize_t>(chunk_rows, 1, std::max<hsize_t>(1, (1u << 20) / (8 * k)));
+    hsize_t dims[2] = {is_t ? 0 : k, 0}, maxdims[2] = {is_t ? H5S_UNLIMITED : k, H5S_UNLIMITED};
+    hsize_t chunk[2] = {is_t ? rows : k, rows};
     hid_t space = H5Screate_simple(rank, dims, maxdims);
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, rank, chunk);
@@ -136,11 +153,12 @@ class Hdf5Sink final : public RowSink {
   }
 
   bool append(hid_t d, size_t k, const double* values, hsize_t n) {
-    const int rank = d == t_ ? 1 : 2;
-    hsize_t size[2] = {rows_ + n, k};
+    const bool is_t = d == t_;
+    const int rank = is_t ? 1 : 2;
+    hsize_t size[2] = {is_t ? rows_ + n : k, rows_ + n};
     if (H5Dset_extent(d, size) < 0) return false;
     hid_t fs = H5Dget_space(d);
-    hsize_t start[2] = {rows_, 0}, count[2] = {n, k};
+    hsize_t start[2] = {is_t ? rows_ : 0, rows_}, count[2] = {is_t ? n : k, n};
     H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
     hid_t ms = H5Screate_simple(rank, count, nullptr);
     const bool ok = H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, values) >= 0;

@@ -32,6 +32,8 @@ class RowSink {
   virtual bool close(std::string* error) = 0;
   /// The file's name in the run directory ("signals.csv").
   virtual std::string file_name() const = 0;
+  /// Bytes written so far, where a run can be continued from (-1: a format that cannot).
+  virtual long bytes() const { return -1; }
 };
 
 class Recorder {

@@ -42,7 +42,7 @@ class CsvSink final : public RowSink {
     auto s = path_.rfind('/');
     return s == std::string::npos ? path_ : path_.substr(s + 1);
   }
-  long bytes() const { return bytes_; }
+  long bytes() const override { return bytes_; }
 
  private:
   bool fail(const char* what, std::string* error) {
@@ -80,9 +80,5 @@ std::unique_ptr<RowSink> open_csv_sink(const std::string& path, const std::vecto
   return std::make_unique<CsvSink>(f, path, columns.size(), bytes);
 }
 
-long csv_sink_bytes(const RowSink& sink) {
-  auto* c = dynamic_cast<const CsvSink*>(&sink);
-  return c ? c->bytes() : -1;
-}
 
 }  // namespace sp::io

@@ -15,12 +15,10 @@ namespace sp::io {
 std::unique_ptr<RowSink> open_csv_sink(const std::string& path, const std::vector<Recorder::Column>& columns,
                                        std::string* error, long resume_bytes = 0);
 
-/// The current size of a CSV sink's file (bytes written and flushed), for checkpoints.
-long csv_sink_bytes(const RowSink& sink);
 
 #ifdef STYLEPHASE_HAVE_HDF5
 /// signals.h5 at `path` (docs/long-runs.md): a dataset `t` (rows) and one 2-D dataset per signal
-/// group (the text before the first '.' of a column's name: rows x its columns), chunked by
+/// group (the text before the first '.' of a column's name: its columns x rows), chunked by
 /// `chunk_rows` rows, shuffled and deflated; attributes `columns` and `units` name each column.
 /// The file holds no time stamps, so the same rows give the same bytes.
 std::unique_ptr<RowSink> open_hdf5_sink(const std::string& path, const std::vector<Recorder::Column>& columns,

@@ -178,6 +178,20 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
 }
 
 bool RunWriter::begin(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, std::string* error) {
+  return start(dir, recorder, options, nullptr, error);
+}
+
+bool RunWriter::resume(const std::string& dir, io::Recorder& recorder, const StreamOptions& options,
+                       const Checkpoint& c, std::string* error) {
+  if (options.format != RecordFormat::Csv) {
+    *error = "a checkpoint resumes a run that writes signals.csv, not " + std::string(signals_file_name(options.format));
+    return false;
+  }
+  return start(dir, recorder, options, &c, error);
+}
+
+bool RunWriter::start(const std::string& dir, io::Recorder& recorder, const StreamOptions& options,
+                      const Checkpoint* c, std::string* error) {
   if (std::string refusal = overwritten_input(dir, model_.scene); !refusal.empty()) {
     *error = std::move(refusal);
     return false;
@@ -192,20 +206,58 @@ bool RunWriter::begin(const std::string& dir, io::Recorder& recorder, const Stre
   recorder_ = &recorder;
   started_ = std::chrono::steady_clock::now();
   if (!io::make_dirs(dir, error)) return false;
+  const size_t rows = c ? c->header.value("rows", size_t(0)) : 0;
+  const double t = c ? c->header.value("last_t", 0.0) : 0.0;
   // First the manifest that says "running": from here on the directory is never taken for a
   // finished run, whatever it held before.
-  const json manifest = manifest_json(model_, recorder.columns(), info_, nullptr, 0, options.format,
-                                      json{{"t", 0.0}, {"rows", 0}, {"wall_s", 0.0}});
+  const json manifest = manifest_json(model_, recorder.columns(), info_, nullptr, rows, options.format,
+                                      json{{"t", t}, {"rows", rows}, {"wall_s", 0.0}});
   if (!io::write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n", error)) return false;
   last_progress_ = std::chrono::steady_clock::now();
-  for (const char* stale : {"metrics.json", "signals.csv", "signals.h5"}) std::filesystem::remove(dir + "/" + stale);
+  std::filesystem::remove(dir + "/metrics.json");
   const size_t chunk = chunk_rows(model_, options.flush_every);
-  std::unique_ptr<io::RowSink> sink = open_sink(dir + "/" + signals_file_name(options.format), options.format,
-                                                model_, recorder.columns(), chunk, error);
-  if (!sink) return false;
-  recorder.stream_to(std::move(sink), chunk,
-                     [this](size_t rows, double t) { progress(rows, t, false); });
+  std::unique_ptr<io::RowSink> sink;
+  if (c) {
+    const long bytes = c->header.value("signals_bytes", 0L);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(dir + "/signals.csv", ec);
+    if (ec || bytes <= 0 || long(size) < bytes) {
+      *error = dir + "/signals.csv is shorter than when the checkpoint was saved (" + std::to_string(bytes) +
+               " bytes): it cannot be continued";
+      return false;
+    }
+    sink = io::open_csv_sink(dir + "/signals.csv", recorder.columns(), error, bytes);
+    if (!sink) return false;
+    recorder.set_written(rows, t);
+  } else {
+    for (const char* stale : {"signals.csv", "signals.h5", "checkpoint.bin"}) std::filesystem::remove(dir + "/" + stale);
+    sink = open_sink(dir + "/" + signals_file_name(options.format), options.format, model_, recorder.columns(), chunk,
+                     error);
+    if (!sink) return false;
+  }
+  if (options.wrap_sink) sink = options.wrap_sink(std::move(sink));
+  recorder.stream_to(std::move(sink), chunk, [this](size_t rows, double t) { progress(rows, t, false); });
   return true;
+}
+
+bool RunWriter::checkpoint(const State& state, const RunProgress& progress, const nlohmann::ordered_json& meta,
+                           std::string* error) {
+  if (!recorder_ || !recorder_->sink() || options_.format != RecordFormat::Csv) {
+    *error = "checkpoints are written for runs that stream signals.csv";
+    return false;
+  }
+  if (!recorder_->flush()) {   // every row before this step on disk first
+    *error = recorder_->error();
+    return false;
+  }
+  Checkpoint c;
+  c.header = meta;
+  c.header["rows"] = recorder_->flushed_rows();
+  c.header["last_t"] = recorder_->last_time();
+  c.header["signals_bytes"] = recorder_->sink()->bytes();
+  c.state = state;
+  c.progress = progress;
+  return write_checkpoint(dir_ + "/checkpoint.bin", c, error);
 }
 
 void RunWriter::progress(size_t rows, double t, bool force) {
@@ -234,7 +286,11 @@ bool RunWriter::finish(io::Recorder& recorder, const RunResult& result, std::str
   }
   if (!io::write_file_atomic(dir_ + "/metrics.json", metrics_text(result), error)) return false;
   const json manifest = manifest_json(model_, recorder.columns(), info_, &result, recorder.rows(), options_.format, {});
-  return io::write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n", error);
+  if (!io::write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n", error)) return false;
+  // A checkpoint is kept only for a run that may be continued (interrupted, or an error).
+  const auto k = result.outcome.kind;
+  if (k != Outcome::Kind::Interrupted && k != Outcome::Kind::Error) std::filesystem::remove(dir_ + "/checkpoint.bin");
+  return true;
 }
 
 }  // namespace sp::run

@@ -12,10 +12,13 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <map>
 #include <string>
 
 #include "engine/io/recorder.h"
+#include "engine/run/checkpoint.h"
 #include "engine/run/run_loop.h"
 
 namespace sp::run {
@@ -44,6 +47,8 @@ struct StreamOptions {
   RecordFormat format = RecordFormat::Csv;
   double flush_every = 1.0;         ///< [s] of simulated time per chunk of rows
   double progress_every = 1.0;      ///< [s] of wall time between rewrites of the running manifest
+  /// Optional: wraps the signals file's sink (bench/bench_long_runs.cc times the writes).
+  std::function<std::unique_ptr<io::RowSink>(std::unique_ptr<io::RowSink>)> wrap_sink;
 };
 
 /// A run directory written as the run goes.
@@ -53,6 +58,14 @@ class RunWriter {
   /// Refuses to replace an input, creates `dir`, writes the running manifest, removes the
   /// result files of an earlier run there, and makes `recorder` stream into the signals file.
   bool begin(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, std::string* error);
+  /// As begin, but continuing the run of `dir` from checkpoint `c`: signals.csv is cut back to
+  /// the rows written when it was saved and `recorder` counts them as written (CSV only).
+  bool resume(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, const Checkpoint& c,
+              std::string* error);
+  /// Saves DIR/checkpoint.bin: `state` and `progress` at the start of a step, the rows recorded
+  /// before it flushed first (their count and the file's size in the header, with `meta`).
+  bool checkpoint(const State& state, const RunProgress& progress, const nlohmann::ordered_json& meta,
+                  std::string* error);
   /// After run(): flushes and closes the signals file, writes metrics.json and the final
   /// manifest. False and *error on failure (the manifest then still says "running").
   bool finish(io::Recorder& recorder, const RunResult& result, std::string* error);
@@ -60,11 +73,13 @@ class RunWriter {
 
  private:
   void progress(size_t rows, double t, bool force);
+  bool start(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, const Checkpoint* c,
+             std::string* error);
   const Model& model_;
   RunInfo info_;
   std::string dir_;
   StreamOptions options_;
-  const io::Recorder* recorder_ = nullptr;
+  io::Recorder* recorder_ = nullptr;
   std::chrono::steady_clock::time_point last_progress_{};
   std::chrono::steady_clock::time_point started_{};
 };

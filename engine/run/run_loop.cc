@@ -1,5 +1,6 @@
 #include "engine/run/run_loop.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -38,6 +39,14 @@ struct MetricAccumulator {
     sum_sq += v * v * dt;
     sum_abs += std::abs(v) * dt;
     time += dt;
+  }
+  void save(double* out) const {
+    const double v[RunProgress::kAccumulatorSize] = {sum, sum_sq, sum_abs, max, min, last, time, last_t, double(points)};
+    std::copy(v, v + RunProgress::kAccumulatorSize, out);
+  }
+  void load(const double* in) {
+    sum = in[0], sum_sq = in[1], sum_abs = in[2], max = in[3], min = in[4], last = in[5], time = in[6], last_t = in[7];
+    points = long(in[8]);
   }
   static bool integrates(const std::string& reducer) {
     return reducer == "mean" || reducer == "rms" || reducer == "mean_abs" || reducer == "integral";
@@ -94,7 +103,7 @@ io::Recorder make_recorder(const Model& model) {
   return io::Recorder(std::move(cols));
 }
 
-RunResult run(const Model& model, State& state, io::Recorder& recorder) {
+RunResult run(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   world::WorldSim world(*model.world);
@@ -108,6 +117,31 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
   std::vector<std::vector<double>> metric_latches, stop_latches;
   for (const auto& m : model.metrics) metric_latches.emplace_back(m.value.latch_count(), 0.0);
   for (const auto& s : model.stops) stop_latches.emplace_back(s.condition.latch_count(), 0.0);
+  if (hooks && hooks->resume) {   // a checkpoint's progress (same model: same sizes)
+    const RunProgress& p = *hooks->resume;
+    for (size_t i = 0; i < acc.size() && (i + 1) * RunProgress::kAccumulatorSize <= p.accumulators.size(); ++i)
+      acc[i].load(p.accumulators.data() + i * RunProgress::kAccumulatorSize);
+    for (size_t i = 0; i < metric_latches.size() && i < p.metric_latches.size(); ++i)
+      if (p.metric_latches[i].size() == metric_latches[i].size()) metric_latches[i] = p.metric_latches[i];
+    for (size_t i = 0; i < stop_latches.size() && i < p.stop_latches.size(); ++i)
+      if (p.stop_latches[i].size() == stop_latches[i].size()) stop_latches[i] = p.stop_latches[i];
+  }
+  const long first_step = state.step;
+  // A checkpoint at the start of a step: the world and network saved into the state; what the
+  // loop holds besides (accumulators, latches) as the progress.
+  auto checkpoint = [&]() -> bool {
+    world.save_state(state.world);
+    net.save_state(state.network);
+    RunProgress p;
+    p.accumulators.resize(acc.size() * RunProgress::kAccumulatorSize);
+    for (size_t i = 0; i < acc.size(); ++i) acc[i].save(p.accumulators.data() + i * RunProgress::kAccumulatorSize);
+    p.metric_latches = metric_latches;
+    p.stop_latches = stop_latches;
+    std::string err;
+    if (hooks->checkpoint(state, p, &err)) return true;
+    result.outcome = {Outcome::Kind::Error, state.t, "checkpoint: " + err, {}};
+    return false;
+  };
   auto evaluate = [&](const expr::CompiledExpr& e, std::vector<double>& latches, double t) {
     if (!latches.empty()) {
       expr::Env env;
@@ -143,9 +177,13 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     state.t = t;
     ctx.t = t;
     if (stop_requested()) {
+      if (hooks && hooks->checkpoint && state.step > first_step && !checkpoint()) break;
       result.outcome = {Outcome::Kind::Interrupted, t, "", {}, stop_signal()};
       break;
     }
+    if (hooks && hooks->checkpoint && hooks->checkpoint_every > 0 && state.step > first_step &&
+        state.step % hooks->checkpoint_every == 0 && !checkpoint())
+      break;
     // 1. sensors read the physics state; the network's outputs at t are already published.
     world.publish_sensors(t, sig);
     // 2. estimators update from sensors and recorded data.

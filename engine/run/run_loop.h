@@ -1,7 +1,9 @@
 // The fixed-step run loop. The order of one step is written down once, in run_loop.cc.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "engine/io/recorder.h"
 #include "engine/run/state.h"
@@ -42,9 +44,28 @@ struct RunResult {
   double wall_time = 0.0;    ///< [s]
 };
 
+/// What a run in progress holds beyond its State: the metrics' accumulators (kAccumulatorSize
+/// doubles each) and the event latches of metrics and stop rules. With the State, a checkpoint.
+struct RunProgress {
+  static constexpr size_t kAccumulatorSize = 9;
+  std::vector<double> accumulators;
+  std::vector<std::vector<double>> metric_latches, stop_latches;
+};
+
+/// Checkpoints (docs/long-runs.md): `checkpoint` is called at the start of every step k > the
+/// first with k % checkpoint_every == 0, and at the step where a stop request ends the run,
+/// with the state then (world and network saved into it) and the progress; returning false
+/// (with *error) ends the run with an error. `resume`: the progress saved with the state the
+/// run starts from (else a run starts with empty accumulators).
+struct RunHooks {
+  long checkpoint_every = 0;   ///< [steps]; 0: only when interrupted
+  std::function<bool(const State&, const RunProgress&, std::string* error)> checkpoint;
+  const RunProgress* resume = nullptr;
+};
+
 /// Runs `model` from `state` until the experiment's duration, a stop rule or a failure.
 /// `state` is advanced in place; `recorder` receives the recorded rows.
-RunResult run(const Model& model, State& state, io::Recorder& recorder);
+RunResult run(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks = nullptr);
 
 /// Asks every run of this process to end at its next step with Kind::Interrupted (a signal
 /// handler may call it: lock-free atomic stores). Used for SIGTERM, SIGINT and SIGHUP; `signal`

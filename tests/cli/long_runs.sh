@@ -136,6 +136,41 @@ else
   check "report: refuses only for want of its libraries" "grep -q 'node_modules\|libraries' rep.txt"
 fi
 
+# ---- checkpoints: kill -9 or SIGTERM, then `run --resume DIR`: files identical to an uninterrupted run
+"$sp" run p.sps -o ck_full -q --set experiment.duration=120s --checkpoint-every 5
+for how in KILL TERM; do
+  "$sp" run p.sps -o ck_$how -q --set experiment.duration=120s --checkpoint-every 5 > ck_$how.out 2>&1 &
+  pid=$!; pids+=($pid)
+  wait_rows ck_$how/signals.csv 1000
+  kill -$how $pid; wait $pid 2> /dev/null
+  check "$how with checkpoints: stopped before the end, a checkpoint left" "[ -s ck_$how/checkpoint.bin ] && ! grep -q '\"complete\": true' ck_$how/manifest.json"
+  "$sp" run --resume ck_$how > ck_$how.resume 2>&1; rc=$?
+  check "$how: --resume exits 0 and says where it resumed" "[ $rc -eq 0 ] && grep -q 'resuming ck_$how at' ck_$how.resume"
+  check "$how: resumed signals.csv and metrics.json identical to the uninterrupted run's" \
+    "cmp -s ck_full/signals.csv ck_$how/signals.csv && cmp -s ck_full/metrics.json ck_$how/metrics.json && grep -q '\"complete\": true' ck_$how/manifest.json"
+  check "$how: the finished run keeps no checkpoint" "[ ! -e ck_$how/checkpoint.bin ]"
+done
+"$sp" run --resume ck_full > nock.txt 2>&1; rc=$?
+check "--resume without a checkpoint exits 1 saying so" "[ $rc -eq 1 ] && grep -q 'nothing to resume' nock.txt"
+"$sp" run p.sps -o ck_changed -q --checkpoint-every 5 > /dev/null 2>&1 &
+pid=$!; pids+=($pid)
+wait_rows ck_changed/signals.csv 1000; kill -KILL $pid; wait $pid 2> /dev/null
+cp p.sps p.orig; sed -i 's/amp = 10 deg/amp = 11 deg/' p.sps
+"$sp" run --resume ck_changed > changed.txt 2>&1; rc=$?
+mv p.orig p.sps
+check "--resume refuses a scene changed since the checkpoint" "[ $rc -eq 1 ] && grep -q 'changed since it was saved' changed.txt"
+# the walking humanoid (contacts, PD servos, the oscillator network), killed and resumed
+if [ -f "$src/scenes/walk.sps" ]; then
+  (cd "$src/scenes" && "$sp" run walk.sps -o "$tmp/w_full" -q --set experiment.duration=40s --checkpoint-every 1)
+  (cd "$src/scenes" && exec "$sp" run walk.sps -o "$tmp/w_kill" -q --set experiment.duration=40s --checkpoint-every 1) &
+  pid=$!; pids+=($pid)
+  wait_rows w_kill/signals.csv 300
+  kill -KILL $pid; wait $pid 2> /dev/null
+  (cd "$src/scenes" && "$sp" run --resume "$tmp/w_kill" -q); rc=$?
+  check "walk.sps: kill -9, --resume: signals.csv and metrics.json identical to the uninterrupted run's" \
+    "[ $rc -eq 0 ] && cmp -s w_full/signals.csv w_kill/signals.csv && cmp -s w_full/metrics.json w_kill/metrics.json"
+fi
+
 # ---- memory does not grow with the duration (every step recorded: 10 k vs 200 k rows; a recorder
 # holding its rows would need about 15 MB more for the long run)
 peak_kb() { $py -c 'import resource, subprocess, sys
@@ -167,10 +202,10 @@ n = 0
 for name, ds in f.items():
     if name == "t":
         continue
-    for j, col in enumerate(ds.attrs["columns"]):
-        assert np.array_equal(ds[:, j], data[:, head.index(col)]), col
+    for j, col in enumerate(ds.attrs["columns"]):   # a group's dataset: columns x rows
+        assert np.array_equal(ds[j, :], data[:, head.index(col)]), col
         n += 1
-    assert len(ds.attrs["units"]) == ds.shape[1]
+    assert len(ds.attrs["units"]) == ds.shape[0]
 assert n == len(head) - 1, n
 assert dict(zip(f["pendulum"].attrs["columns"], f["pendulum"].attrs["units"]))["pendulum.arm.angle"] == "rad"
 print("h5 ok", len(data), "rows")

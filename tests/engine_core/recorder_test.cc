@@ -61,6 +61,14 @@ TEST(AtomicFile, WritesAndLeavesNoTemporary) {
 TEST(Sha256, MatchesKnownDigest) {
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(sha256_file("/nonexistent/file"), "");
+  // A file is read in blocks: one larger than a block hashes as its content does.
+  const std::string path = (std::filesystem::temp_directory_path() / "sp_sha256_test.bin").string();
+  std::string content;
+  for (int i = 0; i < 200000; ++i) content += char('a' + i % 26);
+  std::string err;
+  ASSERT_TRUE(write_file_atomic(path, content, &err)) << err;
+  EXPECT_EQ(sha256_file(path), sha256_hex(content));
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "dsl/load.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/row_sinks.h"
+#include "engine/run/checkpoint.h"
 #include "engine/run/compile.h"
 #include "engine/run/run_dir.h"
 #include "engine/run/run_loop.h"
@@ -154,6 +155,60 @@ TEST(Stream, StopRequestEndsTheRunAsInterruptedWithWindowsMarked) {
   EXPECT_EQ(r.metrics[0].window, MetricValue::Window::Partial);
   EXPECT_EQ(r.metrics[1].window, MetricValue::Window::NotReached);
   EXPECT_EQ(rec.rows(), 200u);
+  fs::remove_all(dir);
+}
+
+TEST(Checkpoint, ResumingFromACheckpointGivesTheUninterruptedRun) {
+  auto model = compile_scene();
+  ASSERT_TRUE(model);
+  State s0 = make_state(*model);
+  io::Recorder whole = make_recorder(*model);
+  const RunResult r0 = run(*model, s0, whole);
+  // The same run, checkpointed every 0.7 s (700 steps); the checkpoint at 2.1 s kept, through
+  // the file format.
+  const std::string dir = temp_dir("sp_checkpoint_test");
+  fs::create_directories(dir);
+  State s1 = make_state(*model);
+  io::Recorder a = make_recorder(*model);
+  RunHooks hooks;
+  hooks.checkpoint_every = 700;
+  int saved = 0;
+  std::string err;
+  size_t rows_at = 0;
+  hooks.checkpoint = [&](const State& st, const RunProgress& p, std::string* e) {
+    ++saved;
+    if (st.step != 2100) return true;
+    rows_at = a.rows();
+    Checkpoint c{{{"what", "test"}}, st, p};
+    return write_checkpoint(dir + "/checkpoint.bin", c, e);
+  };
+  const RunResult r1 = run(*model, s1, a, &hooks);
+  EXPECT_EQ(saved, 4);   // 0.7, 1.4, 2.1, 2.8 s
+  EXPECT_EQ(a.csv(), whole.csv());
+  Checkpoint c;
+  ASSERT_TRUE(read_checkpoint(dir + "/checkpoint.bin", &c, &err)) << err;
+  EXPECT_EQ(c.header["what"], "test");
+  EXPECT_EQ(c.state.step, 2100);
+  io::Recorder b = make_recorder(*model);
+  RunHooks resume;
+  resume.resume = &c.progress;
+  const RunResult r2 = run(*model, c.state, b, &resume);
+  ASSERT_EQ(r2.outcome.kind, Outcome::Kind::Completed);
+  ASSERT_EQ(rows_at + b.rows(), whole.rows());
+  for (size_t i = 0; i < b.rows(); ++i)
+    for (size_t k = 0; k < 3; ++k) ASSERT_EQ(b.value(i, k), whole.value(rows_at + i, k)) << "row " << i;
+  ASSERT_EQ(r2.metrics.size(), r0.metrics.size());
+  for (size_t i = 0; i < r0.metrics.size(); ++i) {
+    EXPECT_EQ(r2.metrics[i].value, r0.metrics[i].value) << r0.metrics[i].name;   // accumulators restored
+    EXPECT_EQ(r2.metrics[i].samples, r0.metrics[i].samples);
+    EXPECT_EQ(r1.metrics[i].value, r0.metrics[i].value);
+  }
+  // A checkpoint cut short is refused with its name.
+  std::string text;
+  ASSERT_TRUE(io::read_file(dir + "/checkpoint.bin", &text, &err));
+  ASSERT_TRUE(io::write_file_atomic(dir + "/checkpoint.bin", text.substr(0, text.size() - 8), &err));
+  EXPECT_FALSE(read_checkpoint(dir + "/checkpoint.bin", &c, &err));
+  EXPECT_NE(err.find("cut short"), std::string::npos) << err;
   fs::remove_all(dir);
 }
 
