@@ -90,7 +90,8 @@ int run_status(const StatusOptions& o) {
     std::printf("  running   in %s\n", holder.c_str());
   } else if (state == "killed") {
     std::printf("  killed    the manifest still says running and no process holds the directory: the run was "
-                "killed (kill -9, a crash, the machine stopped) before it finished\n");
+                "killed (kill -9, a crash, the machine stopped) before it finished, or could not write its last files "
+                "(a full disk: its log says)\n");
   } else {
     std::printf("  %-9s %s\n", state.c_str(), m.value("outcome_text", outcome).c_str());
   }

@@ -1,5 +1,6 @@
 #include "engine/io/row_sinks.h"
 
+#include <stdio_ext.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,12 +20,13 @@ class CsvSink final : public RowSink {
   bool write_rows(std::span<const double> times, std::span<const double> data, std::string* error) override {
     buf_.clear();
     append_csv_rows(buf_, times, data, columns_);
-    if (std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) return fail("write", error);
+    if (std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) return cut_back(error);
     bytes_ += long(buf_.size());
     return true;
   }
   bool flush(std::string* error) override {
-    if (std::fflush(f_) != 0) return fail("write", error);
+    if (std::fflush(f_) != 0) return cut_back(error);
+    good_ = bytes_;
     return true;
   }
   bool close(std::string* error) override {
@@ -45,6 +47,14 @@ class CsvSink final : public RowSink {
   long bytes() const override { return bytes_; }
 
  private:
+  // A write failed (a full disk): the file is cut back to the rows of the last good flush, so
+  // that it ends with a whole row and the space of the failed chunk is free for the manifest.
+  bool cut_back(std::string* error) {
+    fail("write", error);
+    __fpurge(f_);   // what stdio still holds is not written later, past the cut
+    if (::ftruncate(::fileno(f_), good_) == 0) bytes_ = good_;
+    return false;
+  }
   bool fail(const char* what, std::string* error) {
     *error = std::string("cannot ") + what + " '" + path_ + "': " + std::strerror(errno);
     return false;
@@ -53,6 +63,7 @@ class CsvSink final : public RowSink {
   std::string path_;
   size_t columns_;
   long bytes_;
+  long good_ = bytes_;   // bytes of the last successful flush
   std::string buf_;
 };
 

@@ -243,5 +243,23 @@ TEST(Stream, AFailingWriteStopsTheRunWithTheError) {
   EXPECT_FALSE(rec.finish());
 }
 
+TEST(Stream, AFullDiskIsAnErrorNamingTheFile) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  auto model = compile_scene();
+  ASSERT_TRUE(model);
+  State s = make_state(*model);
+  io::Recorder rec = make_recorder(*model);
+  std::string err;
+  auto sink = io::open_csv_sink("/dev/full", rec.columns(), &err);
+  if (!sink) {   // the header's flush may already fail
+    EXPECT_NE(err.find("No space left"), std::string::npos) << err;
+    return;
+  }
+  rec.stream_to(std::move(sink), 100);
+  RunResult r = run(*model, s, rec);
+  ASSERT_EQ(r.outcome.kind, Outcome::Kind::Error);
+  EXPECT_NE(r.outcome.message.find("'/dev/full': No space left on device"), std::string::npos) << r.outcome.message;
+}
+
 }  // namespace
 }  // namespace sp::run
