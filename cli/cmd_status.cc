@@ -17,6 +17,7 @@
 #include "cli/sweep.h"
 #include "engine/batch/claim.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/row_sinks.h"
 
 namespace sp::cli {
 namespace {
@@ -99,6 +100,8 @@ int run_status(const StatusOptions& o) {
   if (file == "signals.csv" && csv_extent(o.dir + "/" + file, &e)) {
     std::printf("  %s: %ld rows readable, t = 0 to %.4f s of %.4f s%s\n", file.c_str(), e.rows, e.last_t, duration,
                 e.cut_line ? " (a last line cut off in the middle is not counted)" : "");
+  } else if (file == "signals.h5" && io::hdf5_extent(o.dir + "/" + file, &e.rows, &e.last_t)) {
+    std::printf("  %s: %ld rows readable, t = 0 to %.4f s of %.4f s\n", file.c_str(), e.rows, e.last_t, duration);
   } else if (m.contains("progress")) {
     std::printf("  %s: %ld rows flushed, t = 0 to %.4f s of %.4f s (as of the manifest)\n", file.c_str(),
                 m["progress"].value("rows", 0L), m["progress"].value("t", 0.0), duration);

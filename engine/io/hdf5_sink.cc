@@ -58,7 +58,14 @@ class Hdf5Sink final : public RowSink {
       mdc.max_size = 4 << 20;
       H5Pset_mdc_config(fapl, &mdc);
     }
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    // The 1.10 format (extensible-array chunk indexes: with the 1.8 format's B-trees, memory grew
+    // with the number of chunks) and SWMR writing (below): readers see every flushed chunk while
+    // the run goes on and after a kill -9 (h5py: File(path, "r", swmr=True)).
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    H5Pset_obj_track_times(fcpl, 0);   // the root group's object header: no time stamps either
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
+    H5Pclose(fcpl);
     H5Pclose(fapl);
     if (file_ < 0) return fail("create", error);
     std::vector<std::string> names{"t"};
@@ -90,6 +97,7 @@ class Hdf5Sink final : public RowSink {
       }
       if (!string_attribute(g.dset, "columns", cn) || !string_attribute(g.dset, "units", cu)) return fail("write", error);
     }
+    if (H5Fstart_swmr_write(file_) < 0) return fail("start SWMR writing", error);
     return flush(error);
   }
 
@@ -198,12 +206,48 @@ class Hdf5Sink final : public RowSink {
 
 std::unique_ptr<RowSink> open_hdf5_sink(const std::string& path, const std::vector<Recorder::Column>& columns,
                                         const std::vector<std::string>& units, size_t chunk_rows, std::string* error) {
-  static const bool quiet = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();   // errors: ours
+  static const bool quiet = [] {
+    return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0;   // errors: ours
+  }();
   (void)quiet;
   auto s = std::make_unique<Hdf5Sink>();
   if (!s->open(path, columns, units, chunk_rows, error)) return nullptr;
   return s;
 }
 
+bool hdf5_extent(const std::string& path, long* rows, double* last_t) {
+  static const bool quiet = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();
+  (void)quiet;
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  if (f < 0) return false;
+  bool ok = false;
+  hid_t d = H5Dopen2(f, "t", H5P_DEFAULT);
+  if (d >= 0) {
+    hid_t fs = H5Dget_space(d);
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_ndims(fs) == 1 && H5Sget_simple_extent_dims(fs, &n, nullptr) == 1) {
+      *rows = long(n);
+      *last_t = 0;
+      ok = true;
+      if (n > 0) {
+        hsize_t start = n - 1, count = 1;
+        H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+        hid_t ms = H5Screate_simple(1, &count, nullptr);
+        ok = H5Dread(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, last_t) >= 0;
+        H5Sclose(ms);
+      }
+    }
+    H5Sclose(fs);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  return ok;
+}
+
+}  // namespace sp::io
+#else
+#include "engine/io/row_sinks.h"
+namespace sp::io {
+bool hdf5_extent(const std::string&, long*, double*) { return false; }
 }  // namespace sp::io
 #endif

@@ -184,6 +184,13 @@ else
   echo "peak RSS: 10 s (10 k rows) $short kB, 200 s (200 k rows) $long kB"
   check "peak memory of 200 s within 10 % (+1 MB) of 10 s" "[ $long -le \$(( short * 11 / 10 + 1024 )) ]"
   check "... and the long run wrote all its rows" "[ \$(rows m2/signals.csv) -eq 200001 ]"
+  if "$sp" run p.sps -o hm0 -q --set experiment.duration=1s --format hdf5 > /dev/null 2>&1; then
+    # 2 k against 20 k chunks of each dataset (the 1.8 format's chunk B-trees grew by 8 MB here)
+    short=$(peak_kb "$sp" run p.sps -o hm1 -q --set experiment.duration=100s --format hdf5 --flush-every 0.05)
+    long=$(peak_kb "$sp" run p.sps -o hm2 -q --set experiment.duration=1000s --format hdf5 --flush-every 0.05)
+    echo "peak RSS, hdf5: 100 s (2 k chunks) $short kB, 1000 s (20 k chunks) $long kB"
+    check "hdf5: peak memory of 1000 s within 10 % (+1 MB) of 100 s" "[ $long -le \$(( short * 11 / 10 + 1024 )) ]"
+  fi
 fi
 
 # ---- HDF5: signals.h5 with the CSV's values, names and units; byte-identical for the same run
@@ -222,6 +229,17 @@ PY
   kill -TERM $pid; wait $pid; rc=$?
   check "hdf5 + SIGTERM: exit 143, h5py reads the rows up to the stop" \
     "[ $rc -eq 143 ] && $py -c 'import h5py,json; f=h5py.File(\"h5term/signals.h5\"); m=json.load(open(\"h5term/manifest.json\")); assert f[\"t\"].shape[0] == m[\"recorded_rows\"] > 0'"
+  "$sp" run p.sps -o h5kill -q --format hdf5 > /dev/null 2>&1 &
+  pid=$!; pids+=($pid)
+  for _ in $(seq 100); do grep -q '"rows": [1-9]' h5kill/manifest.json 2> /dev/null && break; sleep 0.1; done
+  "$sp" status h5kill > st_h5live.txt 2>&1
+  check "hdf5: status of a running run counts the rows of signals.h5 (SWMR)" "grep -q 'signals.h5: [1-9][0-9]* rows readable' st_h5live.txt"
+  kill -KILL $pid; wait $pid 2> /dev/null
+  check "hdf5 + kill -9: h5py reads the flushed rows (swmr=True), every group as long as t" \
+    "$py -c 'import h5py; f=h5py.File(\"h5kill/signals.h5\", \"r\", swmr=True); n=f[\"t\"].shape[0]; assert n > 0 and f[\"pendulum\"].shape[1] == n, n'"
+  n_h5=$($py -c 'import h5py; print(h5py.File("h5term/signals.h5")["t"].shape[0])')
+  "$sp" status h5term > st_h5.txt 2>&1
+  check "hdf5: status counts the rows of signals.h5" "grep -q \"signals.h5: $n_h5 rows readable\" st_h5.txt"
 else
   cat h5.txt
   if grep -q 'built without HDF5' h5.txt && [ "${CI:-}" != "true" ]; then echo "skip hdf5 checks: this build has no HDF5"
