@@ -1,5 +1,6 @@
 #include "engine/run/run_loop.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,7 +13,9 @@ namespace sp::run {
 namespace {
 
 std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "request_stop() is called from signal handlers");
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "request_stop() is called from signal handlers");
 
 // Online reducer of one metric over its time window [from, to]. The run's samples are the
 // states at t_k = k * step, k = 0 .. the last step (the final state, or the state at a fall).
@@ -36,6 +39,14 @@ struct MetricAccumulator {
     sum_sq += v * v * dt;
     sum_abs += std::abs(v) * dt;
     time += dt;
+  }
+  void save(double* out) const {
+    const double v[RunProgress::kAccumulatorSize] = {sum, sum_sq, sum_abs, max, min, last, time, last_t, double(points)};
+    std::copy(v, v + RunProgress::kAccumulatorSize, out);
+  }
+  void load(const double* in) {
+    sum = in[0], sum_sq = in[1], sum_abs = in[2], max = in[3], min = in[4], last = in[5], time = in[6], last_t = in[7];
+    points = long(in[8]);
   }
   static bool integrates(const std::string& reducer) {
     return reducer == "mean" || reducer == "rms" || reducer == "mean_abs" || reducer == "integral";
@@ -61,8 +72,16 @@ std::string format_time(double t) {
 
 }  // namespace
 
-void request_stop() { g_stop.store(true, std::memory_order_relaxed); }
+void request_stop(int signal) {
+  if (signal) g_stop_signal.store(signal, std::memory_order_relaxed);
+  g_stop.store(true, std::memory_order_relaxed);
+}
 bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
+int stop_signal() { return g_stop_signal.load(std::memory_order_relaxed); }
+void clear_stop_request() {
+  g_stop.store(false, std::memory_order_relaxed);
+  g_stop_signal.store(0, std::memory_order_relaxed);
+}
 
 std::string Outcome::describe() const {
   switch (kind) {
@@ -72,6 +91,8 @@ std::string Outcome::describe() const {
     case Kind::Diverged:
       return message.rfind("at t = ", 0) == 0 ? "diverged " + message : "diverged at " + format_time(t) + ": " + message;
     case Kind::Error: return "error at " + format_time(t) + ": " + message;
+    case Kind::Interrupted:
+      return "interrupted at " + format_time(t) + (signal ? " by signal " + std::to_string(signal) : " (stop requested)");
   }
   return "error";
 }
@@ -82,7 +103,7 @@ io::Recorder make_recorder(const Model& model) {
   return io::Recorder(std::move(cols));
 }
 
-RunResult run(const Model& model, State& state, io::Recorder& recorder) {
+RunResult run(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   world::WorldSim world(*model.world);
@@ -96,6 +117,31 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
   std::vector<std::vector<double>> metric_latches, stop_latches;
   for (const auto& m : model.metrics) metric_latches.emplace_back(m.value.latch_count(), 0.0);
   for (const auto& s : model.stops) stop_latches.emplace_back(s.condition.latch_count(), 0.0);
+  if (hooks && hooks->resume) {   // a checkpoint's progress (same model: same sizes)
+    const RunProgress& p = *hooks->resume;
+    for (size_t i = 0; i < acc.size() && (i + 1) * RunProgress::kAccumulatorSize <= p.accumulators.size(); ++i)
+      acc[i].load(p.accumulators.data() + i * RunProgress::kAccumulatorSize);
+    for (size_t i = 0; i < metric_latches.size() && i < p.metric_latches.size(); ++i)
+      if (p.metric_latches[i].size() == metric_latches[i].size()) metric_latches[i] = p.metric_latches[i];
+    for (size_t i = 0; i < stop_latches.size() && i < p.stop_latches.size(); ++i)
+      if (p.stop_latches[i].size() == stop_latches[i].size()) stop_latches[i] = p.stop_latches[i];
+  }
+  const long first_step = state.step;
+  // A checkpoint at the start of a step: the world and network saved into the state; what the
+  // loop holds besides (accumulators, latches) as the progress.
+  auto checkpoint = [&]() -> bool {
+    world.save_state(state.world);
+    net.save_state(state.network);
+    RunProgress p;
+    p.accumulators.resize(acc.size() * RunProgress::kAccumulatorSize);
+    for (size_t i = 0; i < acc.size(); ++i) acc[i].save(p.accumulators.data() + i * RunProgress::kAccumulatorSize);
+    p.metric_latches = metric_latches;
+    p.stop_latches = stop_latches;
+    std::string err;
+    if (hooks->checkpoint(state, p, &err)) return true;
+    result.outcome = {Outcome::Kind::Error, state.t, "checkpoint: " + err, {}};
+    return false;
+  };
   auto evaluate = [&](const expr::CompiledExpr& e, std::vector<double>& latches, double t) {
     if (!latches.empty()) {
       expr::Env env;
@@ -131,9 +177,13 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     state.t = t;
     ctx.t = t;
     if (stop_requested()) {
-      result.outcome = {Outcome::Kind::Error, t, "interrupted (stop requested, e.g. SIGTERM)", {}};
+      if (hooks && hooks->checkpoint && state.step > first_step && !checkpoint()) break;
+      result.outcome = {Outcome::Kind::Interrupted, t, "", {}, stop_signal()};
       break;
     }
+    if (hooks && hooks->checkpoint && hooks->checkpoint_every > 0 && state.step > first_step &&
+        state.step % hooks->checkpoint_every == 0 && !checkpoint())
+      break;
     // 1. sensors read the physics state; the network's outputs at t are already published.
     world.publish_sensors(t, sig);
     // 2. estimators update from sensors and recorded data.
@@ -141,7 +191,13 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder) {
     // 3. pattern generators and controllers compute references and torques at t.
     if (!run_stage(model.controllers)) break;
     // 4. the recorder samples; metrics accumulate; stop rules are checked.
-    if (state.step % model.record_stride == 0) recorder.sample(t, sig);
+    if (state.step % model.record_stride == 0) {
+      recorder.sample(t, sig);
+      if (recorder.failed()) {   // a streamed chunk could not be written (a full disk, say)
+        result.outcome = {Outcome::Kind::Error, t, recorder.error(), {}};
+        break;
+      }
+    }
     bool stopped = false;
     for (size_t i = 0; i < model.stops.size(); ++i) {
       const auto& s = model.stops[i];
