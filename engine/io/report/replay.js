@@ -284,8 +284,8 @@ async function startReplay(box, DATA, decoded, EVENTS) {
       volumes.push({body: b.name, link: sh.link, offset: V(...sh.offset), base, mesh: m});
     }
   }
-  // Ground forces: an arrow per contact link whose force (B.<link>.force) and centre of
-  // pressure (B.<link>.cop) are recorded, from the CoP on the ground, 1 mm per newton.
+  // Ground forces: an arrow per contact link whose force (B.LINK.force) and centre of
+  // pressure (B.LINK.cop) are recorded, from the CoP on the ground, 1 mm per newton.
   const arrows = [];
   const FORCE_SCALE = 0.001;
   for (const b of bodies) for (const l of b.links) {
