@@ -9,7 +9,8 @@
 #   levers: outcome against omega_h for each lever (step length, double support, pelvis height,
 #           and each feedback taken away), high gains, ic 0;
 #   the 26 training walks of scenes/training/step_styles.txt and the pattern models learned
-#   from them (tools/learn_step_model.sh: J at 98 % of the energy and the energy shares).
+#   from them (tools/learn_step_model.sh: J at 98 % of the energy and the energy shares);
+#   the stacked model's calibration (scenes/step_calibrate.sps) on the nine family x speed walks.
 # Usage: tools/step_walk_experiments.sh [stylephase binary] [output markdown]
 #   (defaults build/stylephase, docs/walking-forward.md); runs go to $SP_RUNS (runs/step_walk),
 #   $SP_JOBS points at a time (default 2). Every figure of the output comes from these runs.
@@ -72,6 +73,7 @@ for f in "${families[@]}"; do
   # shellcheck disable=SC2086
   sweep "$runs/${name}_low" $sets $low --sweep omega_h=$omegas --sweep ic=$ics
 done
+mkdir -p "$runs/calibrate"
 for l in "${levers[@]}"; do
   name=${l%%:*}; sets=$(sets_of "${l#*:}")
   # shellcheck disable=SC2086
@@ -82,6 +84,14 @@ done
 rel=${runs#"$root"/}   # relative under the tree: the models' provenance names no machine path
 SP_TRAINING_DIR=$rel/training "$root/tools/learn_step_model.sh" "$bin" >"$runs/learn.log" 2>&1 ||
   { echo "step_walk_experiments: learning failed (see $runs/learn.log)" >&2; exit 1; }
+
+# The stacked model's calibration for an exoskeleton's estimator: the nine family x speed walks
+# of step_styles.txt through scenes/step_calibrate.sps (model phase offset, lock, rate).
+grep -E '^(normal|running|striding)_[0-9.]+( |$)' "$styles" | while read -r name rest; do
+  # shellcheck disable=SC2086
+  "$bin" run "$root/scenes/step_calibrate.sps" -q --no-sweep -o "$runs/calibrate/$name" --force $(sets_of "$rest") \
+    >"$runs/calibrate/$name.log" 2>&1 || { echo "step_walk_experiments: calibration $name failed (see $runs/calibrate/$name.log)" >&2; exit 1; }
+done
 
 python3 "$root/tools/step_walk_table.py" "$runs" "$doc" "$("$bin" --version 2>/dev/null | head -1)" "$styles" \
   "${families[@]}" -- "${levers[@]}"

@@ -103,6 +103,31 @@ def learned(w, runs):
     w("")
 
 
+def calibration(w, runs, styles):
+    w("## The stacked model's calibration (scenes/step_calibrate.sps)")
+    w("")
+    w("The style-phase EM estimator (150 Hz, q_phi 0.001 /s, q_omega 1 /s^3, r 5 s, forget 0.2 s) reads the user's "
+      "measured angles through the angle view of scenes/models/step26_stacked.model while the user walks alone; over "
+      "30-60 s: the model's phase origin against the walker's phase (atan2 of the mean sin and cos of the difference: "
+      "the model_phase_offset an exoskeleton scene needs), the lock R = |mean exp(i difference)| (1: a constant offset) "
+      "and the estimated phase rate.")
+    w("")
+    w("| walk | outcome | model phase offset [rad] | lock R | estimated omega [rad/s] |")
+    w("|---|---|---|---|---|")
+    for line in open(styles):
+        name = line.split("#")[0].split()[0] if line.split("#")[0].strip() else ""
+        if not name or not any(name.startswith(f + "_") and name[len(f) + 1:].replace(".", "").isdigit()
+                               for f in ("normal", "running", "striding")):
+            continue
+        d = f"{runs}/calibrate/{name}"
+        man = json.load(open(d + "/manifest.json"))
+        m = json.load(open(d + "/metrics.json"))
+        off = math.atan2(m["off_sin"], m["off_cos"])
+        r = math.hypot(m["off_sin"], m["off_cos"])
+        w(f"| {name} | {man.get('outcome')} | {off:.3f} | {r:.3f} | {m['omega_est']:.3f} |")
+    w("")
+
+
 def training(w, runs, styles):
     names = []
     for line in open(styles):
@@ -204,6 +229,7 @@ def main():
         w(f"| {name} | {sets.strip() or '(defaults)'} | " + " | ".join(cells) + " |")
     w("")
     learned(w, runs)
+    calibration(w, runs, styles)
     training(w, runs, styles)
     with open(doc + ".tmp", "w") as f:
         f.write("\n".join(out))
