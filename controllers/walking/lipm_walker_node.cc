@@ -248,14 +248,10 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   p.pelvis_height = r.number("pelvis_height", d.pelvis_height);
   p.com_height = r.number("com_height", 0.0);
   if (p.com_height <= 0.0) p.com_height = p.pelvis_height + 0.07;
-  p.double_support = r.number("double_support", d.double_support);
-  p.max_extension = r.number("max_extension", d.max_extension);
-  if (!(p.max_extension > 0.5 && p.max_extension <= 0.9995))
-    r.error("max_extension", "max_extension must be in (0.5, 0.9995] (a share of the straight leg's length)");
+  p.double_support = r.number("double_support", d.double_support);   // schema: [0, 0.4]
+  p.max_extension = r.number("max_extension", d.max_extension);   // schema: [0.5, 0.9995]
   p.foot_lift = r.number("foot_lift", d.foot_lift);
-  p.swing_end = r.number("swing_end", d.swing_end);
-  if (!(p.swing_end > 0.2 && p.swing_end <= 1.0))
-    r.error("swing_end", "swing_end must be in (0.2, 1] (the share of the swing with forward foot motion)");
+  p.swing_end = r.number("swing_end", d.swing_end);   // schema: [0.25, 1]
   p.zmp_shift = r.number("zmp_shift", d.zmp_shift);
   p.zmp_inset = r.number("zmp_inset", d.zmp_inset);
   p.sway_scale = r.number("sway_scale", d.sway_scale);
@@ -268,8 +264,6 @@ std::unique_ptr<engine::Node> make_lipm_walker(const spec::Node& n, engine::Buil
   p.elbow_bias = r.number("elbow_bias", d.elbow_bias);
   p.shoulder_roll_bias = r.number("shoulder_roll_bias", d.shoulder_roll_bias);
   read_walker_ramps(r, &p);
-  if (!(p.double_support >= 0.0 && p.double_support <= 0.4))
-    r.error("double_support", "double_support must be in [0, 0.4] (a fraction of the cycle in each double support)");
   if (!(p.pelvis_height > geo.ankle_height && p.pelvis_height < geo.ankle_height + geo.thigh + geo.shank))
     r.error("pelvis_height", "pelvis_height must lie between the ankle height and the straight leg's hip height (" +
                                  std::to_string(geo.ankle_height + geo.thigh + geo.shank) + " m)");

@@ -25,4 +25,11 @@ run low human_step.sps --set t_ss=20s --set experiment.duration=40s --set "kp=80
 [ "$(outcome low)" = fell ] || bad "low gains: $(outcome low), not a fall"
 
 check_styles human_step.sps scenes/training/step_styles.txt 26
+
+# Out-of-range walker settings are refused by check (and so never reach run), at the scene's line.
+for bad_set in ds=0.5 swing_end=0.1 ext=1.2 yaw_k=3; do
+  "$exe" check scenes/human_step.sps --set "$bad_set" >"$tmp/bad.out" 2>&1 && bad "check accepted --set $bad_set"
+  grep -q "scenes/step_user.sps:[0-9]*:[0-9]*: error: .* is out of range" "$tmp/bad.out" ||
+    bad "--set $bad_set: no located out-of-range error: $(head -2 "$tmp/bad.out")"
+done
 exit $fail

@@ -21,6 +21,12 @@ ParamSchema name_param(const std::string& name, Value::Kind kind, bool required,
   return make_param(name, kind, Dim{}, required, doc);
 }
 
+ParamSchema bounded(ParamSchema p, double lo, double hi) {
+  p.min = lo;
+  p.max = hi;
+  return p;
+}
+
 ParamSchema bool_param(const std::string& name, bool fallback, const std::string& doc) {
   ParamSchema p = make_param(name, Value::Kind::Bool, Dim{}, false, doc);
   p.fallback = Value::boolean(fallback);
@@ -104,17 +110,17 @@ NodeSchema lipm_walker_schema() {
   s.doc = "Stepping pattern (footprints, LIPM centre of mass over a ZMP reference, leg inverse kinematics) of a phase: joint targets y for a pd node";
   s.params = {
       name_param("body", Value::Kind::String, true, "the body whose joints are driven"),
-      number("step_length", dims::length, 0.3, "distance between successive footprints [m]"),
-      number("step_width", dims::length, 0.17, "lateral distance between the feet's ankles [m]"),
+      bounded(number("step_length", dims::length, 0.3, "distance between successive footprints [m]"), 0.0, 2.0),
+      bounded(number("step_width", dims::length, 0.17, "lateral distance between the feet's ankles [m]"), 0.0, 2.0),
       number("pelvis_height", dims::length, 0.78, "hip joints above the ground [m]"),
       number("com_height", dims::length, 0.0, "LIPM height; 0: pelvis_height + 0.07 m [m]"),
-      number("max_extension", dims::none, 0.98, "the pelvis comes down so that no hip-ankle distance exceeds this share of the straight leg"),
-      number("double_support", dims::none, 0.1, "fraction of the cycle in each double support, [0, 0.4]"),
-      number("foot_lift", dims::length, 0.05, "swing foot apex above the ground [m]"),
-      number("swing_end", dims::none, 0.8, "share of the swing after which the foot has stopped moving forward and only comes down"),
+      bounded(number("max_extension", dims::none, 0.98, "the pelvis comes down so that no hip-ankle distance exceeds this share of the straight leg"), 0.5, 0.9995),
+      bounded(number("double_support", dims::none, 0.1, "fraction of the cycle in each double support, [0, 0.4]"), 0.0, 0.4),
+      bounded(number("foot_lift", dims::length, 0.05, "swing foot apex above the ground [m]"), 0.0, 0.5),
+      bounded(number("swing_end", dims::none, 0.8, "share of the swing after which the foot has stopped moving forward and only comes down"), 0.25, 1.0),
       number("zmp_shift", dims::length, 0.04, "ZMP travel from heel to toe under a stance foot [m]"),
       number("zmp_inset", dims::length, 0.0, "lateral ZMP inset from the foot centre [m]"),
-      number("sway_scale", dims::none, 1.0, "lateral CoM motion multiplied by this"),
+      bounded(number("sway_scale", dims::none, 1.0, "lateral CoM motion multiplied by this"), 0.0, 5.0),
       number("com_offset", dims::length, 0.0, "pelvis = CoM - com_offset along x [m]"),
       number("pelvis_pitch", dims::none, 0.0, "pelvis pitch, forward positive [rad]"),
       number("torso_pitch_bias", dims::none, 0.0, "waist pitch target (trunk lean, forward positive) [rad]"),
@@ -130,10 +136,10 @@ NodeSchema lipm_walker_schema() {
       number("placement_py", dims::none, 0.0, "foot placement: landing point moves k (y - y_ref) to the left (y_ref: the pattern's pelvis, world y = 0 the walking line) [m/m]"),
       number("placement_py_filter", dims::time, 1.5, "foot placement: low-pass time constant of the lateral position error (about a cycle) [s]"),
       number("placement_filter", dims::time, 0.1, "foot placement: low-pass time constant of the velocity error [s]"),
-      number("placement_limit", dims::length, 0.1, "foot placement: largest offset per axis [m]"),
+      bounded(number("placement_limit", dims::length, 0.1, "foot placement: largest offset per axis [m]"), 0.0, 1.0),
       name_param("left_foot_quat", Value::Kind::Signal, false, "heading feedback: the left foot's .quat"),
       name_param("right_foot_quat", Value::Kind::Signal, false, "heading feedback: the right foot's .quat"),
-      number("heading_gain", dims::none, 0.0, "heading feedback on the hip yaws (1: full; 0: off)"),
+      bounded(number("heading_gain", dims::none, 0.0, "heading feedback on the hip yaws (1: full; 0: off)"), 0.0, 2.0),
       number("hip_roll_gain", dims::none, 0.0, "hip strategy: a stance leg's hip roll target per rad of base roll [rad/rad]"),
       number("hip_pitch_gain", dims::none, 0.0, "hip strategy: a stance leg's hip pitch target per rad of base pitch [rad/rad]"),
       number("height_damping", dims::time, 0.0, "active damping: the pelvis target moves down k v_z (pelvis vertical velocity, needs base_linvel) [s]"),
