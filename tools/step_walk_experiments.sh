@@ -13,7 +13,8 @@
 #   the stacked model's calibration (scenes/step_calibrate.sps) on the nine family x speed walks.
 # Usage: tools/step_walk_experiments.sh [stylephase binary] [output markdown]
 #   (defaults build/stylephase, docs/walking-forward.md); runs go to $SP_RUNS (runs/step_walk),
-#   $SP_JOBS points at a time (default 2). Every figure of the output comes from these runs.
+#   $SP_JOBS points at a time (default 2); SP_TABLE_ONLY=1 rewrites the markdown from the runs
+#   already in $SP_RUNS. Every figure of the output comes from these runs.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$root/build/stylephase}
@@ -66,6 +67,7 @@ sweep() {  # out_dir, args...
 }
 sets_of() { local s=""; for kv in $1; do s+=" --set $kv"; done; echo "$s"; }
 
+[[ "${SP_TABLE_ONLY:-0}" == 1 ]] || {
 for f in "${families[@]}"; do
   name=${f%%:*}; sets=$(sets_of "${f#*:}")
   # shellcheck disable=SC2086
@@ -92,6 +94,8 @@ grep -E '^(normal|running|striding)_[0-9.]+( |$)' "$styles" | while read -r name
   "$bin" run "$root/scenes/step_calibrate.sps" -q --no-sweep -o "$runs/calibrate/$name" --force $(sets_of "$rest") \
     >"$runs/calibrate/$name.log" 2>&1 || { echo "step_walk_experiments: calibration $name failed (see $runs/calibrate/$name.log)" >&2; exit 1; }
 done
+
+}
 
 python3 "$root/tools/step_walk_table.py" "$runs" "$doc" "$("$bin" --version 2>/dev/null | head -1)" "$styles" \
   "${families[@]}" -- "${levers[@]}"

@@ -163,7 +163,7 @@ def main():
     w(f"Produced by `tools/step_walk_experiments.sh` on {datetime.date.today().isoformat()} with {version}; "
       "do not edit by hand. Every run is a point of a `stylephase run --sweep` of `scenes/human_step.sps` "
       "(the 22-DOF user body, 1.58 m, 60 kg; the paper's ground; dt 0.5 ms; the stepping walker `lipm_walker`, "
-      "docs/walking.md \"The stepping walker\"); fall = base height < 0.5 m. The walk ramps in from 10 s over 6 s.")
+      "docs/walking.md, \"lipm_walker\"); fall = base height < 0.5 m. The walk ramps in from 10 s over 6 s.")
     w("")
     w("Figures over 30-60 s of the completed runs, mean (range over initial conditions): omega = the walker "
       "phase's measured rate; speed = mean forward pelvis velocity; step = speed x pi / omega (one step per "
