@@ -19,13 +19,8 @@ double min_jerk(double w) {
   return w * w * w * (10.0 + w * (-15.0 + 6.0 * w));
 }
 
-/// Half-cosine 0 -> 1 over [a, b] (0 before, 1 after).
-double smooth(double x, double a, double b) {
-  if (b <= a) return x >= a ? 1.0 : 0.0;
-  if (x <= a) return 0.0;
-  if (x >= b) return 1.0;
-  return 0.5 - 0.5 * std::cos(M_PI * (x - a) / (b - a));
-}
+/// Half-cosine 0 -> 1 over [a, b] (0 before, 1 after): the walkers' Ramp.
+double smooth(double x, double a, double b) { return Ramp{a, b - a}.at(x); }
 
 Eigen::Matrix3d rot_x(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
 Eigen::Matrix3d rot_y(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }

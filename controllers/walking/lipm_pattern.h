@@ -68,6 +68,7 @@ struct LipmGaitParams {
 /// Per-foot landing offsets added to the pattern's footprints (foot placement feedback).
 struct FootOffsets {
   std::array<double, 2> left{0, 0}, right{0, 0};  ///< (x, y) [m]
+  bool operator==(const FootOffsets&) const = default;
 };
 
 /// What one evaluation produces besides the joint targets (moving frame).

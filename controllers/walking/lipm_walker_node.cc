@@ -58,14 +58,14 @@ class LipmWalkerNode : public engine::Node {
     ctx.signals[phase_out_.offset] = phi;
     const double g_step = pat_.params().step.at(ctx.t);
 
-    // Reference pelvis velocity of the pattern at this phase and rate (world frame, the
-    // moving frame advancing at the mean speed).
     FootOffsets held{{st[kHeldLx], st[kHeldLy]}, {st[kHeldRx], st[kHeldRy]}};
     LipmPose pose;
     std::span<double> pattern = ctx.out(pattern_);
     pat_.eval(joints_, phi, ctx.t, initial_, held, held, pattern, &pose);
     FootOffsets live = held;
     if (fb_.linvel >= 0 && (fb_.k_x != 0.0 || fb_.k_y != 0.0)) {
+      // Reference pelvis velocity of the pattern at this phase and rate (world frame, the
+      // moving frame advancing at the mean speed).
       const double v_ref_x = pat_.params().walk.at(ctx.t) * pat_.speed(rate) + pose.com_rate[0] * rate;
       const double v_ref_y = pose.com_rate[1] * rate;
       std::span<const double> v = ctx.in(fb_.linvel);
@@ -106,9 +106,11 @@ class LipmWalkerNode : public engine::Node {
       if (std::isfinite(vz)) dz = std::clamp(-fb_.height_damping * vz, -0.03, 0.03) * pat_.params().sway.at(ctx.t);
     }
     std::span<double> y = ctx.out(y_);
-    pat_.eval(joints_, phi, ctx.t, initial_, held, live, y, nullptr, dz);
-    if (fb_.yaw != 0.0 && fb_.rpy >= 0 && fb_.quat_l >= 0 && fb_.quat_r >= 0) add_heading(ctx, pose, y);
-    if (fb_.rpy >= 0 || fb_.angvel >= 0) add_posture(ctx, pose, y);
+    if (dz == 0.0 && live == held) std::copy(pattern.begin(), pattern.end(), y.begin());  // the same evaluation
+    else pat_.eval(joints_, phi, ctx.t, initial_, held, live, y, nullptr, dz);
+    const double cycles = phi / (2 * M_PI), s = cycles - std::floor(cycles);   // fraction of the cycle
+    if (fb_.yaw != 0.0) add_heading(ctx, pose, s, y);   // the factory required its inputs
+    if (fb_.rpy >= 0 || fb_.angvel >= 0) add_posture(ctx, pose, s, y);
     ctx.signals[speed_out_.offset] = pat_.params().walk.at(ctx.t) * pat_.speed(rate);
     std::span<double> off = ctx.out(offsets_out_);
     off[0] = live.left[0]; off[1] = live.left[1]; off[2] = live.right[0]; off[3] = live.right[1];
@@ -120,15 +122,16 @@ class LipmWalkerNode : public engine::Node {
   // 30 % of the swing and back over the first double support.
   double swing_weight(double swing, double u) const {
     const double d = pat_.params().double_support;
-    if (swing >= 0) return smooth01(swing / 0.3);
+    const Ramp unit{0.0, 1.0};
+    if (swing >= 0) return unit.at(swing / 0.3);
     u -= std::floor(u);
-    return u < d ? 1.0 - smooth01(u / std::max(d, 1e-9)) : 0.0;
+    return u < d ? 1.0 - unit.at(u / std::max(d, 1e-9)) : 0.0;
   }
   // Posture feedback on the base's roll and pitch (and their rates): on a stance leg the
   // ankle strategy (balance.h gains on the ankle roll and pitch) and the hip strategy (the
   // hip roll and pitch turn the pelvis back to level, hip_roll/hip_pitch gains); a swing leg's
   // hips take the tilt out of its foot's path (q -= tilt, swing_level gain).
-  void add_posture(const engine::StepContext& ctx, const LipmPose& pose, std::span<double> y) const {
+  void add_posture(const engine::StepContext& ctx, const LipmPose& pose, double s, std::span<double> y) const {
     std::span<const double> rpy = fb_.rpy >= 0 ? ctx.in(fb_.rpy) : std::span<const double>{};
     std::span<const double> w = fb_.angvel >= 0 ? ctx.in(fb_.angvel) : std::span<const double>{};
     const double roll = rpy.size() >= 2 ? rpy[0] : 0.0, pitch = rpy.size() >= 2 ? rpy[1] : 0.0;
@@ -138,7 +141,6 @@ class LipmWalkerNode : public engine::Node {
     const BalanceGains& b = fb_.balance;
     const double ankle_roll = gate * (b.roll * roll + b.roll_rate * roll_rate);
     const double ankle_pitch = gate * (b.pitch * pitch + b.pitch_rate * pitch_rate);
-    const double s = phase_fraction(ctx);
     using W = WalkerJoints;
     auto add = [&](W::Id id, double v) {
       if (joints_.index[id] >= 0) y[joints_.index[id]] += v;
@@ -157,20 +159,16 @@ class LipmWalkerNode : public engine::Node {
 
   // Heading: a swing leg's hip yaw turns its foot to land along the walking direction
   // (q = -yaw_pelvis), a stance leg's turns the pelvis back to it over the foot
-  // (q = yaw_foot); blended over the first 30 % of the swing and the first double support.
-  void add_heading(const engine::StepContext& ctx, const LipmPose& pose, std::span<double> y) const {
+  // (q = yaw_foot), weighted by swing_weight. s: the fraction of the cycle.
+  void add_heading(const engine::StepContext& ctx, const LipmPose& pose, double s, std::span<double> y) const {
     auto yaw_of = [](std::span<const double> q) {  // x, y, z, w
       return std::atan2(2.0 * (q[3] * q[2] + q[0] * q[1]), 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]));
     };
     const double psi_p = ctx.in(fb_.rpy)[2];
     const double g = fb_.yaw * pat_.params().step.at(ctx.t);
-    const double d = pat_.params().double_support;
-    const double s = phase_fraction(ctx);
     auto leg = [&](double swing, double u, engine::InputId quat, WalkerJoints::Id id) {
       if (joints_.index[id] < 0) return;
-      double sigma = 0.0;
-      if (swing >= 0) sigma = smooth01(swing / 0.3);
-      else if (u < d) sigma = 1.0 - smooth01(u / std::max(d, 1e-9));
+      const double sigma = swing_weight(swing, u);
       const double psi_f = yaw_of(ctx.in(quat));
       const double q = (1.0 - sigma) * std::remainder(psi_f, 2 * M_PI) - sigma * psi_p;
       if (std::isfinite(q)) y[joints_.index[id]] += g * std::clamp(q, -0.5, 0.5);
@@ -178,11 +176,6 @@ class LipmWalkerNode : public engine::Node {
     leg(pose.right_swing, s, fb_.quat_r, WalkerJoints::HipYawR);
     leg(pose.left_swing, s + 0.5 - std::floor(s + 0.5), fb_.quat_l, WalkerJoints::HipYawL);
   }
-  double phase_fraction(const engine::StepContext& ctx) const {
-    const double s = ctx.signals[phase_out_.offset] / (2 * M_PI);
-    return s - std::floor(s);
-  }
-  static double smooth01(double x) { return x <= 0 ? 0.0 : x >= 1 ? 1.0 : 0.5 - 0.5 * std::cos(M_PI * x); }
 
   LipmPattern pat_;
   WalkerJoints joints_;

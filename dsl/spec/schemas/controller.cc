@@ -152,7 +152,7 @@ NodeSchema lipm_walker_schema() {
   append_balance_params(&s);
   append_walker_ramps(&s);
   s.outputs = {{"y", -1, "joint targets, one per 1-DOF joint of the body, in its joint order [rad]"},
-               {"pattern", -1, "y without the feedbacks: the pattern of the phase alone [rad]"},
+               {"pattern", -1, "y without the posture, heading, height and live foot-placement feedback (its footprints keep the offsets held since the last touch-down) [rad]"},
                {"phase", 1, "the controller phase used [rad]"},
                {"speed", 1, "the pattern's mean forward speed at the phase's rate [m/s]"},
                {"offsets", 4, "foot placement offsets left (x, y), right (x, y) [m]"}};
