@@ -6,31 +6,41 @@
 # ("lipm_walker") explains every parameter; scenes/training/step_styles.txt lists the styles.
 import "bodies/humanoid22.sps"
 
-param omega_h = 4.2 rad/s               # walker's natural frequency (the user's speed omega_h)
+# family and speed select one of the nine styles of scenes/training/step_styles.txt (family 0
+# normal, 1 running, 2 striding; speed 0, 1, 2: the paper's 3.9, 4.2, 4.6 rad/s), so that a sweep
+# can run them (scenes/step_assist.sps); the defaults are normal_4.2, and every parameter below
+# can still be --set on its own. user_low = 1: the paper's "low" user gains (Kp 800, Kd 5).
+param family = 0
+param speed = 1
+param user_low = 0
+param user_shoe = 0                     # 1: the user's feet in the exoskeleton's shoes, no ground force on its soles (step_exo_setup.sps)
+param running = family == 1
+param striding = family == 2
+param omega_h = (speed == 0) * (3.9 rad/s) + (speed == 1) * (4.2 rad/s) + (speed == 2) * (4.6 rad/s)   # walker's natural frequency (the user's speed omega_h)
 param k_r = 0 /s                        # CoP phase coupling of the walker's oscillator
 param cop_offset = 0 rad                # locked cop.phase - walker.phase
-param kp = 2000 N*m/rad                 # the user's PD servo ("high" gains)
-param kd = 10 N*m*s/rad
-param step = 0.4 m                      # step length (footprint to footprint)
+param kp = (user_low < 0.5) * (2000 N*m/rad) + (user_low > 0.5) * (800 N*m/rad)   # the user's PD servo ("high" gains)
+param kd = (user_low < 0.5) * (10 N*m*s/rad) + (user_low > 0.5) * (5 N*m*s/rad)
+param step = (1 - striding) * (0.4 m) + striding * (0.44 m)   # step length (footprint to footprint)
 param width = 0.174 m                   # step width (ankle to ankle)
-param hip_h = 0.77 m                    # hip joints above the ground
+param hip_h = (family == 0) * (0.77 m) + running * (0.72 m) + striding * (0.75 m)   # hip joints above the ground
 param com_h = 0 m                       # LIPM height (0: hip_h + 0.07 m)
 param ext = 0.9995                       # largest hip-ankle distance / straight leg
-param ds = 0.2                          # double support, fraction of the cycle (each)
+param ds = (1 - running) * 0.2 + running * 0.18   # double support, fraction of the cycle (each)
 param swing_end = 0.85                  # share of the swing with forward foot motion
-param lift = 0.05 m                     # swing foot apex
+param lift = (1 - running) * (0.05 m) + running * (0.07 m)   # swing foot apex
 param zmp_shift = 0.04 m
 param zmp_inset = 0 m
-param sway = 0.8                        # lateral CoM motion scale
-param com_off = 0 m
+param sway = (1 - running) * 0.8 + running * 0.75   # lateral CoM motion scale
+param com_off = running * (0.03 m)
 param pelvis_pitch = 0 deg
-param torso = 0 deg
+param torso = running * (6 deg)
 param toe_off = 0 deg
 param heel = 0 deg
-param arms = 0 deg                       # shoulder pitch swing
-param elbow = 0 deg                      # elbow angle (flexion negative)
+param arms = (family > 0.5) * (15 deg)   # shoulder pitch swing
+param elbow = running * (-60 deg)   # elbow angle (flexion negative)
 param shoulder_roll = 0 deg              # arm abduction
-param b_roll = 2.4876                   # ankle-strategy balance feedback
+param b_roll = (1 - running) * 2.4876 + running * 1.5   # ankle-strategy balance feedback
 param b_roll_rate = 0.3 s
 param b_pitch = 1.3405
 param b_pitch_rate = 0 s
@@ -62,7 +72,7 @@ ground {
   kd_x = 2500 N*s/m; kd_y = 2500 N*s/m
 }
 
-body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop] }
+body user = humanoid22(mass = 60 kg, height = 1.58 m) { position = [0, 0, 0.8374 m + drop]; ground_contact = user_shoe < 0.5 }
 
 estimator cop = cop_phase { signal = user.cop_heading[1]; omega = omega_h; cutoff = 8 Hz }
 

@@ -10,6 +10,7 @@ void register_walking_nodes(engine::NodeRegistry& reg) {
   reg.add("observed_motion", walking::make_observed_motion);
   reg.add("tracking_error", walking::make_tracking_error);
   reg.add("signal_blend", walking::make_signal_blend);
+  reg.add("signal_sum", walking::make_signal_sum);
   reg.add("recorded_pattern", walking::make_recorded_pattern);
   reg.add("ankle_balance", walking::make_ankle_balance);
 }

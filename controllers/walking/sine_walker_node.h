@@ -58,5 +58,7 @@ std::unique_ptr<engine::Node> make_recorded_pattern(const spec::Node& n, engine:
 
 /// `signal_blend`: y = (1 - g(t)) a + g(t) b, g a smooth ramp (hand-over between references).
 std::unique_ptr<engine::Node> make_signal_blend(const spec::Node& n, engine::BuildContext& ctx);
+/// `signal_sum`: y = a + gain (b - c), c optional (a reference plus another node's correction).
+std::unique_ptr<engine::Node> make_signal_sum(const spec::Node& n, engine::BuildContext& ctx);
 
 }  // namespace sp::walking

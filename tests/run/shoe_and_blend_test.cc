@@ -118,5 +118,37 @@ TEST(SignalBlend, AConstantWeightMixesTheTwoSignalsAtAllTimes) {
   EXPECT_NE(bad.errors.find("weight"), std::string::npos) << bad.errors;
 }
 
+std::string sum_scene(const std::string& extra) {
+  return R"(
+body a { position = [0, 0, 10] m; link base { shape = sphere(0.1 m); mass = 1 kg } }
+body b { position = [0, 0, 20] m; velocity = [0, 0, 3] m/s; link base { shape = sphere(0.1 m); mass = 1 kg } }
+body c { position = [1, 2, 30] m; velocity = [0, 1, 0] m/s; link base { shape = sphere(0.1 m); mass = 1 kg } }
+controller s = signal_sum { a = a.base.pos; b = b.base.pos; size = 3; )" + extra + R"( }
+experiment e {
+  duration = 0.5 s
+  step = 1 ms
+  metric err_z = max(abs(s.y[2] - a.base.pos[2] - 0.5 * (b.base.pos[2] - c.base.pos[2])))
+  metric err_y = max(abs(s.y[1] - a.base.pos[1] - 0.5 * (b.base.pos[1] - c.base.pos[1])))
+  metric plain = max(abs(s.y[2] - a.base.pos[2] - b.base.pos[2]))
+}
+)";
+}
+
+// signal_sum: y = a + gain (b - c), c optional (scenes/step_exo_setup.sps adds the exoskeleton
+// walker's feedback, y - pattern, to the learned pattern).
+TEST(SignalSum, AddsTheGainTimesTheDifference) {
+  Outcome w = run_text(sum_scene("c = c.base.pos; gain = 0.5"));
+  ASSERT_TRUE(w.compiled) << w.errors;
+  EXPECT_LT(w.metric("err_z"), 1e-12);
+  EXPECT_LT(w.metric("err_y"), 1e-12);
+  EXPECT_GT(w.metric("plain"), 1.0);   // the check could fail: without c and the gain it differs
+  Outcome plain = run_text(sum_scene(""));   // no c, gain 1: y = a + b
+  ASSERT_TRUE(plain.compiled) << plain.errors;
+  EXPECT_LT(plain.metric("plain"), 1e-12);
+  Outcome bad = run_text(sum_scene("c = c.base.quat"));   // 4 elements, not 3
+  EXPECT_FALSE(bad.compiled && bad.loaded);
+  EXPECT_NE(bad.errors.find("c.base.quat"), std::string::npos) << bad.errors;
+}
+
 }  // namespace
 }  // namespace sp::run

@@ -245,6 +245,21 @@ NodeSchema signal_blend_schema() {
   return s;
 }
 
+NodeSchema signal_sum_schema() {
+  NodeSchema s;
+  s.kind = "signal_sum";
+  s.category = Node::Category::Controller;
+  s.doc = "y = a + gain (b - c): a reference plus a correction that another node computes as the difference of two of its "
+          "outputs (scenes/step_exo_setup.sps: the exoskeleton's pattern plus its walker's balance feedback)";
+  s.params = {name_param("a", Value::Kind::Signal, true, "the reference"),
+              name_param("b", Value::Kind::Signal, true, "first term of the correction"),
+              name_param("c", Value::Kind::Signal, false, "subtracted from b (absent: 0)"),
+              number("size", dims::none, 0.0, "elements of a, b, c and y"),
+              number("gain", dims::none, 1.0, "scales the correction b - c")};
+  s.outputs = {{"y", -1, "a + gain (b - c)"}};
+  return s;
+}
+
 }  // namespace
 
 void register_controller_schemas(SchemaRegistry& reg) {
@@ -253,6 +268,7 @@ void register_controller_schemas(SchemaRegistry& reg) {
   reg.add(observed_motion_schema());
   reg.add(tracking_error_schema());
   reg.add(signal_blend_schema());
+  reg.add(signal_sum_schema());
   reg.add(recorded_pattern_schema());
   reg.add(ankle_balance_schema());
 }
