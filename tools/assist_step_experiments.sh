@@ -29,22 +29,28 @@ mkdir -p "$runs"
 
 ics="0,2,4,6,8"
 grid=(--sweep family=0,1,2 --sweep speed=0,1,2)
-# name:overrides, each at normal 4.2 rad/s, high user gains unless it says otherwise
+# The nearest working setting (not the paper's): every cuff x10 (1500 N/m and 50 N s/m, feet
+# 30000 N/m and 1000 N s/m) and the exoskeleton's PD Kd 30 N m s/rad instead of 100 (at 100 its
+# ankle roll diverges at 4.6 rad/s and with stiffer cuffs: docs/assist-step.md).
+near=(--set cuff=10 --set exo_kd=30N*m*s/rad)
+# name:overrides, each at normal 4.2 rad/s, low user gains unless it says otherwise, in the
+# nearest setting (near) unless it overrides cuff or exo_kd; ic 0, 4, 8
 levers=(
   "cuff_x3:cuff=3"
-  "cuff_x10:cuff=10"
+  "cuff_x30:cuff=30"
+  "exo_kd_100:exo_kd=100N*m*s/rad"
+  "paper_cuffs:cuff=1"
+  "foot_corners:foot_cuffs=1"
   "shoe_corners:foot_cuffs=1 user_shoe=1"
-  "exo_pd_half:exo_kp=1500N*m/rad exo_kd=50N*m*s/rad"
-  "exo_pd_double:exo_kp=6000N*m/rad exo_kd=200N*m*s/rad"
   "exo_no_feedback:exo_fb=0"
   "k_h_5:k_h=5/s"
   "k_h_50:k_h=50/s"
   "own_cop_k_r_40:exo_k_r=40/s exo_cop_offset=-1.91rad"
-  "user_kp_1800:kp=1800N*m/rad kd=9N*m*s/rad"
-  "user_kp_1500:kp=1500N*m/rad kd=8N*m*s/rad"
-  "low_cuff_x10:user_low=1 cuff=10"
   "no_style_adaptation:k_w=0/s"
+  "estimator_r_1s:user_est.r=1s"
   "follow_start:start_copy=0"
+  "user_kp_1500:kp=1500N*m/rad kd=8N*m*s/rad"
+  "high_gains:user_low=0"
 )
 
 sweep() {  # scene, out_dir, args...
@@ -53,17 +59,25 @@ sweep() {  # scene, out_dir, args...
   [[ -f "$out/sweep.json" ]] || { echo "assist_step_experiments: no sweep.json in $out (see $out.log)" >&2; exit 1; }
 }
 sets_of() { local s=""; for kv in $1; do s+=" --set $kv"; done; echo "$s"; }
+# A lever's overrides with the levers' defaults (the nearest setting, low gains) for the names it does not set.
+with_defaults() {
+  local out="$1" kv
+  for kv in cuff=10 "exo_kd=30N*m*s/rad" user_low=1; do
+    [[ " $1 " == *" ${kv%%=*}="* ]] || out+=" $kv"
+  done
+  echo "$out"
+}
 
 [[ "${SP_TABLE_ONLY:-0}" == 1 ]] || {
   sweep human_step.sps "$runs/alone_high" "${grid[@]}" --sweep ic=$ics
   sweep human_step.sps "$runs/alone_low" --set user_low=1 "${grid[@]}" --sweep ic=$ics
   sweep step_assist.sps "$runs/grid" "${grid[@]}" --sweep user_low=0,1 --sweep exo_mode=0,2,3,4 --sweep ic=$ics
-  sweep step_assist.sps "$runs/corner" --set foot_cuffs=1 "${grid[@]}" --sweep exo_mode=0,2,4 --sweep ic=$ics
-  sweep step_assist.sps "$runs/pred" "${grid[@]}" --sweep dt_pred=25,50ms --sweep ic=$ics
+  sweep step_assist.sps "$runs/near" "${near[@]}" "${grid[@]}" --sweep user_low=0,1 --sweep exo_mode=0,2,3,4 --sweep ic=$ics
+  sweep step_assist.sps "$runs/pred" "${near[@]}" --set user_low=1 "${grid[@]}" --sweep dt_pred=25,50ms --sweep ic=$ics
   for l in "${levers[@]}"; do
     name=${l%%:*}
     # shellcheck disable=SC2046
-    sweep step_assist.sps "$runs/lever_$name" $(sets_of "${l#*:}") --sweep exo_mode=0,2,4 --sweep ic=$ics
+    sweep step_assist.sps "$runs/lever_$name" $(sets_of "$(with_defaults "${l#*:}")") --sweep exo_mode=0,2,4 --sweep ic=0,4,8
   done
 }
 

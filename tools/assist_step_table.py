@@ -120,22 +120,24 @@ def main():
         rec["why"] = ", ".join(bad)
         return rec
 
-    def cells(sub, extra=()):
-        """{(fam, spd, gains, mode): {ic: record}} of one sweep directory."""
+    def cells(sub, extra=(), gains_default=0):
+        """{(fam, spd, gains, mode): {ic: record}} of one sweep directory (values set with --set
+        rather than swept are not in sweep.json: gains_default is the user_low it ran with)."""
         out = {}
         path = os.path.join(runs, sub)
         if not os.path.exists(os.path.join(path, "sweep.json")):
             return out
         for p in load_sweep(path):
-            fam, spd, gains, mode, ic = key(p, ("family", 0), ("speed", 1), ("user_low", 0), ("exo_mode", 0), ("ic", 0))
+            fam, spd, gains, mode, ic = key(p, ("family", 0), ("speed", 1), ("user_low", gains_default), ("exo_mode", 0), ("ic", 0))
             tag = tuple(round(p["params"][e], 6) for e in extra)
             out.setdefault((fam, spd, gains, mode) + tag, {})[ic] = judge(p, fam, spd, ic)
         return out
 
     grid = cells("grid")
-    corner = cells("corner")
-    pred = cells("pred", ("dt_pred",))
-    lever_cells = {name: cells("lever_" + name) for name, _ in levers}
+    near = cells("near")
+    pred = cells("pred", ("dt_pred",), gains_default=1)
+    lever_gains = {name: 0 if "user_low=0" in sets.split() else 1 for name, sets in levers}
+    lever_cells = {name: cells("lever_" + name, gains_default=lever_gains[name]) for name, _ in levers}
 
     def summary(cell):
         valid = {ic: r for ic, r in cell.items() if r["valid"]}
@@ -195,6 +197,7 @@ def main():
     w("  it), oracle (the exoskeleton tracks the user's own PD target: the upper bound).")
     w("")
 
+    intro_end = len(L)
     # alone
     w("## Walking alone (the denominator and the task)")
     w("")
@@ -288,20 +291,21 @@ def main():
     results["grid"] = grid_table("Fig. 17, the paper's 11 cuffs (the reference setting)", grid, [0, 2, 3, 4],
                                  "Both bodies on their own soles; cuffs Kp_cs 150 N/m, Kd_cs 5 N s/m, feet 3000 N/m and "
                                  "100 N s/m at one point (`scenes/step_assist.sps` as shipped). Ratio mean [95 % CI] (valid/5).")
-    results["corner"] = grid_table("The foot cuffs at the sole's four corners (foot_cuffs = 1), high gains", corner, [0, 2, 4],
-                                   "Four 3000 N/m cuffs per foot at the corners of the foot's upper face (they carry a moment); "
-                                   "`--set foot_cuffs=1`. A modified setting, not the paper's.")
+    results["near"] = grid_table("Fig. 17, the nearest working setting (NOT the paper's): cuffs x10, exoskeleton Kd 30", near, [0, 2, 3, 4],
+                                 "Every cuff x10 (`--set cuff=10`: 1500 N/m and 50 N s/m, feet 30000 N/m and 1000 N s/m) and the "
+                                 "exoskeleton's PD Kd 30 N m s/rad instead of the paper's 100 (`--set exo_kd=30N*m*s/rad`); "
+                                 "everything else as in the reference setting.")
 
     # prediction
-    w("## Prediction (dt_pred), the method, high gains, paper cuffs")
+    w("## Prediction (dt_pred), the method, low gains, the nearest setting")
     w("")
     w("| family | omega_h | 0 ms | 25 ms | 50 ms | 50 ms - 0 ms |")
     w("|---|---|---|---|---|---|")
     for fam in range(3):
         for spd in range(3):
-            c0 = grid.get((fam, spd, 0, 0))
-            c25 = pred.get((fam, spd, 0, 0, 0.025))
-            c50 = pred.get((fam, spd, 0, 0, 0.05))
+            c0 = near.get((fam, spd, 1, 0))
+            c25 = pred.get((fam, spd, 1, 0, 0.025))
+            c50 = pred.get((fam, spd, 1, 0, 0.05))
             if not c0:
                 continue
             d = diff(c50, c0) if c50 else None
@@ -314,13 +318,21 @@ def main():
 
     # levers
     if levers:
-        w("## Levers at normal 4.2 rad/s (one change each; modified settings, not the paper's)")
+        w("## Levers at normal 4.2 rad/s, low gains (one change each from the nearest setting)")
+        w("")
+        w("Initial conditions 0, 4, 8 (the grids above use five). The first row is the nearest setting's")
+        w("cell from its grid at those three initial conditions.")
         w("")
         w("| lever | overrides | method | fixed clock | oracle | method - fixed clock | method - oracle |")
         w("|---|---|---|---|---|---|---|")
+        ref = {m: {ic: r for ic, r in near.get((0, 1, 1, m), {}).items() if ic in (0, 4, 8)} for m in (0, 2, 4)}
+        if all(ref.values()):
+            w("| nearest setting | `cuff=10 exo_kd=30N*m*s/rad user_low=1` | %s | %s | %s | %s | %s |" % (
+                fmt_ratio(summary(ref[0])), fmt_ratio(summary(ref[2])), fmt_ratio(summary(ref[4])),
+                fmt_diff(diff(ref[0], ref[2])), fmt_diff(diff(ref[0], ref[4]))))
         for name, sets in levers:
             cm = lever_cells[name]
-            g = 1 if "user_low=1" in sets else 0
+            g = lever_gains[name]
             get = lambda m: cm.get((0, 1, g, m))
             row = [fmt_ratio(summary(get(m))) if get(m) else "-" for m in (0, 2, 4)]
             d1 = diff(get(0), get(2)) if get(0) and get(2) else None
@@ -331,6 +343,80 @@ def main():
                                        "method-fixed": d1, "method-oracle": d2}
             w("| %s | `%s` | %s | %s | %s | %s | %s |" % (name, sets, row[0], row[1], row[2], fmt_diff(d1), fmt_diff(d2)))
         w("")
+
+    # --- the issue's goals, each against the measurements above
+    C = []
+    c = C.append
+    c("## The goals, measured")
+    c("")
+    c("Each line is computed from the tables below (`met` needs every condition it names).")
+    c("")
+
+    def low_cells(cellmap):
+        return [(fam, spd) for fam in range(3) for spd in range(3) if cellmap.get((fam, spd, 1, 0))]
+
+    for label, cm in (("the paper's setting", grid), ("the nearest setting", near)):
+        if not cm:
+            continue
+        # A: ratio <= 0.6 at valid low-gain points
+        rows = []
+        n_met = 0
+        for fam, spd in low_cells(cm):
+            sm = summary(cm[(fam, spd, 1, 0)])
+            if sm["valid"]:
+                rows.append("%s %s: %.3f (%d/5 valid)" % (FAMILIES[fam], SPEEDS[spd], sm["ratio"]["mean"], sm["valid"]))
+                n_met += sm["valid"] == sm["n"] and sm["ratio"]["ci"] is not None and sm["ratio"]["ci"][1] <= 0.6
+        c("- **Low-gain ratio <= 0.6 at valid points, %s**: %s. %s" % (
+            label, "met in %d of 9 cells" % n_met if n_met else "not met",
+            ("Method, low gains: " + "; ".join(rows)) if rows else "No low-gain method point is valid (every one fell or diverged)."))
+        # B: method better than the fixed clock (the blind control here) by >= 10 pp, CI excluding 0
+        rows, n_met = [], 0
+        for fam, spd in low_cells(cm):
+            m, f = cm[(fam, spd, 1, 0)], cm.get((fam, spd, 1, 2))
+            if not f:
+                continue
+            d = diff(m, f)
+            both = sum(1 for ic in m if m[ic]["valid"] and ic in f and f[ic]["valid"])
+            m_only = sum(1 for ic in m if m[ic]["valid"] and not (ic in f and f[ic]["valid"]))
+            if d is None and m_only == 0:
+                continue
+            ok = d is not None and d["ci"] is not None and d["mean"] <= -0.10 and d["ci"][1] < 0
+            n_met += ok
+            rows.append("%s %s: %s; the method valid where the clock is not at %d of 5" % (
+                FAMILIES[fam], SPEEDS[spd], fmt_diff(d), m_only))
+        c("- **Method better than the blind / fixed-clock control by >= 10 pp with the CI excluding 0, low gains, %s**: %s. %s" % (
+            label, "met in %d cells" % n_met if n_met else "not met", "; ".join(rows) if rows else "No valid pair."))
+        # D: high-gain users gain less than low-gain ones
+        rows = []
+        for fam in range(3):
+            for spd in range(3):
+                hi, lo = cm.get((fam, spd, 0, 0)), cm.get((fam, spd, 1, 0))
+                if hi and lo:
+                    d = diff(hi, lo)
+                    if d:
+                        rows.append("%s %s: high - low %s" % (FAMILIES[fam], SPEEDS[spd], fmt_diff(d)))
+        c("- **High-gain users gain less than low-gain ones (ratio high - low > 0), %s**: %s" % (
+            label, "; ".join(rows) if rows else "not measurable: no initial condition where both are valid."))
+    # C: prediction
+    rows, n_met = [], 0
+    for fam in range(3):
+        r = results["pred"].get("%s_%s" % (FAMILIES[fam], SPEEDS[2]))
+        if r:
+            d = r["50-0"]
+            n_met += d is not None and d["ci"] is not None and d["ci"][1] < 0
+            rows.append("%s: %s" % (FAMILIES[fam], fmt_diff(d)))
+    c("- **Prediction 50 ms better than 0 ms at 4.6 rad/s with its CI (low gains, the nearest setting)**: %s. %s" % (
+        "met for %d of 3 families" % n_met if n_met else "not met", "; ".join(rows) if rows else "not run"))
+    # E: Figs. 12b and 12c
+    for name, what in (("own_cop_k_r_40", "Fig. 12b (k_r = 0 fails in the paper): here the method runs with k_r = 0; with the paper's k_r = 40 /s on its own CoP phase"),
+                       ("no_style_adaptation", "Fig. 12c (K_w = 0 fails in the paper): without style adaptation")):
+        r = results["levers"].get(name)
+        if r and r["method"]:
+            c("- **%s**: method %s, against the nearest setting's method at the same initial conditions %s." % (
+                what, fmt_ratio(r["method"]),
+                fmt_ratio(summary({ic: x for ic, x in near.get((0, 1, 1, 0), {}).items() if ic in (0, 4, 8)})) if near.get((0, 1, 1, 0)) else "-"))
+    c("")
+    L[intro_end:intro_end] = C
 
     with open(out_md, "w") as f:
         f.write("\n".join(L))

@@ -15,7 +15,8 @@ run alone human_step.sps "${short[@]}"
 run method step_assist.sps "${short[@]}"
 run fixed step_assist.sps "${short[@]}" --set exo_mode=2
 run method4 step_assist.sps "${short[@]}" --set ic=4
-run fixed4 step_assist.sps "${short[@]}" --set exo_mode=2 --set ic=4
+# a diverged run exits 1: this one is expected not to finish (fell or diverged)
+"$exe" run scenes/step_assist.sps -q --no-sweep -o "$tmp/fixed4" "${short[@]}" --set exo_mode=2 --set ic=4 >"$tmp/fixed4.out" 2>&1
 
 for r in alone method fixed method4; do
   [ "$(outcome $r)" = completed ] || bad "$r: $(outcome $r), not completed"
