@@ -34,9 +34,9 @@ def load_sweep(path):
 
 
 def cadence(point_dir):
-    """Steps per minute over WINDOW from the left foot's height: upward crossings of the
-    mid level between its lowest and highest, (n - 1) cycles over the time between the
-    first and the last; two steps a cycle. None if fewer than 3 crossings."""
+    """Steps per minute over WINDOW from the left foot's height: lifts (rising above 70 % of
+    its range after being below 30 %: a swing with two humps counts once), (n - 1) cycles
+    over the time between the first and the last; two steps a cycle. None if fewer than 3."""
     path = os.path.join(point_dir, "signals.csv")
     if not os.path.exists(path):
         return None
@@ -52,8 +52,15 @@ def cadence(point_dir):
                 z.append(float(row[iz]))
     if len(z) < 10:
         return None
-    mid = 0.5 * (min(z) + max(z))
-    ups = [t[i] for i in range(1, len(z)) if z[i - 1] < mid <= z[i]]
+    lo_z, hi_z = min(z), max(z)
+    lo, hi = lo_z + 0.3 * (hi_z - lo_z), lo_z + 0.7 * (hi_z - lo_z)
+    ups, armed = [], False
+    for i in range(len(z)):   # a lift counts when the foot rises above hi after being below lo
+        if z[i] < lo:
+            armed = True
+        elif z[i] > hi and armed:
+            ups.append(t[i])
+            armed = False
     if len(ups) < 3:
         return None
     return 120.0 * (len(ups) - 1) / (ups[-1] - ups[0])

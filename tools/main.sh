@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# The main job: installs the dependencies, builds, and runs the headline experiment — the
-# user-exoskeleton walking assistance of Sec. 4.4 (Fig. 12a: a non-stationary simulated user,
+# The main job: installs the dependencies, builds, and runs the headline experiment — one cell
+# of Fig. 17 under the paper's protocol with its controls (issue 23; docs/assist-step.md): the
+# forward-walking user with low gains (normal gait, 4.2 rad/s, initial condition 4) wearing the
+# exoskeleton in the nearest working setting (cuffs x10, exoskeleton Kd 30: not the paper's),
+# with the method, the fixed-clock control and the oracle, beside the same user walking alone
+# with high gains, into runs/headline with the sweep's report (runs/headline/assist/report.html)
+# and the torque ratios printed; then the
+# user-exoskeleton walking assistance of Sec. 4.4 with the issue-12 user (Fig. 12a: a non-stationary simulated user,
 # normal -> running -> striding at 20 s and 40 s, walks 60 s wearing the exoskeleton whose
 # adaptive pattern generator follows the user's phase predicted 100 ms ahead, its own CoP phase
 # and the user's style) — into runs/assist_fig12a with its HTML report
@@ -26,7 +32,25 @@ if [ ! -s scenes/models/human26_stacked.model ]; then
 fi
 
 status=0
-echo "== headline: scenes/assist_fig12a.sps (the user-exoskeleton assistance, Fig. 12a)"
+echo "== headline: Fig. 17's normal 4.2 rad/s low-gain cell, the method and its controls (scenes/step_assist.sps)"
+"$sp" run scenes/human_step.sps -q -o runs/headline/alone --set ic=4 || status=1
+"$sp" run scenes/step_assist.sps -o runs/headline/assist -j 2 --set cuff=10 --set "exo_kd=30N*m*s/rad" --set user_low=1 \
+  --set ic=4 --sweep exo_mode=0,2,4 || status=1
+"$sp" report runs/headline/assist || status=1
+python3 - <<'PY' || status=1
+import json
+alone = json.load(open("runs/headline/alone/metrics.json"))
+names = {0: "method", 2: "fixed clock", 4: "oracle"}
+for p in json.load(open("runs/headline/assist/sweep.json"))["points"]:
+    m, mode = p["metrics"] or {}, int(p["params"]["exo_mode"]["value"])
+    if p["outcome"] == "completed":
+        print("  %-11s user torque %.1f N m, ratio to alone (high gains) %.3f, 30-60 s distance %.2f m (alone %.2f m)" % (
+            names[mode], m["user_torque"], m["user_torque"] / alone["torque"], m["forward"] - m["x30"], alone["forward"] - alone["x30"]))
+    else:
+        print("  %-11s %s at %.1f s (invalid)" % (names[mode], p["outcome"], m.get("t_end") or float("nan")))
+PY
+
+echo "== scenes/assist_fig12a.sps (the user-exoskeleton assistance with the issue-12 user, Fig. 12a)"
 "$sp" run scenes/assist_fig12a.sps -o runs/assist_fig12a || status=1
 "$sp" report runs/assist_fig12a || status=1
 
@@ -40,5 +64,5 @@ for f in examples/*.sps; do
   "$sp" check "$f" || status=1
   "$sp" run -q "$f" -o "runs/examples/$name" || status=1
 done
-echo "== done: runs/assist_fig12a/report.html, runs/imitation/report.html"
+echo "== done: runs/headline/assist/report.html, runs/assist_fig12a/report.html, runs/imitation/report.html"
 exit $status
