@@ -11,7 +11,8 @@ experiment assist {
   duration = 60 s
   step = 0.5 ms
   record_every = 20 ms
-  record = [walker.phase, pg.phase, user_est.phase_pred, user.base.pos, exo.base.pos, user.l_foot.pos, user.torque_total, exo.torque_total]
+  record = [walker.phase, pg.phase, user_est.phase_pred, exo_cop.phase, pg_style.w, user_est.style, user.base.pos, exo.base.pos,
+            user.l_foot.pos, user.l_knee.angle, walker.y[5], user.torque_total, exo.torque_total]
   fall when user.base.height < 0.5 m || exo.base.height < 0.5 m
   metric user_torque = mean(user.torque_total) from t_ss
   metric exo_torque = mean(exo.torque_total) from t_ss
@@ -25,4 +26,26 @@ experiment assist {
   metric t_end = final(user.base.height * 0 + t)
   metric cop_sin = mean(sin(exo_cop.phase - pg.phase)) from t_ss
   metric cop_cos = mean(cos(exo_cop.phase - pg.phase)) from t_ss
+  # The report's figures (docs/report.md): the paper's Figs. 13, 14 and 16 for this walk.
+  figure fig13_styles {
+    title = "Fig. 13: the pattern generator's style (pg_style.w) and the estimated user style (user_est.style)"
+    signals = [pg_style.w, user_est.style]
+  }
+  figure fig14_phases {
+    title = "Fig. 14: phases of the user (walker), its predicted estimate (model coordinates), the pattern generator and the exoskeleton's CoP"
+    signals = [walker.phase, user_est.phase_pred, pg.phase, exo_cop.phase]
+  }
+  figure fig14_differences {
+    title = "Fig. 14: the pattern generator's phase against the user's"
+    signals = [walker.phase, pg.phase]
+    differences = true
+  }
+  figure fig16_knee {
+    title = "Fig. 16: the user's left knee and its reference (walker.y[5])"
+    signals = [user.l_knee.angle, walker.y[5]]
+  }
+  figure torques {
+    title = "Total |u| of the user and of the exoskeleton (Fig. 17's numerator)"
+    signals = [user.torque_total, exo.torque_total]
+  }
 }
