@@ -34,20 +34,25 @@ fi
 status=0
 echo "== headline: Fig. 17's normal 4.2 rad/s low-gain cell, the method and its controls (scenes/step_assist.sps)"
 "$sp" run scenes/human_step.sps -q -o runs/headline/alone --set ic=4 || status=1
+# exit 1 is expected: the fixed clock diverges (it takes over out of phase); the summary below
+# fails the job unless the sweep ran and the method's point completed
 "$sp" run scenes/step_assist.sps -o runs/headline/assist -j 2 --set cuff=10 --set "exo_kd=30N*m*s/rad" --set user_low=1 \
-  --set ic=4 --sweep exo_mode=0,2,4 || status=1
+  --set ic=4 --sweep exo_mode=0,2,4 || true
 "$sp" report runs/headline/assist || status=1
 python3 - <<'PY' || status=1
-import json
+import json, sys
 alone = json.load(open("runs/headline/alone/metrics.json"))
+method_ok = False
 names = {0: "method", 2: "fixed clock", 4: "oracle"}
 for p in json.load(open("runs/headline/assist/sweep.json"))["points"]:
     m, mode = p["metrics"] or {}, int(p["params"]["exo_mode"]["value"])
+    method_ok |= mode == 0 and p["outcome"] == "completed"
     if p["outcome"] == "completed":
         print("  %-11s user torque %.1f N m, ratio to alone (high gains) %.3f, 30-60 s distance %.2f m (alone %.2f m)" % (
             names[mode], m["user_torque"], m["user_torque"] / alone["torque"], m["forward"] - m["x30"], alone["forward"] - alone["x30"]))
     else:
         print("  %-11s %s at %.1f s (invalid)" % (names[mode], p["outcome"], m.get("t_end") or float("nan")))
+sys.exit(0 if method_ok else 1)
 PY
 
 echo "== scenes/assist_fig12a.sps (the user-exoskeleton assistance with the issue-12 user, Fig. 12a)"
