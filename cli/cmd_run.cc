@@ -125,9 +125,7 @@ int run_command(RunOptions o) {
   } else {
     for (long k = 0; k < n; ++k) which.push_back(k);
   }
-  if (!check_writable(o.out, "run")) return 1;
   const bool whole = o.point < 0 && !o.array_task;
-  if (whole && !write_batch_json(o.out, o.sweep, o.per_task)) return 1;
   ExecOptions eo;
   eo.out = o.out;
   eo.jobs = o.jobs;
@@ -135,13 +133,9 @@ int run_command(RunOptions o) {
   eo.quiet = o.quiet;
   eo.collect_only = o.collect;
   eo.run = o.run;
-  ExecResult r = execute(o.sweep, *grid, which, eo);
-  bool wrote = false;
-  if (whole) {
-    if (!write_sweep_records(o.out, *grid, r.records)) return 1;
-    wrote = true;
-  }
-  return summarize(o, *grid, r, wrote);
+  ExecResult r;
+  if (!run_sweep(o.sweep, *grid, which, whole, o.per_task, eo, &r)) return 1;
+  return summarize(o, *grid, r, whole);
 }
 
 }  // namespace

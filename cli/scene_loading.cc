@@ -1,7 +1,10 @@
 #include "cli/scene_loading.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "controllers/common/node_params.h"
 #include "controllers/pattern/model_file.h"
 #include "controllers/register.h"
 #include "dsl/load.h"
@@ -11,9 +14,53 @@
 namespace sp::cli {
 namespace {
 
+// external_input (dsl/spec/schemas/external.cc): publishes its state block, which whoever
+// steps the run may set between steps (the Python module's Simulation.set_input).
+class ExternalInputNode : public engine::Node {
+ public:
+  ExternalInputNode(std::vector<double> initial, engine::SignalSlot value) : initial_(std::move(initial)), value_(value) {}
+  // The estimator stage runs first: estimators and controllers alike see the value of this step.
+  engine::Stage stage() const override { return engine::Stage::Estimator; }
+  int state_size() const override { return value_.size; }
+  void init(std::span<double> state, std::span<double> signals) const override {
+    std::copy(initial_.begin(), initial_.end(), state.begin());
+    std::copy(initial_.begin(), initial_.end(), signals.begin() + value_.offset);
+  }
+  engine::StepStatus step(const engine::StepContext& ctx) const override {
+    std::span<double> out = ctx.out(value_);
+    std::copy(ctx.state.begin(), ctx.state.end(), out.begin());
+    return engine::StepStatus::fine();
+  }
+
+ private:
+  std::vector<double> initial_;
+  engine::SignalSlot value_;
+};
+
+std::unique_ptr<engine::Node> make_external_input(const spec::Node& n, engine::BuildContext& ctx) {
+  controllers::NodeParams r(n, ctx);
+  const double size = r.number("size", 1.0);
+  std::vector<double> initial = r.numbers("initial", {});
+  if (!r.ok()) return nullptr;
+  if (size != std::floor(size) || size < 1) {
+    r.error("size", "'size' must be a whole number >= 1");
+    return nullptr;
+  }
+  if (initial.empty()) initial.assign(size_t(size), 0.0);
+  if (initial.size() != size_t(size)) {
+    r.error("initial", "'initial' has " + std::to_string(initial.size()) + " numbers; 'size' is " +
+                           std::to_string(long(size)));
+    return nullptr;
+  }
+  engine::SignalSlot value = ctx.output(n.name, "value", int(size), false, n.span);
+  if (!value.valid()) return nullptr;
+  return std::make_unique<ExternalInputNode>(std::move(initial), value);
+}
+
 void ensure_nodes_registered() {
   static bool done = [] {
     controllers::register_builtin_nodes(engine::node_registry());
+    engine::node_registry().add("external_input", make_external_input);
     return true;
   }();
   (void)done;
@@ -65,46 +112,68 @@ run::CompileOptions compile_options(const spec::Scene& scene) {
   return co;
 }
 
-LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets) {
-  LoadedScene out;
-  bool ok = true;
+QuietCompile load_quietly(const std::string& file, const std::vector<std::string>& sets, bool compile,
+                          int max_errors) {
+  QuietCompile out;
   dsl::LoadOptions lo;
-  lo.overrides = parse_sets(sets, &ok);
-  if (!ok) {
-    out.exit_code = 2;
-    return out;
+  lo.max_errors = max_errors;
+  for (const auto& s : sets) {   // parse_sets, without printing
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      const std::string msg = "--set expects NAME=VALUE, got '" + s + "'";
+      out.diagnostics.push_back({{}, msg, {}});
+      out.text += "stylephase: error: " + msg + "\n";
+      out.exit_code = 2;
+      continue;
+    }
+    lo.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
+  if (out.exit_code) return out;
   dsl::LoadResult r = dsl::load_scene(file, lo);
-  std::string text = r.rendered();
-  if (!text.empty()) std::fputs(text.c_str(), stderr);
+  out.text = r.rendered();
+  out.diagnostics = r.diagnostics.list();
   if (!r.ok() || !r.scene) {
     out.exit_code = 1;
     return out;
   }
   out.scene = std::move(r.scene);
-  return out;
-}
-
-CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets, std::string* errors) {
-  CompiledScene out;
-  LoadedScene l = load_scene_only(file, sets);
-  if (!l.scene) {
-    out.exit_code = l.exit_code;
-    if (errors) *errors += "the scene does not load with these values (see the log)";
-    return out;
-  }
-  const spec::Scene& scene = *l.scene;
+  if (!compile) return out;
+  const spec::Scene& scene = *out.scene;
   run::CompileResult c = run::compile_model(scene, compile_options(scene));
   for (const auto& e : c.errors) {
-    const std::string text = dsl::render_error(e.span, e.message, e.notes);
-    std::fputs(text.c_str(), stderr);
-    if (errors) *errors += text;
+    out.text += dsl::render_error(e.span, e.message, e.notes);
+    out.diagnostics.push_back({e.span, e.message, e.notes});
   }
   if (!c.model) {
     out.exit_code = 1;
     return out;
   }
   out.model = std::move(c.model);
+  return out;
+}
+
+LoadedScene load_scene_only(const std::string& file, const std::vector<std::string>& sets) {
+  LoadedScene out;
+  QuietCompile q = load_quietly(file, sets, false);
+  if (!q.text.empty()) std::fputs(q.text.c_str(), stderr);
+  out.exit_code = q.exit_code;
+  out.scene = std::move(q.scene);
+  return out;
+}
+
+CompiledScene load_and_compile(const std::string& file, const std::vector<std::string>& sets, std::string* errors) {
+  CompiledScene out;
+  QuietCompile q = load_quietly(file, sets, true);
+  if (!q.scene) {
+    if (!q.text.empty()) std::fputs(q.text.c_str(), stderr);
+    out.exit_code = q.exit_code;
+    if (errors) *errors += "the scene does not load with these values (see the log)";
+    return out;
+  }
+  if (!q.text.empty()) std::fputs(q.text.c_str(), stderr);
+  if (errors) *errors += q.text;   // a scene that checks: only compile errors
+  out.exit_code = q.exit_code;
+  out.model = std::move(q.model);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/source/diagnostics.h"
 #include "dsl/spec/scene.h"
 #include "engine/run/compile.h"
 #include "engine/run/model.h"
@@ -22,6 +23,20 @@ struct CompiledScene {
   std::unique_ptr<const run::Model> model;
   int exit_code = 0;
 };
+
+/// A load, check and compile that prints nothing (the Python module): the check diagnostics
+/// and compile errors as data, in the order the CLI prints them, and their text as the CLI
+/// prints it. `model` is set when there is none; `scene` when the scene checks.
+struct QuietCompile {
+  std::optional<spec::Scene> scene;             ///< set when the scene checks (not when it only compiles)
+  std::unique_ptr<const run::Model> model;
+  std::vector<dsl::Diagnostic> diagnostics;     ///< a malformed --set: no span, the CLI's message
+  std::string text;                             ///< what the CLI prints on stderr
+  int exit_code = 0;                            ///< as load_and_compile's
+};
+/// Loads and checks (compile = false) or loads, checks and compiles FILE with --set overrides.
+QuietCompile load_quietly(const std::string& file, const std::vector<std::string>& sets, bool compile,
+                          int max_errors = 50);
 
 /// The run compiler's options for a checked scene: the built-in node kinds registered, pattern
 /// models' style sizes and mean styles read from their files (the scene must outlive them).

@@ -65,10 +65,14 @@ std::vector<std::string> split_top(const std::string& s) {
 
 // --sweep NAME=V1,V2,...: a unit written after the last value only (`k_h=10,30,100/s`)
 // applies to every plain number before it, as in the scene's `sweep k_h in [10, 30, 100] /s`.
-bool parse_cli_sweep(const std::string& arg, Axis* axis) {
+bool parse_cli_sweep(const std::string& arg, Axis* axis, std::vector<dsl::Diagnostic>* diagnostics) {
+  auto usage = [&](const std::string& text) {
+    if (diagnostics) diagnostics->push_back({{}, text, {}});
+    else std::fprintf(stderr, "stylephase: error: %s\n", text.c_str());
+  };
   auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size()) {
-    std::fprintf(stderr, "stylephase: error: --sweep expects NAME=V1,V2,..., got '%s'\n", arg.c_str());
+    usage("--sweep expects NAME=V1,V2,..., got '" + arg + "'");
     return false;
   }
   axis->name = arg.substr(0, eq);
@@ -76,7 +80,7 @@ bool parse_cli_sweep(const std::string& arg, Axis* axis) {
   axis->values = split_top(arg.substr(eq + 1));
   for (const auto& v : axis->values)
     if (v.empty()) {
-      std::fprintf(stderr, "stylephase: error: --sweep %s: an empty value in '%s'\n", axis->name.c_str(), arg.c_str());
+      usage("--sweep " + axis->name + ": an empty value in '" + arg + "'");
       return false;
     }
   static const std::regex plain(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
@@ -105,7 +109,8 @@ std::string safe_dir_name(std::string s) {
 // Renders a point's check errors at the sweep value that caused them.
 // The same error at several points is printed once (at its first point).
 std::string point_diagnostics(const dsl::LoadResult& r, const std::vector<Axis>& axes, const std::vector<size_t>& idx,
-                              const std::string& point_text, std::set<std::string>* seen) {
+                              const std::string& point_text, std::set<std::string>* seen,
+                              std::vector<dsl::Diagnostic>* keep = nullptr) {
   std::string out;
   for (dsl::Diagnostic d : r.diagnostics.list()) {
     const std::string& f = d.span.file;
@@ -127,7 +132,8 @@ std::string point_diagnostics(const dsl::LoadResult& r, const std::vector<Axis>&
     dsl::Diagnostic key = d;
     key.notes.pop_back();
     if (!seen->insert(dsl::render_diagnostic(key)).second) continue;
-    out += dsl::render_diagnostic(d);
+    if (keep) keep->push_back(d);
+    else out += dsl::render_diagnostic(d);
   }
   return out;
 }
@@ -323,9 +329,18 @@ std::vector<std::string> SweepArgs::argv() const {
   return v;
 }
 
+namespace {
+std::string& build_binary() {
+  static std::string path = "/proc/self/exe";
+  return path;
+}
+}  // namespace
+
+void set_build_binary(const std::string& path) { build_binary() = path; }
+
 const std::string& build_id() {
   static const std::string id = std::string("stylephase ") + STYLEPHASE_VERSION + " exe " +
-                                io::sha256_file("/proc/self/exe");
+                                io::sha256_file(build_binary());
   return id;
 }
 
@@ -341,8 +356,21 @@ bool check_writable(const std::string& dir, const char* command) {
   return true;
 }
 
-std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
-  auto base = load_scene_only(a.file, a.sets);
+std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code, std::vector<dsl::Diagnostic>* diagnostics) {
+  // An error: printed, or (diagnostics) kept; `text` is what follows "stylephase: error: ".
+  auto usage = [&](const std::string& text) {
+    if (diagnostics) diagnostics->push_back({{}, text, {}});
+    else std::fprintf(stderr, "stylephase: error: %s\n", text.c_str());
+  };
+  LoadedScene base;
+  if (diagnostics) {
+    QuietCompile q = load_quietly(a.file, a.sets, false);
+    diagnostics->insert(diagnostics->end(), q.diagnostics.begin(), q.diagnostics.end());
+    base.scene = std::move(q.scene);
+    base.exit_code = q.exit_code;
+  } else {
+    base = load_scene_only(a.file, a.sets);
+  }
   if (!base.scene) {
     *exit_code = base.exit_code;
     return std::nullopt;
@@ -352,14 +380,14 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
   for (const auto& sw : scene.experiment.sweeps) axes.push_back({sw.param, sw.values, sw.value_spans, false});
   for (const auto& s : a.sweeps) {
     Axis ax;
-    if (!parse_cli_sweep(s, &ax)) {
+    if (!parse_cli_sweep(s, &ax, diagnostics)) {
       *exit_code = 2;
       return std::nullopt;
     }
     auto it = std::find_if(axes.begin(), axes.end(), [&](const Axis& x) { return x.name == ax.name; });
     if (it == axes.end()) axes.push_back(std::move(ax));
     else if (it->from_cli) {
-      std::fprintf(stderr, "stylephase: error: --sweep %s is given twice\n", ax.name.c_str());
+      usage("--sweep " + ax.name + " is given twice");
       *exit_code = 2;
       return std::nullopt;
     } else *it = std::move(ax);
@@ -370,8 +398,7 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
     auto it = std::find_if(axes.begin(), axes.end(), [&](const Axis& x) { return x.name == name; });
     if (it == axes.end()) continue;
     if (it->from_cli) {
-      std::fprintf(stderr, "stylephase: error: --set %s and --sweep %s: give '%s' one way only\n", s.c_str(),
-                   name.c_str(), name.c_str());
+      usage("--set " + s + " and --sweep " + name + ": give '" + name + "' one way only");
       *exit_code = 2;
       return std::nullopt;
     }
@@ -382,7 +409,8 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
       for (size_t j = 0; j < i; ++j)
         if (ax.values[i] == ax.values[j]) {
           const std::string text = "the sweep of '" + ax.name + "' lists " + ax.values[i] + " twice";
-          if (ax.from_cli) std::fprintf(stderr, "stylephase: error: --sweep: %s\n", text.c_str());
+          if (ax.from_cli) usage("--sweep: " + text);
+          else if (diagnostics) diagnostics->push_back({ax.spans[i], text, {}});
           else std::fputs(dsl::render_error(ax.spans[i], text).c_str(), stderr);
           *exit_code = ax.from_cli ? 2 : 1;
           return std::nullopt;
@@ -412,7 +440,7 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
     pt.dir = safe_dir_name(pt.name);
     bool ok = true;
     dsl::LoadOptions lo;
-    lo.overrides = parse_sets(pt.sets, &ok);
+    lo.overrides = parse_sets(pt.sets, &ok);   // the base scene loaded with a.sets: well-formed
     if (!ok) {
       *exit_code = 2;
       return std::nullopt;
@@ -420,7 +448,8 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
     dsl::LoadResult r = dsl::load_scene(a.file, lo);
     if (!r.ok()) {
       ++failing;
-      std::fputs(point_diagnostics(r, axes, idx, std::to_string(pt.index) + " (" + pt.name + ")", &seen).c_str(), stderr);
+      std::fputs(point_diagnostics(r, axes, idx, std::to_string(pt.index) + " (" + pt.name + ")", &seen, diagnostics).c_str(),
+                 stderr);
     } else {
       for (size_t i = 0; i < axes.size(); ++i) {
         batch::SweptValue v{axes[i].name, axes[i].values[idx[i]], std::nullopt, ""};
@@ -440,16 +469,31 @@ std::optional<Grid> build_grid(const SweepArgs& a, int* exit_code) {
     if (k == 0) break;
   }
   if (failing) {
-    std::fprintf(stderr, "stylephase: error: %ld of %zu sweep points of %s do not check\n", failing,
-                 g.points.size(), a.file.c_str());
+    usage(std::to_string(failing) + " of " + std::to_string(g.points.size()) + " sweep points of " + a.file +
+          " do not check");
     *exit_code = 1;
     return std::nullopt;
   }
   return g;
 }
 
-int run_into(const std::string& file, const std::vector<std::string>& sets, const std::string& dir, bool quiet,
-             batch::PointRecord* record, const RunIntoOptions& options) {
+run::RunInfo run_info(const std::string& file, const std::vector<std::string>& sets, const RunIntoOptions& options) {
+  run::RunInfo info;
+  info.versions = {{"stylephase", STYLEPHASE_VERSION},
+                   {"bullet", STYLEPHASE_BULLET_VERSION},
+                   {"sundials", STYLEPHASE_SUNDIALS_VERSION},
+                   {"cgal", STYLEPHASE_CGAL_VERSION},
+                   {"eigen", STYLEPHASE_EIGEN_VERSION}};
+  info.command_line = {"stylephase", "run", file};
+  for (const auto& s : sets) info.command_line.push_back("--set=" + s);
+  if (options.format != "csv") info.command_line.push_back("--format=" + options.format);
+  return info;
+}
+
+namespace {
+// run_into and run_model_into: `given` the compiled scene, or null to load and compile FILE.
+int run_into_impl(const run::Model* given, const std::string& file, const std::vector<std::string>& sets,
+                  const std::string& dir, bool quiet, batch::PointRecord* record, const RunIntoOptions& options) {
   const auto t0 = Clock::now();
   // A single run stops at the end of a step on SIGTERM, SIGINT or SIGHUP and writes what it has
   // (a sweep point's process has its own handler: child_main).
@@ -478,15 +522,18 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
     }
     return finish(rc);
   };
-  auto loaded = load_and_compile(file, sets, &errors);
-  if (!loaded.model) {
-    if (record) {
-      record->outcome = "failed";
-      record->error = errors;
+  CompiledScene loaded;
+  if (!given) {
+    loaded = load_and_compile(file, sets, &errors);
+    if (!loaded.model) {
+      if (record) {
+        record->outcome = "failed";
+        record->error = errors;
+      }
+      return finish(loaded.exit_code ? loaded.exit_code : 1);
     }
-    return finish(loaded.exit_code ? loaded.exit_code : 1);
   }
-  const run::Model& model = *loaded.model;
+  const run::Model& model = given ? *given : *loaded.model;
   if (const std::string refusal = run::overwritten_input(dir, model.scene); !refusal.empty())   // before the run
     return failed(refusal, 1);
   // One process writes a run directory at a time (a sweep's point directories are claimed by
@@ -501,15 +548,7 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
   run::StreamOptions so;
   so.format = options.format == "hdf5" ? run::RecordFormat::Hdf5 : run::RecordFormat::Csv;
   so.flush_every = options.flush_every;
-  run::RunInfo info;
-  info.versions = {{"stylephase", STYLEPHASE_VERSION},
-                   {"bullet", STYLEPHASE_BULLET_VERSION},
-                   {"sundials", STYLEPHASE_SUNDIALS_VERSION},
-                   {"cgal", STYLEPHASE_CGAL_VERSION},
-                   {"eigen", STYLEPHASE_EIGEN_VERSION}};
-  info.command_line = {"stylephase", "run", file};
-  for (const auto& s : sets) info.command_line.push_back("--set=" + s);
-  if (options.format != "csv") info.command_line.push_back("--format=" + options.format);
+  const run::RunInfo info = run_info(file, sets, options);
   run::State state = run::make_state(model);
   io::Recorder rec = run::make_recorder(model);
   run::RunWriter writer(model, info);
@@ -589,6 +628,17 @@ int run_into(const std::string& file, const std::vector<std::string>& sets, cons
   if (!result.outcome.complete()) print_run_failure(result.outcome);
   return finish(result.outcome.complete() ? 0 : 1);
 }
+}  // namespace
+
+int run_into(const std::string& file, const std::vector<std::string>& sets, const std::string& dir, bool quiet,
+             batch::PointRecord* record, const RunIntoOptions& options) {
+  return run_into_impl(nullptr, file, sets, dir, quiet, record, options);
+}
+
+int run_model_into(const run::Model& model, const std::string& file, const std::vector<std::string>& sets,
+                   const std::string& dir, bool quiet, batch::PointRecord* record, const RunIntoOptions& options) {
+  return run_into_impl(&model, file, sets, dir, quiet, record, options);
+}
 
 bool checkpointed_run(const std::string& dir, std::string* file, std::vector<std::string>* sets,
                       RunIntoOptions* options, std::string* error) {
@@ -663,6 +713,7 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
     Clock::time_point next_try;
   };
   std::vector<Waiting> waiting;
+  size_t ended = reused;   // points ended, for on_point
   const SignalScope sig(on_parent_signal);
   g_signal = 0;
   const pid_t self = ::getpid();
@@ -732,6 +783,7 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
     res.records[a.i] = r;
     a.claim.release();
     progress.finished(r.outcome, wall);
+    if (o.on_point) o.on_point(r, ++ended, which.size());
     char b[64];
     std::snprintf(b, sizeof b, " in %.2f s, %.0f MB", r.wall_s, r.max_rss_mb);
     progress.line("[" + progress.counts() + "] " + point_label(a.i) + ": " + describe_record(r) + b);
@@ -788,6 +840,14 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
   }
   (void)t0;
   return res;
+}
+
+bool run_sweep(const SweepArgs& args, const Grid& grid, const std::vector<long>& which, bool whole, long per_task,
+               const ExecOptions& o, ExecResult* r) {
+  if (!check_writable(o.out, "run")) return false;
+  if (whole && !write_batch_json(o.out, args, per_task)) return false;
+  *r = execute(args, grid, which, o);
+  return !whole || write_sweep_records(o.out, grid, r->records);
 }
 
 bool write_sweep_records(const std::string& out, const Grid& grid, const std::vector<batch::PointRecord>& records) {

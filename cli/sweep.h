@@ -9,7 +9,12 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
+#include "dsl/source/diagnostics.h"
 #include "engine/batch/point_record.h"
+#include "engine/run/model.h"
+#include "engine/run/run_dir.h"
 
 namespace CLI {
 class App;
@@ -45,11 +50,16 @@ struct Grid {
 
 /// Loads the scene, builds the grid and loads + checks every point like the scene itself
 /// (errors point at the sweep value and name the point). nullopt after errors (printed;
-/// *exit_code 1 for scene errors, 2 for usage errors).
-std::optional<Grid> build_grid(const SweepArgs& args, int* exit_code);
+/// *exit_code 1 for scene errors, 2 for usage errors). With `diagnostics`, the errors are
+/// appended there instead of printed (usage errors without a span, their message as printed
+/// after "stylephase: error: ").
+std::optional<Grid> build_grid(const SweepArgs& args, int* exit_code,
+                               std::vector<dsl::Diagnostic>* diagnostics = nullptr);
 
-/// The inputs of a build: version and a hash of this executable.
+/// The inputs of a build: version and a hash of this executable (or of the file given to
+/// set_build_binary before the first call: the Python module names its own library).
 const std::string& build_id();
+void set_build_binary(const std::string& path);
 
 /// Creates `dir` and checks that a file can be written there; prints the error otherwise.
 bool check_writable(const std::string& dir, const char* command);
@@ -74,6 +84,8 @@ struct ExecOptions {
   bool quiet = false;        ///< no progress, errors only
   bool collect_only = false; ///< run nothing: records of what is there (running / absent: missing)
   RunIntoOptions run;        ///< how each point writes its directory
+  /// Called in this process after each point it ran ended (record, points ended, points asked for).
+  std::function<void(const batch::PointRecord&, size_t done, size_t total)> on_point;
 };
 
 struct ExecResult {
@@ -84,6 +96,12 @@ struct ExecResult {
 
 /// Runs (or reuses) the points `which` of `grid` into opts.out.
 ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<long>& which, const ExecOptions& opts);
+
+/// Runs the points `which` of `grid` into opts.out as `stylephase run` does: checks that the
+/// directory is writable; for the whole grid (`whole`) writes DIR/batch.json before and
+/// DIR/sweep.json and sweep.csv after. False when a file cannot be written (printed).
+bool run_sweep(const SweepArgs& args, const Grid& grid, const std::vector<long>& which, bool whole, long per_task,
+               const ExecOptions& opts, ExecResult* result);
 
 /// The record of a point as found in its directory: done (final, same inputs), stale (other
 /// inputs), running (claimed by a live process), failed, or missing.
@@ -101,11 +119,17 @@ bool write_sweep_records(const std::string& out, const Grid& grid, const std::ve
 bool write_batch_json(const std::string& out, const SweepArgs& args, long per_task);
 bool read_batch_json(const std::string& out, SweepArgs* args, long* per_task, std::string* error);
 
+/// The versions and the command line a run directory's manifest records for a run of FILE with SETS.
+run::RunInfo run_info(const std::string& file, const std::vector<std::string>& sets, const RunIntoOptions& options = {});
+
 /// One run of FILE with SETS into DIR (the run directory files, streamed as the run goes, then,
 /// when `record` is given, DIR/point.json). Without `record` (a single `stylephase run`) it
 /// claims DIR and stops cleanly on SIGTERM, SIGINT and SIGHUP. Returns the exit status (0
 /// completed or fell, 1 failed or diverged, 128+N interrupted by signal N).
 int run_into(const std::string& file, const std::vector<std::string>& sets, const std::string& dir, bool quiet,
              batch::PointRecord* record, const RunIntoOptions& options = {});
+/// As run_into, with the scene FILE with SETS already compiled into `model` (the Python module).
+int run_model_into(const run::Model& model, const std::string& file, const std::vector<std::string>& sets,
+                   const std::string& dir, bool quiet, batch::PointRecord* record, const RunIntoOptions& options = {});
 
 }  // namespace sp::cli

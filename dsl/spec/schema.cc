@@ -26,6 +26,7 @@ SchemaRegistry& schemas() {
     register_pattern_schemas(*r);
     register_estimation_schemas(*r);
     register_controller_schemas(*r);
+    register_external_schemas(*r);
     return r;
   }();
   return *reg;

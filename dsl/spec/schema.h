@@ -75,5 +75,6 @@ void register_network_schemas(SchemaRegistry&);
 void register_pattern_schemas(SchemaRegistry&);
 void register_estimation_schemas(SchemaRegistry&);
 void register_controller_schemas(SchemaRegistry&);
+void register_external_schemas(SchemaRegistry&);   ///< external_input (dsl/spec/schemas/external.cc)
 
 }  // namespace sp::spec

@@ -67,6 +67,9 @@ class Recorder {
   /// Value of column c at row r (as written: phases wrapped). In memory only.
   double value(size_t r, size_t c) const { return data_[r * columns_.size() + c]; }
   double time(size_t r) const { return times_[r]; }
+  /// The rows held (in memory: all of them): times, and values row-major (rows x columns).
+  std::span<const double> times() const { return times_; }
+  std::span<const double> data() const { return data_; }
   /// Time of the last row recorded (0 before any).
   double last_time() const { return last_t_; }
   /// The whole CSV (in memory only).

@@ -164,6 +164,13 @@ bool format_available(RecordFormat f) {
 
 const char* signals_file_name(RecordFormat f) { return f == RecordFormat::Hdf5 ? "signals.h5" : "signals.csv"; }
 
+std::string metrics_json_text(const RunResult& result) { return metrics_text(result); }
+
+std::string manifest_json_text(const Model& model, const io::Recorder& recorder, const RunResult& result,
+                               const RunInfo& info) {
+  return manifest_json(model, recorder.columns(), info, &result, recorder.rows(), RecordFormat::Csv, {}).dump(2) + "\n";
+}
+
 bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
                    const RunResult& result, const RunInfo& info, std::string* error) {
   if (std::string refusal = overwritten_input(dir, model.scene); !refusal.empty()) {
@@ -173,8 +180,7 @@ bool write_run_dir(const std::string& dir, const Model& model, const io::Recorde
   if (!io::make_dirs(dir, error)) return false;
   if (!io::write_file_atomic(dir + "/signals.csv", recorder.csv(), error)) return false;
   if (!io::write_file_atomic(dir + "/metrics.json", metrics_text(result), error)) return false;
-  const json manifest = manifest_json(model, recorder.columns(), info, &result, recorder.rows(), RecordFormat::Csv, {});
-  return io::write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n", error);
+  return io::write_file_atomic(dir + "/manifest.json", manifest_json_text(model, recorder, result, info), error);
 }
 
 bool RunWriter::begin(const std::string& dir, io::Recorder& recorder, const StreamOptions& options, std::string* error) {

@@ -37,6 +37,11 @@ std::string overwritten_input(const std::string& dir, const spec::Scene& scene);
 bool write_run_dir(const std::string& dir, const Model& model, const io::Recorder& recorder,
                    const RunResult& result, const RunInfo& info, std::string* error);
 
+/// What write_run_dir writes as metrics.json and manifest.json for a run recorded in memory.
+std::string metrics_json_text(const RunResult& result);
+std::string manifest_json_text(const Model& model, const io::Recorder& recorder, const RunResult& result,
+                               const RunInfo& info);
+
 /// The result files of a run directory, by format.
 enum class RecordFormat { Csv, Hdf5 };
 const char* signals_file_name(RecordFormat f);   ///< "signals.csv", "signals.h5"

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
+
+#include "engine/network/network.h"
+#include "engine/world/world.h"
 
 #include "engine/run/scalar_expr.h"
 
@@ -103,33 +107,53 @@ io::Recorder make_recorder(const Model& model) {
   return io::Recorder(std::move(cols));
 }
 
-RunResult run(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks) {
-  const auto wall0 = std::chrono::steady_clock::now();
+// One run in progress: what run() held as locals, so that it can be advanced step by step.
+struct Stepper::Impl {
+  const Model& model;
+  State& state;
+  io::Recorder& recorder;
+  const RunHooks* hooks;
+  std::chrono::steady_clock::time_point wall0;
   RunResult result;
-  world::WorldSim world(*model.world);
-  network::NetworkSim net(*model.network);
-  world.load_state(state.world);
-  net.load_state(state.network);
-
-  std::span<double> sig(state.signals);
-  std::vector<MetricAccumulator> acc(model.metrics.size());
+  world::WorldSim world;
+  network::NetworkSim net;
+  std::span<double> sig;
+  std::vector<MetricAccumulator> acc;
   // Event states of stop rules and metrics that use after(...): run-local, reset per run.
   std::vector<std::vector<double>> metric_latches, stop_latches;
-  for (const auto& m : model.metrics) metric_latches.emplace_back(m.value.latch_count(), 0.0);
-  for (const auto& s : model.stops) stop_latches.emplace_back(s.condition.latch_count(), 0.0);
-  if (hooks && hooks->resume) {   // a checkpoint's progress (same model: same sizes)
-    const RunProgress& p = *hooks->resume;
-    for (size_t i = 0; i < acc.size() && (i + 1) * RunProgress::kAccumulatorSize <= p.accumulators.size(); ++i)
-      acc[i].load(p.accumulators.data() + i * RunProgress::kAccumulatorSize);
-    for (size_t i = 0; i < metric_latches.size() && i < p.metric_latches.size(); ++i)
-      if (p.metric_latches[i].size() == metric_latches[i].size()) metric_latches[i] = p.metric_latches[i];
-    for (size_t i = 0; i < stop_latches.size() && i < p.stop_latches.size(); ++i)
-      if (p.stop_latches[i].size() == stop_latches[i].size()) stop_latches[i] = p.stop_latches[i];
+  long first_step = 0;
+  double dt = 0, eps = 0;
+  engine::StepContext ctx;
+  bool ended = false, finished = false;
+
+  Impl(const Model& m, State& st, io::Recorder& rec, const RunHooks* h, std::chrono::steady_clock::time_point w0)
+      : model(m), state(st), recorder(rec), hooks(h), wall0(w0), world(*m.world), net(*m.network) {
+    world.load_state(state.world);
+    net.load_state(state.network);
+    sig = std::span<double>(state.signals);
+    acc.resize(model.metrics.size());
+    for (const auto& x : model.metrics) metric_latches.emplace_back(x.value.latch_count(), 0.0);
+    for (const auto& x : model.stops) stop_latches.emplace_back(x.condition.latch_count(), 0.0);
+    if (hooks && hooks->resume) {   // a checkpoint's progress (same model: same sizes)
+      const RunProgress& p = *hooks->resume;
+      for (size_t i = 0; i < acc.size() && (i + 1) * RunProgress::kAccumulatorSize <= p.accumulators.size(); ++i)
+        acc[i].load(p.accumulators.data() + i * RunProgress::kAccumulatorSize);
+      for (size_t i = 0; i < metric_latches.size() && i < p.metric_latches.size(); ++i)
+        if (p.metric_latches[i].size() == metric_latches[i].size()) metric_latches[i] = p.metric_latches[i];
+      for (size_t i = 0; i < stop_latches.size() && i < p.stop_latches.size(); ++i)
+        if (p.stop_latches[i].size() == stop_latches[i].size()) stop_latches[i] = p.stop_latches[i];
+    }
+    first_step = state.step;
+    dt = model.step;
+    eps = 1e-9 * dt;   // window edges on the step grid are met exactly despite round-off
+    ctx.dt = dt;
+    ctx.signals = sig;
+    ctx.inputs = &model.inputs;
   }
-  const long first_step = state.step;
+
   // A checkpoint at the start of a step: the world and network saved into the state; what the
   // loop holds besides (accumulators, latches) as the progress.
-  auto checkpoint = [&]() -> bool {
+  bool checkpoint() {
     world.save_state(state.world);
     net.save_state(state.network);
     RunProgress p;
@@ -141,8 +165,8 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder, const Ru
     if (hooks->checkpoint(state, p, &err)) return true;
     result.outcome = {Outcome::Kind::Error, state.t, "checkpoint: " + err, {}};
     return false;
-  };
-  auto evaluate = [&](const expr::CompiledExpr& e, std::vector<double>& latches, double t) {
+  }
+  double evaluate(const expr::CompiledExpr& e, std::vector<double>& latches, double t) {
     if (!latches.empty()) {
       expr::Env env;
       env.t = t;
@@ -152,15 +176,8 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder, const Ru
       e.update_latches(env, latches);
     }
     return eval_scalar(e, t, sig, model.inputs, latches.data());
-  };
-  const double dt = model.step;
-  const double eps = 1e-9 * dt;   // window edges on the step grid are met exactly despite round-off
-
-  engine::StepContext ctx;
-  ctx.dt = dt;
-  ctx.signals = sig;
-  ctx.inputs = &model.inputs;
-  auto run_stage = [&](const std::vector<GraphNode>& nodes) -> bool {
+  }
+  bool run_stage(const std::vector<GraphNode>& nodes) {
     for (const auto& g : nodes) {
       ctx.state = std::span<double>(state.nodes).subspan(g.state_offset, g.state_size);
       engine::StepStatus s = g.node->step(ctx);
@@ -170,32 +187,33 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder, const Ru
       }
     }
     return true;
-  };
+  }
 
-  for (;; ++state.step) {
+  // Stages 1-4 at step state.step; false when the run ends here.
+  bool observe() {
     const double t = state.step * dt;   // no accumulated round-off in t
     state.t = t;
     ctx.t = t;
     if (stop_requested()) {
-      if (hooks && hooks->checkpoint && state.step > first_step && !checkpoint()) break;
+      if (hooks && hooks->checkpoint && state.step > first_step && !checkpoint()) return false;
       result.outcome = {Outcome::Kind::Interrupted, t, "", {}, stop_signal()};
-      break;
+      return false;
     }
     if (hooks && hooks->checkpoint && hooks->checkpoint_every > 0 && state.step > first_step &&
         state.step % hooks->checkpoint_every == 0 && !checkpoint())
-      break;
+      return false;
     // 1. sensors read the physics state; the network's outputs at t are already published.
     world.publish_sensors(t, sig);
     // 2. estimators update from sensors and recorded data.
-    if (!run_stage(model.estimators)) break;
+    if (!run_stage(model.estimators)) return false;
     // 3. pattern generators and controllers compute references and torques at t.
-    if (!run_stage(model.controllers)) break;
+    if (!run_stage(model.controllers)) return false;
     // 4. the recorder samples; metrics accumulate; stop rules are checked.
     if (state.step % model.record_stride == 0) {
       recorder.sample(t, sig);
       if (recorder.failed()) {   // a streamed chunk could not be written (a full disk, say)
         result.outcome = {Outcome::Kind::Error, t, recorder.error(), {}};
-        break;
+        return false;
       }
     }
     bool stopped = false;
@@ -216,37 +234,84 @@ RunResult run(const Model& model, State& state, io::Recorder& recorder, const Ru
       acc[i].add_point(v, t);
       if (!last && t + dt <= m.to + eps) acc[i].add_interval(v, dt);
     }
-    if (stopped || state.step >= model.steps) break;
+    return !last;
+  }
+
+  // Stage 5 from state.t; false when it diverged.
+  bool advance() {
+    const double t = state.t;
     // 5. the network advances with its inputs held over the step; forces are applied and
     //    Bullet steps; divergence is checked where it happens.
     engine::StepStatus ns = net.advance(t, dt, sig, model.inputs);
     if (!ns.ok) {
       result.outcome = {Outcome::Kind::Diverged, t, ns.message, {}};
-      break;
+      return false;
     }
     engine::StepStatus ws = world.step(t, dt, sig, model.inputs);
     if (!ws.ok) {
       result.outcome = {Outcome::Kind::Diverged, t + dt, ws.message, {}};
-      break;
+      return false;
     }
+    ++state.step;
+    return true;
   }
-  world.save_state(state.world);
-  net.save_state(state.network);
-  // A window is reached when the run got to its start, complete when it got to its end (or to
-  // the end of the experiment, for a window reaching past it).
-  const double end = static_cast<double>(model.steps) * dt;
-  for (size_t i = 0; i < model.metrics.size(); ++i) {
-    const auto& m = model.metrics[i];
-    const MetricAccumulator& a = acc[i];
-    MetricValue v{m.name, a.value(m.reducer), a.defined(m.reducer)};
-    v.samples = a.points;
-    v.window = a.points == 0 ? MetricValue::Window::NotReached
-               : a.last_t + eps >= std::min(m.to, end) ? MetricValue::Window::Complete
-                                                       : MetricValue::Window::Partial;
-    result.metrics.push_back(std::move(v));
+
+  RunResult finish() {
+    world.save_state(state.world);
+    net.save_state(state.network);
+    // A window is reached when the run got to its start, complete when it got to its end (or to
+    // the end of the experiment, for a window reaching past it).
+    const double end = static_cast<double>(model.steps) * dt;
+    for (size_t i = 0; i < model.metrics.size(); ++i) {
+      const auto& m = model.metrics[i];
+      const MetricAccumulator& a = acc[i];
+      MetricValue v{m.name, a.value(m.reducer), a.defined(m.reducer)};
+      v.samples = a.points;
+      v.window = a.points == 0 ? MetricValue::Window::NotReached
+                 : a.last_t + eps >= std::min(m.to, end) ? MetricValue::Window::Complete
+                                                         : MetricValue::Window::Partial;
+      result.metrics.push_back(std::move(v));
+    }
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return std::move(result);
   }
-  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return result;
+};
+
+Stepper::Stepper(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  impl_ = std::make_unique<Impl>(model, state, recorder, hooks, wall0);
+}
+Stepper::~Stepper() = default;
+
+bool Stepper::observe() {
+  if (impl_->ended) return false;
+  if (!impl_->observe()) impl_->ended = true;
+  return !impl_->ended;
+}
+
+bool Stepper::advance() {
+  if (impl_->ended) return false;
+  if (!impl_->advance()) impl_->ended = true;
+  return !impl_->ended;
+}
+
+bool Stepper::ended() const { return impl_->ended; }
+
+RunResult Stepper::finish() {
+  if (impl_->finished) return {};
+  impl_->finished = true;
+  if (!impl_->ended) {   // stopped from outside before the end
+    impl_->result.outcome = {Outcome::Kind::Interrupted, impl_->state.t, "", {}, 0};
+    impl_->ended = true;
+  }
+  return impl_->finish();
+}
+
+RunResult run(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks) {
+  Stepper s(model, state, recorder, hooks);
+  while (s.observe() && s.advance()) {
+  }
+  return s.finish();
 }
 
 }  // namespace sp::run

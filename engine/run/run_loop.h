@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,32 @@ struct RunHooks {
   long checkpoint_every = 0;   ///< [steps]; 0: only when interrupted
   std::function<bool(const State&, const RunProgress&, std::string* error)> checkpoint;
   const RunProgress* resume = nullptr;
+};
+
+/// A run advanced step by step: run() drives one to its end; the Python module's Simulation
+/// steps one from outside, setting external inputs in the state between steps. A step is
+/// observe() (stages 1-4 of run_loop.cc at the state's time t: sensors, estimators,
+/// controllers, the recorder, stop rules, metrics) then advance() (stage 5: the network and the
+/// world to t + dt, the state's step counting up). After observe() every signal is the value at t.
+class Stepper {
+ public:
+  Stepper(const Model& model, State& state, io::Recorder& recorder, const RunHooks* hooks = nullptr);
+  ~Stepper();
+  Stepper(const Stepper&) = delete;
+  Stepper& operator=(const Stepper&) = delete;
+  /// False when the run ends at this step (its duration, a stop rule, an error, a stop request).
+  bool observe();
+  /// False when the run diverged.
+  bool advance();
+  /// True once observe() or advance() returned false.
+  bool ended() const;
+  /// The outcome and the metrics; saves the world and the network into the state. Once; a run
+  /// not ended is "interrupted" at the state's time (its metrics over the steps taken).
+  RunResult finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Runs `model` from `state` until the experiment's duration, a stop rule or a failure.

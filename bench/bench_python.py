@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""The Python module against the CLI and against itself, in one process (docs/python.md):
+
+1. overhead: CPU time of `stylephase run SCENE -q -o DIR` (a child process, its rusage) against
+   the same run from Python, load + run(out=DIR) and load + run() in memory, each the best of
+   --reps; the ratio in-process / CLI (the issue's goal: overhead <= 3 %);
+2. threads: the wall time of 2 * N runs of one model in one thread against the same runs in two
+   threads (the GIL is released while a run steps; the goal: >= 1.8x on two cores).
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/bench_python.py [--scene scenes/imitation.sps]
+        [--duration S] [--reps 3] [--runs 2] [--exe build/stylephase]
+Nothing is asserted: the ratios are printed (on a shared machine they are only as good as it
+is quiet).
+"""
+import argparse
+import os
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+import stylephase as sp
+
+
+def child_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def self_cpu():
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scene", default="scenes/imitation.sps")
+    ap.add_argument("--duration", type=float, default=None, help="seconds (default: the scene's)")
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--runs", type=int, default=2, help="runs per thread in the threads bench")
+    ap.add_argument("--exe", default=os.environ.get("STYLEPHASE_EXE", "build/stylephase"))
+    a = ap.parse_args()
+    sets = {} if a.duration is None else {"experiment.duration": f"{a.duration} s"}
+    set_args = [f"--set={k}={v}" for k, v in sets.items()]
+    tmp = tempfile.mkdtemp(prefix="bench_python.")
+    try:
+        cli, out_dir, memory = [], [], []
+        for _ in range(a.reps):
+            c0 = child_cpu()
+            subprocess.run([a.exe, "run", a.scene, "--no-sweep", "-q", "-o", os.path.join(tmp, "cli"), *set_args],
+                           check=True)
+            cli.append(child_cpu() - c0)
+            c0 = self_cpu()
+            sp.load(a.scene, set=sets).run(out=os.path.join(tmp, "py"))
+            out_dir.append(self_cpu() - c0)
+            c0 = self_cpu()
+            sp.load(a.scene, set=sets).run()
+            memory.append(self_cpu() - c0)
+        b = min(cli)
+        print(f"{a.scene}{' ' + str(sets) if sets else ''}: CPU time, best of {a.reps}")
+        print(f"  CLI run -o DIR (child process)     {b:8.3f} s   1.000")
+        print(f"  Python load + run(out=DIR)         {min(out_dir):8.3f} s   {min(out_dir) / b:.3f}"
+              f"   (overhead {100 * (min(out_dir) / b - 1):+.1f} %)")
+        print(f"  Python load + run() in memory      {min(memory):8.3f} s   {min(memory) / b:.3f}")
+        print("  (run(out=DIR) also reads signals.csv back for its Result)")
+
+        model = sp.load(a.scene, set=sets)
+        n = a.runs
+        t0 = time.perf_counter()
+        for _ in range(2 * n):
+            model.run()
+        one = time.perf_counter() - t0
+
+        def work():
+            for _ in range(n):
+                model.run()
+
+        threads = [threading.Thread(target=work) for _ in range(2)]
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        two = time.perf_counter() - t0
+        print(f"threads: {2 * n} runs of one model: {one:.3f} s in one thread, {two:.3f} s in two: "
+              f"{one / two:.2f}x ({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,477 @@
+// stylephase._core: the Python module's C++ side (pybind11). Every capability calls the library
+// code the command line calls (cli/scene_loading.h, cli/sweep.h, engine/run): loading and
+// checking with the CLI's diagnostics, compiling, running in memory or into a run directory,
+// stepping, sweeps. python/stylephase/__init__.py wraps it; docs/python.md is the guide.
+//
+// Arrays: a run's signals are NumPy views of the recorder's buffers (no copy), each with a
+// base object that keeps the run alive. The GIL is released while a run steps, so Python
+// threads run models in parallel (a Model is immutable; each run owns its State).
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/scene_loading.h"
+#include "cli/sweep.h"
+#include "controllers/pattern/csv.h"
+#include "dsl/load.h"
+#include "engine/io/recorder.h"
+#include "engine/run/run_dir.h"
+#include "engine/run/run_loop.h"
+#include "engine/run/state.h"
+
+namespace py = pybind11;
+
+namespace sp::python {
+namespace {
+
+// ---------------------------------------------------------------- errors
+
+// Set by __init__.py: the Python classes SceneError(message, diagnostics) and
+// Diagnostic(file, line, column, message, notes, text).
+py::object& scene_error_type() {
+  static py::object* t = new py::object();
+  return *t;
+}
+py::object& diagnostic_type() {
+  static py::object* t = new py::object();
+  return *t;
+}
+
+py::object diagnostic_object(const dsl::Diagnostic& d) {
+  // The text as the CLI prints it: a located error rendered with its source line and caret; an
+  // error without a location (a malformed --set) as "stylephase: error: ...".
+  const std::string text =
+      d.span.valid() || !d.span.file.empty() ? dsl::render_diagnostic(d) : "stylephase: error: " + d.message + "\n";
+  return diagnostic_type()(d.span.file, d.span.line, d.span.col, d.message, d.notes, text);
+}
+
+[[noreturn]] void raise_scene_error(const std::vector<dsl::Diagnostic>& diagnostics, const std::string& text) {
+  py::list list;
+  for (const auto& d : diagnostics) list.append(diagnostic_object(d));
+  std::string message = text;
+  if (message.empty()) {
+    for (const auto& d : diagnostics) message += py::cast<std::string>(diagnostic_object(d).attr("text"));
+  }
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  py::object e = scene_error_type()(message, list);
+  PyErr_SetObject(scene_error_type().ptr(), e.ptr());
+  throw py::error_already_set();
+}
+
+std::vector<std::string> set_list(const py::dict& sets) {
+  std::vector<std::string> out;
+  for (auto [k, v] : sets) {
+    std::string value = py::isinstance<py::str>(v) ? py::cast<std::string>(v) : py::cast<std::string>(py::str(v));
+    out.push_back(py::cast<std::string>(py::str(k)) + "=" + value);
+  }
+  return out;
+}
+
+// {name: [values] or "v1,v2,..."} as --sweep NAME=V1,V2,... texts.
+std::vector<std::string> sweep_list(const py::dict& sweeps) {
+  std::vector<std::string> out;
+  for (auto [k, v] : sweeps) {
+    std::string values;
+    if (py::isinstance<py::str>(v)) values = py::cast<std::string>(v);
+    else
+      for (auto x : v) values += (values.empty() ? "" : ",") + py::cast<std::string>(py::str(x));
+    out.push_back(py::cast<std::string>(py::str(k)) + "=" + values);
+  }
+  return out;
+}
+
+// What a child process or a run prints on stderr (fd 2) while it runs, so that it can be given
+// to Python (sys.stderr, exceptions): the CLI's messages, word for word.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_ = ::dup(2);
+    if (file_ && saved_ >= 0) ::dup2(::fileno(file_), 2);
+  }
+  std::string finish() {
+    if (done_) return text_;
+    done_ = true;
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+    if (file_) {
+      std::rewind(file_);
+      char buf[4096];
+      size_t n;
+      while ((n = std::fread(buf, 1, sizeof buf, file_)) > 0) text_.append(buf, n);
+      std::fclose(file_);
+    }
+    return text_;
+  }
+  ~StderrCapture() { finish(); }
+
+ private:
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
+  bool done_ = false;
+  std::string text_;
+};
+
+
+// ---------------------------------------------------------------- arrays
+
+py::array view(const double* data, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
+               py::handle owner) {
+  py::array a(py::dtype::of<double>(), std::move(shape), std::move(strides), data, owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
+// ---------------------------------------------------------------- model
+
+struct ModelHandle {
+  std::unique_ptr<const run::Model> model;
+  std::string file;
+  std::vector<std::string> sets;
+  const run::Model& m() const { return *model; }
+};
+using ModelPtr = std::shared_ptr<ModelHandle>;
+
+// The rows of a run held in memory (the recorder), with its result: what write_run_dir would write.
+struct MemoryRun {
+  ModelPtr model;
+  io::Recorder recorder;
+  run::RunResult result;
+  std::string metrics_json, manifest_json;
+  MemoryRun(ModelPtr m, io::Recorder r) : model(std::move(m)), recorder(std::move(r)) {}
+  void finish(run::RunResult res) {
+    result = std::move(res);
+    metrics_json = run::metrics_json_text(result);
+    manifest_json = run::manifest_json_text(model->m(), recorder, result, cli::run_info(model->file, model->sets));
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> n{"t"};
+    for (const auto& c : recorder.columns()) n.push_back(c.name);
+    return n;
+  }
+};
+using MemoryRunPtr = std::shared_ptr<MemoryRun>;
+
+py::array memory_column(const MemoryRunPtr& r, const std::string& name, py::handle self) {
+  const size_t rows = r->recorder.rows(), cols = r->recorder.columns().size();
+  if (name == "t") return view(r->recorder.times().data(), {py::ssize_t(rows)}, {py::ssize_t(sizeof(double))}, self);
+  const auto& c = r->recorder.columns();
+  for (size_t k = 0; k < c.size(); ++k)
+    if (c[k].name == name)
+      return view(r->recorder.data().data() + k, {py::ssize_t(rows)}, {py::ssize_t(cols * sizeof(double))}, self);
+  throw py::key_error("no recorded signal '" + name + "' (recorded: the experiment's `record` list)");
+}
+
+// The rows of a run directory's signals.csv, column by column (controllers/pattern/csv.h).
+struct FileRun {
+  pattern::CsvTable table;
+};
+using FileRunPtr = std::shared_ptr<FileRun>;
+
+FileRunPtr read_signals(const std::string& path) {
+  auto r = std::make_shared<FileRun>();
+  std::string err;
+  bool ok;
+  {
+    py::gil_scoped_release nogil;
+    ok = pattern::read_csv(path, &r->table, &err);
+  }
+  if (!ok) throw std::runtime_error(err);
+  return r;
+}
+
+// The scene FILE with SETS, loaded, checked and compiled like `stylephase run` does.
+ModelPtr load(const std::string& file, const py::dict& sets) {
+  auto h = std::make_shared<ModelHandle>();
+  h->file = file;
+  h->sets = set_list(sets);
+  cli::QuietCompile q = cli::load_quietly(file, h->sets, true);
+  if (!q.model) raise_scene_error(q.diagnostics, q.text);
+  h->model = std::move(q.model);
+  return h;
+}
+
+// As `stylephase check FILE --set ...` (with `sweep`, --sweep as well): nothing, or SceneError.
+py::dict check(const std::string& file, const py::dict& sets, const py::dict& sweeps, int max_errors) {
+  const std::vector<std::string> s = set_list(sets);
+  cli::QuietCompile q = cli::load_quietly(file, s, false, max_errors);
+  if (!q.scene) raise_scene_error(q.diagnostics, q.text);
+  const spec::Scene& sc = *q.scene;
+  py::dict out;
+  out["bodies"] = sc.bodies.size();
+  out["nodes"] = sc.nodes.size();
+  out["oscillators"] = sc.network.oscillators.size();
+  out["couplings"] = sc.couplings.size();
+  size_t points = 0;
+  if (!sc.experiment.sweeps.empty() || sweeps.size() > 0) {
+    cli::SweepArgs a{file, s, sweep_list(sweeps), {}};
+    int code = 0;
+    std::vector<dsl::Diagnostic> diags;
+    auto grid = cli::build_grid(a, &code, &diags);
+    if (!grid) raise_scene_error(diags, "");
+    points = grid->points.size();
+  }
+  out["sweep_points"] = points;
+  return out;
+}
+
+// ---------------------------------------------------------------- stepping
+
+struct Simulation {
+  ModelPtr model;
+  std::shared_ptr<MemoryRun> run;   // the recorder the rows go to
+  run::State state;
+  std::unique_ptr<run::Stepper> stepper;
+  bool finished = false;
+
+  explicit Simulation(ModelPtr m) : model(std::move(m)) {
+    run = std::make_shared<MemoryRun>(model, run::make_recorder(model->m()));
+    state = run::make_state(model->m());
+    stepper = std::make_unique<run::Stepper>(model->m(), state, run->recorder);
+    stepper->observe();   // every signal at t = 0
+  }
+  // n steps (each: advance to t + dt, then observe there); the steps taken.
+  long step(long n) {
+    if (finished) throw std::runtime_error("the simulation was finished (result() was called)");
+    long done = 0;
+    py::gil_scoped_release nogil;
+    for (; done < n && !stepper->ended(); ++done) {
+      if (!stepper->advance()) break;
+      stepper->observe();
+    }
+    return done;
+  }
+  engine::SignalSlot slot(const std::string& name) const {
+    auto s = model->m().signals.find(name);
+    if (!s) {
+      std::string near = model->m().signals.closest(name);
+      throw py::key_error("no signal '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    return *s;
+  }
+  py::array signal(const std::string& name) const {
+    const engine::SignalSlot s = slot(name);
+    py::array_t<double> a(s.size);
+    auto w = a.mutable_unchecked<1>();
+    for (int i = 0; i < s.size; ++i) {
+      const double v = state.signals[size_t(s.offset + i)];
+      w(i) = s.phase ? io::wrap_phase(v) : v;
+    }
+    return a;
+  }
+  const run::GraphNode* external(const std::string& name) const {
+    for (const auto* stage : {&model->m().estimators, &model->m().controllers})
+      for (const auto& g : *stage)
+        if (g.name == name && g.kind == "external_input") return &g;
+    return nullptr;
+  }
+  void set_input(const std::string& name, const py::object& value) {
+    const run::GraphNode* g = external(name);
+    if (!g) {
+      std::string names;
+      for (const auto* stage : {&model->m().estimators, &model->m().controllers})
+        for (const auto& x : *stage)
+          if (x.kind == "external_input") names += (names.empty() ? "" : ", ") + x.name;
+      throw py::key_error("'" + name + "' is not an external_input of the scene (" +
+                          (names.empty() ? std::string("it declares none") : "it declares " + names) + ")");
+    }
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+    if (!a) throw py::type_error("set_input: a number or a sequence of numbers");
+    if (a.size() != g->state_size)
+      throw py::value_error("'" + name + "' has " + std::to_string(g->state_size) + " elements; given " +
+                            std::to_string(a.size()));
+    const double* v = a.data();
+    for (int i = 0; i < g->state_size; ++i) {
+      if (!std::isfinite(v[i])) throw py::value_error("set_input: '" + name + "' must be finite");
+      state.nodes[size_t(g->state_offset + i)] = v[i];
+    }
+  }
+  MemoryRunPtr finish() {
+    if (finished) throw std::runtime_error("result() was called already");
+    finished = true;
+    run::RunResult r;
+    {
+      py::gil_scoped_release nogil;
+      r = stepper->finish();
+    }
+    run->finish(std::move(r));
+    return run;
+  }
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "stylephase's C++ core (see the stylephase package)";
+  // The build a sweep point's inputs name is this library, not the Python interpreter.
+  {
+    Dl_info info{};
+    if (::dladdr(reinterpret_cast<void*>(&load), &info) && info.dli_fname)
+      cli::set_build_binary(std::filesystem::absolute(info.dli_fname).string());
+  }
+  m.def("_set_error_types", [](py::object scene_error, py::object diagnostic) {
+    scene_error_type() = std::move(scene_error);
+    diagnostic_type() = std::move(diagnostic);
+  });
+  m.def("check", &check, py::arg("path"), py::arg("set") = py::dict(), py::arg("sweep") = py::dict(),
+        py::arg("max_errors") = 50);
+  m.def("load", &load, py::arg("path"), py::arg("set") = py::dict());
+
+  py::class_<ModelHandle, ModelPtr>(m, "Model")
+      .def_property_readonly("file", [](const ModelHandle& h) { return h.file; })
+      .def_property_readonly("sets", [](const ModelHandle& h) { return h.sets; })
+      .def_property_readonly("duration", [](const ModelHandle& h) { return h.m().scene.experiment.duration; })
+      .def_property_readonly("step", [](const ModelHandle& h) { return h.m().step; })
+      .def_property_readonly("steps", [](const ModelHandle& h) { return h.m().steps; })
+      .def_property_readonly("signal_names", [](const ModelHandle& h) { return h.m().signals.names(); })
+      .def_property_readonly("recorded", [](const ModelHandle& h) {
+        std::vector<std::string> n{"t"};
+        for (const auto& r : h.m().record) n.push_back(r.name);
+        return n;
+      })
+      .def_property_readonly("external_inputs", [](const ModelHandle& h) {
+        py::dict d;
+        for (const auto* stage : {&h.m().estimators, &h.m().controllers})
+          for (const auto& g : *stage)
+            if (g.kind == "external_input") d[py::str(g.name)] = g.state_size;
+        return d;
+      })
+      .def("_run_memory", [](const ModelPtr& h) {
+        auto r = std::make_shared<MemoryRun>(h, run::make_recorder(h->m()));
+        run::RunResult res;
+        {
+          py::gil_scoped_release nogil;
+          run::State state = run::make_state(h->m());
+          res = run::run(h->m(), state, r->recorder);
+        }
+        r->finish(std::move(res));
+        return r;
+      })
+      .def("_run_into", [](const ModelPtr& h, const std::string& dir, bool quiet, const std::string& format,
+                           double flush_every, double checkpoint_every) {
+        cli::RunIntoOptions o;
+        o.format = format;
+        o.flush_every = flush_every;
+        o.checkpoint_every = checkpoint_every;
+        int rc;
+        std::string err;
+        {
+          py::gil_scoped_release nogil;
+          StderrCapture cap;
+          // as `stylephase run FILE -o DIR` (cli/cmd_run.cc): the directory checked first
+          rc = cli::check_writable(dir, "run") ? cli::run_model_into(h->m(), h->file, h->sets, dir, quiet, nullptr, o)
+                                               : 1;
+          std::fflush(stdout);
+          err = cap.finish();
+          run::clear_stop_request();   // a signal ended this run, not the next one
+        }
+        return py::make_tuple(rc, err);
+      })
+      .def("simulate", [](const ModelPtr& h) { return std::make_unique<Simulation>(h); });
+
+  py::class_<MemoryRun, MemoryRunPtr>(m, "_MemoryRun")
+      .def_property_readonly("names", &MemoryRun::names)
+      .def_property_readonly("metrics_json", [](const MemoryRun& r) { return r.metrics_json; })
+      .def_property_readonly("manifest_json", [](const MemoryRun& r) { return r.manifest_json; })
+      .def_property_readonly("rows", [](const MemoryRun& r) { return r.recorder.rows(); })
+      .def("column", [](py::object self, const std::string& name) {
+        return memory_column(py::cast<MemoryRunPtr>(self), name, self);
+      })
+      .def("matrix", [](py::object self) {   // rows x recorded columns (t not included)
+        auto r = py::cast<MemoryRunPtr>(self);
+        const size_t rows = r->recorder.rows(), cols = r->recorder.columns().size();
+        return view(r->recorder.data().data(), {py::ssize_t(rows), py::ssize_t(cols)},
+                    {py::ssize_t(cols * sizeof(double)), py::ssize_t(sizeof(double))}, self);
+      })
+      .def("write", [](const MemoryRun& r, const std::string& dir) {   // write_run_dir: the same files
+        std::string err;
+        bool ok;
+        {
+          py::gil_scoped_release nogil;
+          ok = run::write_run_dir(dir, r.model->m(), r.recorder, r.result,
+                                  cli::run_info(r.model->file, r.model->sets), &err);
+        }
+        if (!ok) throw std::runtime_error(err);
+      });
+
+  py::class_<FileRun, FileRunPtr>(m, "_FileRun")
+      .def_property_readonly("names", [](const FileRun& r) { return r.table.names; })
+      .def_property_readonly("rows", [](const FileRun& r) { return r.table.rows(); })
+      .def("column", [](py::object self, const std::string& name) {
+        auto r = py::cast<FileRunPtr>(self);
+        const int k = r->table.find(name);
+        if (k < 0) throw py::key_error("no column '" + name + "' in " + r->table.path);
+        const auto& c = r->table.columns[size_t(k)];
+        return view(c.data(), {py::ssize_t(c.size())}, {py::ssize_t(sizeof(double))}, self);
+      });
+  m.def("_read_signals", &read_signals);
+
+  py::class_<Simulation>(m, "Simulation")
+      .def("step", &Simulation::step, py::arg("n") = 1)
+      .def_property_readonly("t", [](const Simulation& s) { return s.state.t; })
+      .def_property_readonly("steps_done", [](const Simulation& s) { return s.state.step; })
+      .def_property_readonly("done", [](const Simulation& s) { return s.stepper->ended(); })
+      .def("signal", &Simulation::signal)
+      .def("set_input", &Simulation::set_input)
+      .def("_finish", &Simulation::finish);
+
+  m.def("_sweep", [](const std::string& file, const py::dict& sets, const py::dict& sweeps, const std::string& out,
+                     int jobs, bool force, bool quiet, py::object progress) {
+    cli::SweepArgs a{file, set_list(sets), sweep_list(sweeps), {}};
+    int code = 0;
+    std::vector<dsl::Diagnostic> diags;
+    auto grid = cli::build_grid(a, &code, &diags);
+    if (!grid) raise_scene_error(diags, "");
+    if (grid->points.empty()) throw py::value_error(file + ": nothing is swept (give sweep={name: values})");
+    std::vector<long> which;
+    for (long k = 0; k < long(grid->points.size()); ++k) which.push_back(k);
+    cli::ExecOptions eo;
+    eo.out = out;
+    eo.jobs = jobs;
+    eo.force = force;
+    eo.quiet = quiet;
+    if (!progress.is_none())
+      eo.on_point = [&progress](const batch::PointRecord& r, size_t done, size_t total) {
+        py::gil_scoped_acquire gil;
+        py::dict d;
+        d["point"] = r.point;
+        d["dir"] = r.dir;
+        d["outcome"] = r.outcome;
+        d["error"] = r.error ? py::cast(*r.error) : py::none();
+        d["wall_s"] = r.wall_s;
+        try {
+          progress(d, done, total);
+        } catch (py::error_already_set& e) {
+          e.discard_as_unraisable("stylephase.sweep progress callback");
+        }
+      };
+    cli::ExecResult r;
+    bool ok;
+    std::string err;
+    {
+      py::gil_scoped_release nogil;
+      StderrCapture cap;
+      ok = cli::run_sweep(a, *grid, which, true, 1, eo, &r);
+      std::fflush(stdout);
+      err = cap.finish();
+    }
+    return py::make_tuple(ok, r.exit_code(), r.signal, err);
+  });
+}
+
+}  // namespace sp::python

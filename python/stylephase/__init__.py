@@ -1,0 +1,326 @@
+"""stylephase from Python: load, check, run, step, sweep and analyse scenes in-process.
+
+The module calls the library code the ``stylephase`` command line calls (loading with the
+same diagnostics, compiling, the run loop, run directories, the sweep machinery); results
+come back as NumPy arrays (views of the run's buffers, no copy) and pandas DataFrames.
+docs/python.md is the guide.
+
+    import stylephase as sp
+    model = sp.load("scenes/imitation.sps", set={"experiment.duration": "10 s"})
+    result = model.run()                       # in memory
+    phase = result.signals["pg.phase"]         # a NumPy view
+    df = result.to_pandas()                    # indexed by t
+    result = model.run(out="runs/imitation")   # the CLI's run directory, the same files
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Callable, Iterator
+
+from . import _core
+
+__all__ = [
+    "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
+    "check", "load", "open_run", "open_sweep", "sweep",
+]
+
+
+@dataclass
+class Diagnostic:
+    """One error of a scene, as ``stylephase check`` prints it (``text``)."""
+    file: str
+    line: int
+    column: int
+    message: str
+    notes: list = field(default_factory=list)
+    text: str = ""
+
+    def __str__(self) -> str:
+        return self.text.rstrip("\n")
+
+
+class SceneError(Exception):
+    """A scene that does not check or compile. ``diagnostics``: every error with its location
+    (file, line, column), message and notes; ``str(e)``: the text the CLI prints."""
+
+    def __init__(self, message: str, diagnostics: list):
+        super().__init__(message)
+        self.diagnostics = list(diagnostics)
+
+
+class RunError(Exception):
+    """A run or sweep that could not write its directory (the CLI's message)."""
+
+
+_core._set_error_types(SceneError, Diagnostic)
+
+
+def _sets(set) -> dict:
+    return {} if set is None else dict(set)
+
+
+def check(path: str, set: dict | None = None, sweep: dict | None = None, max_errors: int = 50) -> dict:
+    """Checks a scene like ``stylephase check PATH --set N=V ... [--sweep N=V1,V2 ...]``.
+
+    Raises SceneError with the diagnostics; returns counts (bodies, nodes, oscillators,
+    couplings, sweep_points) when it checks. ``set``: {name: value}, values as on the command
+    line ("30/s") or plain numbers; ``sweep``: {name: [values] or "v1,v2,..."}.
+    """
+    return _core.check(os.fspath(path), _sets(set), _sets(sweep), max_errors)
+
+
+class Signals(Mapping):
+    """The recorded signals of a run by name, as the columns of signals.csv ("t" first).
+    Each value is a read-only NumPy array that shares the run's memory (no copy)."""
+
+    def __init__(self, backend):
+        self._backend = backend
+        self._names = list(backend.names)
+
+    def __getitem__(self, name: str):
+        return self._backend.column(name)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names)
+
+    def __len__(self) -> int:
+        return len(self._names)
+
+    def __repr__(self) -> str:
+        return f"Signals({len(self._names)} columns, {self._backend.rows} rows)"
+
+
+class Result:
+    """A finished run: ``signals`` (NumPy views), ``to_pandas()``, ``metrics`` (as
+    metrics.json: None for a window not reached or a non-finite value), ``outcome``
+    ("completed", "fell", "diverged", "error", "interrupted"), ``outcome_text``,
+    ``complete``, ``manifest`` (as manifest.json) and ``dir`` (the run directory, or None
+    for a run held in memory)."""
+
+    def __init__(self, backend, manifest: dict, metrics: dict, directory: str | None):
+        self._backend = backend
+        self.signals = Signals(backend)
+        self.manifest = manifest
+        self.metrics = metrics
+        self.dir = directory
+
+    outcome = property(lambda self: self.manifest["outcome"])
+    outcome_text = property(lambda self: self.manifest["outcome_text"])
+    complete = property(lambda self: bool(self.manifest["complete"]))
+    stopped_at = property(lambda self: self.manifest.get("stopped_at"))
+    metric_windows = property(lambda self: self.manifest.get("metric_windows", {}))
+
+    @property
+    def array(self):
+        """The recorded columns (not t) as one rows x columns view (a run held in memory)."""
+        if not hasattr(self._backend, "matrix"):
+            raise AttributeError("array: a run read from a directory is held column by column; use signals")
+        return self._backend.matrix()
+
+    def to_pandas(self):
+        """A DataFrame of the signals, indexed by t (named "t"), columns as in signals.csv.
+        For a run held in memory the frame shares its memory with the run."""
+        import pandas as pd
+        names = self.signals._names
+        index = pd.Index(self.signals["t"], name="t", copy=False)
+        if hasattr(self._backend, "matrix"):
+            return pd.DataFrame(self._backend.matrix(), index=index, columns=names[1:], copy=False)
+        return pd.DataFrame({n: self.signals[n] for n in names[1:]}, index=index, copy=False)
+
+    def write(self, directory: str) -> None:
+        """Writes the run directory of a run held in memory (signals.csv, metrics.json,
+        manifest.json: the files `stylephase run` writes)."""
+        if not hasattr(self._backend, "write"):
+            raise RunError(f"this run is already in {self.dir}")
+        self._backend.write(os.fspath(directory))
+
+    def __repr__(self) -> str:
+        where = f" in {self.dir}" if self.dir else ""
+        return f"<stylephase.Result {self.outcome_text}{where}>"
+
+
+def _memory_result(run) -> Result:
+    return Result(run, json.loads(run.manifest_json), json.loads(run.metrics_json), None)
+
+
+def open_run(directory: str) -> Result:
+    """Reads a run directory (signals.csv, metrics.json, manifest.json) as a Result."""
+    directory = os.fspath(directory)
+    with open(os.path.join(directory, "manifest.json")) as f:
+        manifest = json.load(f)
+    metrics = {}
+    if os.path.exists(os.path.join(directory, "metrics.json")):
+        with open(os.path.join(directory, "metrics.json")) as f:
+            metrics = json.load(f)
+    signals_file = manifest.get("signals_file", "signals.csv")
+    if signals_file != "signals.csv":
+        raise RunError(f"{directory}: {signals_file}: open_run reads signals.csv; read {signals_file} with h5py")
+    try:
+        backend = _core._read_signals(os.path.join(directory, signals_file))
+    except RuntimeError as e:
+        raise RunError(str(e)) from None
+    return Result(backend, manifest, metrics, directory)
+
+
+class Simulation:
+    """A run stepped from Python (``Model.simulate()``): ``step(n)`` advances n steps of the
+    experiment's step, ``signal(name)`` reads any signal at ``t`` (a copy: the state moves on),
+    ``set_input(name, value)`` sets an ``external_input`` of the scene for the next steps,
+    ``result()`` ends the run (a run stopped before its end is "interrupted")."""
+
+    def __init__(self, core):
+        self._core = core
+        self._result = None
+
+    t = property(lambda self: self._core.t, doc="time of the state [s]")
+    done = property(lambda self: self._core.done, doc="the run ended (duration, a stop rule, divergence)")
+    steps_done = property(lambda self: self._core.steps_done)
+
+    def step(self, n: int = 1) -> int:
+        """Advances up to n steps (fewer when the run ends); returns the steps taken."""
+        return self._core.step(int(n))
+
+    def signal(self, name: str):
+        return self._core.signal(name)
+
+    def set_input(self, name: str, value) -> None:
+        self._core.set_input(name, value)
+
+    def result(self) -> Result:
+        if self._result is None:
+            self._result = _memory_result(self._core._finish())
+        return self._result
+
+
+class Model:
+    """A compiled scene (immutable: runs and simulations of one model may go on in several
+    threads at once). From ``load``."""
+
+    def __init__(self, core):
+        self._core = core
+
+    file = property(lambda self: self._core.file)
+    sets = property(lambda self: list(self._core.sets))
+    duration = property(lambda self: self._core.duration)
+    step = property(lambda self: self._core.step)
+    steps = property(lambda self: self._core.steps)
+    signal_names = property(lambda self: list(self._core.signal_names))
+    recorded = property(lambda self: list(self._core.recorded), doc="the columns of signals.csv")
+    external_inputs = property(lambda self: dict(self._core.external_inputs), doc="name: size")
+
+    def run(self, out: str | None = None, *, quiet: bool = True, format: str = "csv",
+            flush_every: float = 1.0, checkpoint_every: float = 0.0) -> Result:
+        """Runs the experiment. Without ``out``: in memory (the GIL released while it steps).
+        With ``out``: into the run directory as ``stylephase run FILE --set ... -o OUT`` does
+        (the same code: identical files), then read back with open_run."""
+        if out is None:
+            return _memory_result(self._core._run_memory())
+        out = os.fspath(out)
+        if format not in ("csv", "hdf5"):
+            raise ValueError("format: csv or hdf5")
+        if not flush_every > 0:
+            raise ValueError("flush_every: a positive number of seconds")
+        manifest_path = os.path.join(out, "manifest.json")
+
+        def stamp():
+            try:
+                return os.stat(manifest_path).st_mtime_ns
+            except OSError:
+                return None
+
+        before = stamp()
+        rc, err = self._core._run_into(out, quiet, format, float(flush_every), float(checkpoint_every))
+        if err:
+            sys.stderr.write(err)
+        if rc >= 128:
+            raise KeyboardInterrupt(f"the run into {out} was interrupted by signal {rc - 128}; "
+                                    "its partial results are written")
+        # Exit status 1 with a new final manifest is a run that diverged or failed while running
+        # (a result); without one, the directory could not be written (the CLI's message).
+        if rc != 0:
+            after = stamp()
+            final = False
+            if after is not None and after != before:
+                with open(manifest_path) as f:
+                    final = json.load(f).get("outcome") != "running"
+            if not final:
+                raise RunError(err.strip() or f"the run into {out} failed (exit status {rc})")
+        if format != "csv":
+            with open(os.path.join(out, "manifest.json")) as f:
+                manifest = json.load(f)
+            with open(os.path.join(out, "metrics.json")) as f:
+                metrics = json.load(f)
+            return Result(_NoSignals(), manifest, metrics, out)
+        return open_run(out)
+
+    def simulate(self) -> Simulation:
+        """A run to step from Python; its signals are those at t = 0."""
+        return Simulation(self._core.simulate())
+
+    def __repr__(self) -> str:
+        return f"<stylephase.Model {self.file} {self.sets}>"
+
+
+class _NoSignals:
+    names: list = []
+    rows = 0
+
+    def column(self, name):
+        raise KeyError("signals.h5: read it with h5py")
+
+
+def load(path: str, set: dict | None = None) -> Model:
+    """Loads, checks and compiles a scene like ``stylephase run`` (SceneError on errors)."""
+    return Model(_core.load(os.fspath(path), _sets(set)))
+
+
+def open_sweep(directory: str):
+    """A sweep directory's points as a DataFrame: point, dir, every swept value (SI, a column
+    per name; "<name> text" as written), outcome, complete, error, every metric (None / NaN
+    when undefined; "<name> (metric)" for a metric named like a swept value)."""
+    import pandas as pd
+    with open(os.path.join(os.fspath(directory), "sweep.json")) as f:
+        sw = json.load(f)
+    rows = []
+    for p in sw["points"]:
+        row = {"point": p["point"], "dir": p["dir"]}
+        for name, v in p["params"].items():
+            row[name] = v["value"]
+            row[name + " text"] = v["text"]
+        row["outcome"] = p["outcome"]
+        row["complete"] = p["complete"]
+        row["error"] = p.get("error")
+        for k, v in (p.get("metrics") or {}).items():
+            row[k + " (metric)" if k in p["params"] else k] = v
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    df.attrs["scene"] = sw.get("scene")
+    df.attrs["swept"] = sw.get("swept")
+    return df
+
+
+def sweep(path: str, sweep: dict | None = None, *, set: dict | None = None, out: str | None = None,
+          jobs: int = 1, force: bool = False, quiet: bool = True,
+          progress: Callable[[dict, int, int], None] | None = None):
+    """Runs a sweep as ``stylephase run PATH --sweep N=V1,V2 ... -j JOBS -o OUT`` does (the
+    scene's own sweep lines and ``sweep``; every point in its own process, points with the
+    same inputs reused) and returns open_sweep(OUT). ``progress(record, done, total)`` is
+    called after each point ends (record: point, dir, outcome, error, wall_s)."""
+    path = os.fspath(path)
+    if out is None:
+        out = os.path.join("runs", os.path.splitext(os.path.basename(path))[0])
+    if int(jobs) < 1:
+        raise ValueError("jobs: a number of processes >= 1")
+    ok, code, signal, err = _core._sweep(path, _sets(set), _sets(sweep), os.fspath(out), int(jobs),
+                                         bool(force), bool(quiet), progress)
+    if err:
+        sys.stderr.write(err)
+    if signal:
+        raise KeyboardInterrupt(f"the sweep into {out} was interrupted by signal {signal}")
+    if not ok:
+        raise RunError(err.strip() or f"the sweep into {out} could not write its records")
+    return open_sweep(out)

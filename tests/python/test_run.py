@@ -1,0 +1,106 @@
+# A run from Python equals the CLI's: run(out=DIR) writes the same files byte for byte (the
+# manifest differs only in wall_time_s), a run in memory holds the same values, metrics and
+# outcome, and Result.write() writes the same files as well.
+import json
+import os
+
+import numpy as np
+import pytest
+
+import stylephase as sp
+from conftest import SCENES, cli
+
+PENDULUM = os.path.join(SCENES, "pendulum.sps")
+
+
+def files(d):
+    return sorted(f for f in os.listdir(d) if not f.startswith("."))
+
+
+def same_run_dirs(a, b):
+    assert files(a) == files(b) == ["manifest.json", "metrics.json", "signals.csv"]
+    for f in ("signals.csv", "metrics.json"):
+        with open(os.path.join(a, f), "rb") as x, open(os.path.join(b, f), "rb") as y:
+            assert x.read() == y.read(), f
+    ma, mb = (json.load(open(os.path.join(d, "manifest.json"))) for d in (a, b))
+    assert ma.pop("wall_time_s") >= 0 and mb.pop("wall_time_s") >= 0
+    assert ma == mb
+    # and textually, up to the wall time line
+    ta, tb = ([l for l in open(os.path.join(d, "manifest.json")) if '"wall_time_s"' not in l] for d in (a, b))
+    assert ta == tb
+
+
+@pytest.mark.parametrize("sets", [{}, {"amp": "15 deg"}, {"amp": "12deg", "experiment.duration": "1.5 s"}])
+def test_run_out_equals_the_cli(tmp_path, sets):
+    cli_dir, py_dir = str(tmp_path / "cli"), str(tmp_path / "py")
+    cli("run", PENDULUM, "--no-sweep", "-q", "-o", cli_dir, *[f"--set={k}={v}" for k, v in sets.items()], check=True)
+    model = sp.load(PENDULUM, set=sets)
+    r = model.run(out=py_dir)
+    same_run_dirs(cli_dir, py_dir)
+    assert r.dir == py_dir
+    assert r.metrics == json.load(open(os.path.join(cli_dir, "metrics.json")))
+    assert r.manifest["command_line"] == json.load(open(os.path.join(cli_dir, "manifest.json")))["command_line"]
+
+
+def test_run_in_memory_equals_the_cli(tmp_path):
+    cli_dir = str(tmp_path / "cli")
+    cli("run", PENDULUM, "--no-sweep", "-q", "-o", cli_dir, "--set=amp=15deg", check=True)
+    r = sp.load(PENDULUM, set={"amp": "15deg"}).run()
+    assert r.dir is None
+    assert r.outcome == "fell" and r.complete   # a fall is an experimental outcome
+    files_run = sp.open_run(cli_dir)
+    assert list(r.signals) == list(files_run.signals)
+    assert list(r.signals) == open(os.path.join(cli_dir, "signals.csv")).readline().strip().split(",")
+    for name in r.signals:   # signals.csv holds 17 significant digits: exact
+        np.testing.assert_array_equal(r.signals[name], files_run.signals[name])
+    assert r.metrics == files_run.metrics
+    assert r.outcome == files_run.outcome == "fell"
+    assert r.outcome_text == files_run.outcome_text
+    assert r.stopped_at == files_run.stopped_at
+    m1, m2 = dict(r.manifest), dict(files_run.manifest)
+    m1.pop("wall_time_s"), m2.pop("wall_time_s")
+    assert m1 == m2
+    # metrics: a window never reached is None, as null in metrics.json
+    assert r.metrics["after_end"] is None
+    assert r.metric_windows["after_end"]["window"] == "not_reached"
+    # Result.write: the files of the CLI too
+    w = str(tmp_path / "written")
+    r.write(w)
+    same_run_dirs(cli_dir, w)
+
+
+def test_to_pandas_matches_signals_csv(tmp_path):
+    pd = pytest.importorskip("pandas")
+    r = sp.load(PENDULUM, set={"amp": "5 deg"}).run()
+    df = r.to_pandas()
+    assert df.index.name == "t"
+    assert list(df.columns) == list(r.signals)[1:]
+    d = str(tmp_path / "d")
+    r.write(d)
+    csv = pd.read_csv(os.path.join(d, "signals.csv"), float_precision="round_trip")
+    np.testing.assert_array_equal(csv["t"].to_numpy(), df.index.to_numpy())
+    for c in df.columns:
+        np.testing.assert_array_equal(csv[c].to_numpy(), df[c].to_numpy())
+    assert r.outcome == "completed" and r.complete
+    assert len(df) == 201 and df.index[-1] == pytest.approx(2.0)
+
+
+def test_open_run_of_a_cli_directory(tmp_path):
+    d = str(tmp_path / "d")
+    cli("run", PENDULUM, "--no-sweep", "-q", "-o", d, check=True)
+    r = sp.open_run(d)
+    assert r.outcome == "completed"
+    assert r.metrics == json.load(open(os.path.join(d, "metrics.json")))
+    df = r.to_pandas()
+    assert df.shape == (201, len(r.signals) - 1)
+
+
+def test_run_out_refuses_what_the_cli_refuses(tmp_path):
+    # An output directory that is a file: the CLI's message, as an exception.
+    f = tmp_path / "file"
+    f.write_text("x")
+    p = cli("run", PENDULUM, "--no-sweep", "-q", "-o", str(f))
+    assert p.returncode == 1
+    with pytest.raises(sp.RunError) as e:
+        sp.load(PENDULUM).run(out=str(f))
+    assert str(e.value) == p.stderr.strip()

@@ -1,0 +1,48 @@
+# Sweeps on the sweep machinery: sweep() writes what `stylephase run --sweep ... -j 2` writes
+# (sweep.json, sweep.csv, every point's files), reports progress, reuses done points, and
+# open_sweep() gives the points as a DataFrame.
+import json
+import os
+
+import pytest
+
+import stylephase as sp
+from conftest import SCENES, cli
+
+PENDULUM = os.path.join(SCENES, "pendulum.sps")
+
+
+def test_sweep_equals_the_cli(tmp_path):
+    cli_dir, py_dir = str(tmp_path / "cli"), str(tmp_path / "py")
+    cli("run", PENDULUM, "-q", "-j", "2", "-o", cli_dir, "--sweep=amp=4,8,16deg", "--set=experiment.duration=1s")
+    seen = []
+    df = sp.sweep(PENDULUM, {"amp": ["4 deg", "8 deg", "16 deg"]}, set={"experiment.duration": "1s"},
+                  out=py_dir, jobs=2, progress=lambda rec, done, total: seen.append((rec["point"], done, total)))
+    for f in ("sweep.json", "sweep.csv"):
+        assert open(os.path.join(cli_dir, f)).read() == open(os.path.join(py_dir, f)).read(), f
+    sw = json.load(open(os.path.join(py_dir, "sweep.json")))
+    for p in sw["points"]:
+        for f in ("signals.csv", "metrics.json"):
+            assert open(os.path.join(cli_dir, p["dir"], f), "rb").read() == open(os.path.join(py_dir, p["dir"], f), "rb").read()
+    assert sorted(s[0] for s in seen) == [0, 1, 2]
+    assert sorted(s[1] for s in seen) == [1, 2, 3] and {s[2] for s in seen} == {3}
+    assert list(df["point"]) == [0, 1, 2]
+    assert list(df["outcome"]) == ["completed", "completed", "fell"]
+    assert df["amp"].tolist() == pytest.approx([0.06981317007977318, 0.13962634015954636, 0.2792526803190927])
+    assert list(df["amp text"]) == ["4 deg", "8 deg", "16 deg"]
+    assert df.loc[1, "peak"] == pytest.approx(0.13962634015954636, rel=1e-3)
+    # the same again: every point reused, none run
+    seen.clear()
+    df2 = sp.sweep(PENDULUM, {"amp": "4,8,16deg"}, set={"experiment.duration": "1s"}, out=py_dir, jobs=2,
+                   progress=lambda rec, done, total: seen.append(rec))
+    assert seen == []
+    assert df2.equals(df)
+    assert sp.open_sweep(cli_dir).drop(columns=["dir"]).equals(df.drop(columns=["dir"]))
+
+
+def test_sweep_errors_are_scene_errors(tmp_path):
+    with pytest.raises(sp.SceneError) as e:
+        sp.sweep(PENDULUM, {"amp": ["4 deg", "3 m"]}, out=str(tmp_path / "x"))
+    assert any("sweep point" in n for d in e.value.diagnostics for n in d.notes)
+    with pytest.raises(sp.SceneError, match="given twice|one way only"):
+        sp.sweep(PENDULUM, {"amp": ["4 deg"]}, set={"amp": "3 deg"}, out=str(tmp_path / "y"))
