@@ -27,6 +27,23 @@ add_subdirectory(dsl)
 add_subdirectory(engine)
 add_subdirectory(controllers)
 add_subdirectory(cli)
+# The Python module (python/, docs/python.md): on when pybind11 (Debian's pybind11-dev) and the
+# Python it is built for are found. That Python is Debian's /usr/bin/python3 unless
+# -DPython_EXECUTABLE=... says otherwise (a pyenv python3 first on PATH has no numpy).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the stylephase module is built and tested for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
+option(STYLEPHASE_PYTHON "Build the Python module stylephase (needs pybind11)" ${pybind11_FOUND})
+if(STYLEPHASE_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "STYLEPHASE_PYTHON=ON needs pybind11 (Debian: pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
+else()
+  message(STATUS "stylephase: the Python module is not built (pybind11 not found or STYLEPHASE_PYTHON=OFF)")
+endif()
 include(cmake/Install.cmake)   # after cli/ (the stylephase target), before examples/ (uses the SDK target)
 add_subdirectory(examples)
 

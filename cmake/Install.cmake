@@ -7,6 +7,8 @@
 #   stylephase::stylephase   the installed program (IMPORTED executable, for tests)
 #   stylephase_add_plugin(NAME SOURCES...)   a MODULE library lib<NAME>.so linked to the SDK
 # Every path is relative to the prefix, so the installed tree may be moved.
+# The Python package (component python, when built): P/lib/python3.X/site-packages/stylephase,
+# installed by python/CMakeLists.txt (docs/python.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

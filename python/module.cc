@@ -23,7 +23,10 @@
 
 #include "cli/scene_loading.h"
 #include "cli/sweep.h"
+#include "controllers/estimation/recorded_estimation.h"
 #include "controllers/pattern/csv.h"
+#include "controllers/pattern/learn.h"
+#include "controllers/pattern/model_file.h"
 #include "dsl/load.h"
 #include "engine/io/recorder.h"
 #include "engine/run/run_dir.h"
@@ -314,6 +317,138 @@ struct Simulation {
   }
 };
 
+// ---------------------------------------------------------------- learn, estimate
+
+// A pattern model (`stylephase learn`'s output; controllers/pattern/learned_model.h).
+struct PatternModel {
+  std::shared_ptr<const pattern::LearnedModel> model;
+  std::string source;   ///< the file it was read from, or "" (learned here)
+};
+
+py::array matrix_copy(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({py::ssize_t(m.rows()), py::ssize_t(m.cols())});
+  auto w = a.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) w(i, j) = m(i, j);
+  return a;
+}
+
+// `stylephase learn DATA... ` on files (the demonstrations: CSV files or run directories), with
+// the CLI's options: the sequences read and checked by pattern::load_sequences, learned by
+// pattern::learn.
+py::tuple learn(const std::vector<std::string>& paths, const std::vector<std::string>& sources,
+                const std::vector<std::string>& columns, const std::string& units,
+                const std::string& event, int styles, double energy, int samples, int restarts, bool average_cycles,
+                int table_points) {
+  pattern::LearnOptions opt;
+  opt.columns = columns;
+  opt.units = units;
+  opt.event_column = event;
+  opt.styles = styles;
+  opt.energy = energy;
+  opt.samples = samples;
+  opt.restarts = restarts;
+  opt.average_cycles = average_cycles;
+  opt.table_points = table_points;
+  std::vector<pattern::Sequence> data;
+  std::string err;
+  std::optional<pattern::LearnedModel> learned;
+  pattern::LearnReport report;
+  bool loaded;
+  {
+    py::gil_scoped_release nogil;
+    loaded = pattern::load_sequences(paths, opt, &data, &err);
+    // arrays: the model's provenance names them as given ("<data K>"), not the temporary file
+    for (size_t i = 0; loaded && i < data.size() && i < sources.size(); ++i)
+      if (!sources[i].empty()) data[i].source = sources[i];
+    if (loaded) learned = pattern::learn(data, opt, &report, &err);
+  }
+  if (!loaded || !learned) throw std::runtime_error(err);
+  std::vector<std::string> warnings;
+  for (const auto& seq : data) warnings.insert(warnings.end(), seq.warnings.begin(), seq.warnings.end());
+  warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
+  py::dict r;
+  r["samples"] = report.samples;
+  r["styles"] = report.styles;
+  r["energy_kept"] = report.energy_kept;
+  r["energy"] = std::vector<double>(report.energy.data(), report.energy.data() + report.energy.size());
+  r["reference"] = report.reference;
+  py::list seqs;
+  for (const auto& q : report.sequences) {
+    py::dict d;
+    d["source"] = q.source;
+    d["period_samples"] = q.period_samples;
+    d["period_s"] = q.period_s;
+    d["offset_samples"] = q.offset_samples;
+    d["style"] = std::vector<double>(q.style.data(), q.style.data() + q.style.size());
+    d["rmse"] = q.rmse;
+    seqs.append(d);
+  }
+  r["sequences"] = seqs;
+  auto pm = std::make_shared<PatternModel>();
+  pm->model = std::make_shared<const pattern::LearnedModel>(std::move(*learned));
+  return py::make_tuple(pm, r, warnings);
+}
+
+// `stylephase estimate --model M DATA.csv --method ... --predict S [--truth COLUMN]`: the same
+// library calls (load_sequence with the model's channels, estimate_recorded, recorded_accuracy).
+py::dict estimate(const PatternModel& pm, const std::string& data, const std::string& method, double predict,
+                  const std::string& units, const std::string& truth, double from, const std::string& afo_channel) {
+  estimation::RecordedOptions ro;
+  auto m = estimation::parse_method(method);
+  if (!m) throw py::value_error("method must be em, afo or time, not '" + method + "'");
+  ro.method = *m;
+  ro.predict = predict;
+  ro.afo_channel = afo_channel;
+  pattern::SequenceOptions so{pm.model->channel_names(), units, truth};
+  pattern::Sequence seq;
+  estimation::RecordedEstimate est;
+  estimation::RecordedAccuracy acc;
+  std::string err;
+  {
+    py::gil_scoped_release nogil;
+    if (!pattern::load_sequence(data, so, &seq, &err)) {
+      if (err.find("no column") != std::string::npos) err += " (a channel of the model)";
+    } else if (!truth.empty() && !estimation::check_truth_events(seq, &err)) {
+    } else if (ro.method == estimation::Method::Time && !estimation::check_truth_events(seq, &err)) {
+      err += "; the time-based estimator needs --truth with at least two events";
+    } else if (!estimation::estimate_recorded(*pm.model, seq, ro, &est, &err)) {
+    } else if (!truth.empty() && !estimation::recorded_accuracy(seq, est, predict, from, &acc, &err)) {
+    } else {
+      err.clear();
+    }
+  }
+  if (!err.empty()) throw std::runtime_error(err);
+  auto vec = [](const std::vector<double>& v, bool wrap) {
+    py::array_t<double> a(py::ssize_t(v.size()));
+    auto w = a.mutable_unchecked<1>();
+    for (size_t i = 0; i < v.size(); ++i) w(py::ssize_t(i)) = wrap ? io::wrap_phase(v[i]) : v[i];
+    return a;
+  };
+  py::dict out;
+  out["t"] = vec(est.t, false);
+  out["phase"] = vec(est.phase, true);   // wrapped, as the CLI's output file
+  out["omega"] = vec(est.omega, false);
+  out["phase_pred"] = vec(est.phase_pred, true);
+  out["style"] = ro.method == estimation::Method::Em ? py::object(matrix_copy(est.style)) : py::object(py::none());
+  out["warnings"] = seq.warnings;
+  out["rejected"] = est.rejected;
+  if (!truth.empty()) {
+    py::dict a;
+    a["rmse_percent"] = acc.rmse_percent;
+    a["max_percent"] = acc.max_percent;
+    a["pred_rmse_percent"] = acc.pred_rmse_percent;
+    a["from"] = acc.from;
+    a["samples"] = acc.samples;
+    a["converge_time"] = acc.converge_time ? py::cast(*acc.converge_time) : py::none();
+    a["skipped_cycles"] = acc.skipped_cycles;
+    out["accuracy"] = a;
+  } else {
+    out["accuracy"] = py::none();
+  }
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -429,6 +564,30 @@ PYBIND11_MODULE(_core, m) {
       .def("signal", &Simulation::signal)
       .def("set_input", &Simulation::set_input)
       .def("_finish", &Simulation::finish);
+
+  py::class_<PatternModel, std::shared_ptr<PatternModel>>(m, "PatternModel")
+      .def_property_readonly("styles", [](const PatternModel& p) { return p.model->styles(); })
+      .def_property_readonly("channels", [](const PatternModel& p) { return p.model->channel_names(); })
+      .def_property_readonly("source", [](const PatternModel& p) { return p.source; })
+      .def_property_readonly("mean_style", [](const PatternModel& p) {
+        Eigen::VectorXd w = p.model->mean_style();
+        return std::vector<double>(w.data(), w.data() + w.size());
+      })
+      .def_property_readonly("training_styles", [](const PatternModel& p) { return matrix_copy(p.model->training_styles()); })
+      .def("save", [](const PatternModel& p, const std::string& path) {
+        std::string err;
+        if (!pattern::save_model(*p.model, path, &err)) throw std::runtime_error(err);
+      });
+  m.def("_load_pattern_model", [](const std::string& path) {
+    std::string err;
+    auto pm = std::make_shared<PatternModel>();
+    pm->model = pattern::load_model(path, &err);
+    if (!pm->model) throw std::runtime_error(err);
+    pm->source = path;
+    return pm;
+  });
+  m.def("_learn", &learn);
+  m.def("_estimate", &estimate);
 
   m.def("_sweep", [](const std::string& file, const py::dict& sets, const py::dict& sweeps, const std::string& out,
                      int jobs, bool force, bool quiet, py::object progress) {

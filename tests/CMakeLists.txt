@@ -28,3 +28,16 @@ endforeach()
 set_tests_properties(cli.report_browser PROPERTIES SKIP_RETURN_CODE 77)
 # Exit 77: Slurm is not installed (outside CI only; under CI=true the test fails instead).
 set_tests_properties(cli.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+# Python tests (pytest, Debian's python3-pytest) of the module (python/), run with the Python it
+# is built for: python.<file> for tests/python/test_<file>.py. They run the built CLI too.
+if(TARGET stylephase_python)
+  file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${py_tests})
+    get_filename_component(n ${t} NAME_WE)
+    string(REGEX REPLACE "^test_" "" n ${n})
+    add_test(NAME python.${n} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${n} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STYLEPHASE_EXE=$<TARGET_FILE:stylephase>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;CMAKE_COMMAND=${CMAKE_COMMAND};SP_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endif()

@@ -26,6 +26,10 @@ PACKAGES=(
   # A real single-node Slurm for the job-array test (tests/cli/slurm_array.sh starts and stops
   # munged, slurmctld and slurmd itself).
   slurm-wlm munge
+  # The Python module (python/, docs/python.md): pybind11 and the headers it builds against, and
+  # what its results, tests and examples use (NumPy, pandas, pytest, matplotlib). All for
+  # Debian's /usr/bin/python3, the interpreter CMake builds the module for.
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
 )
 
 need=()

@@ -25,7 +25,8 @@ from . import _core
 
 __all__ = [
     "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
-    "check", "load", "open_run", "open_sweep", "sweep",
+    "check", "load", "open_run", "open_sweep", "sweep", "learn", "estimate", "load_pattern_model",
+    "PatternModel",
 ]
 
 
@@ -324,3 +325,136 @@ def sweep(path: str, sweep: dict | None = None, *, set: dict | None = None, out:
     if not ok:
         raise RunError(err.strip() or f"the sweep into {out} could not write its records")
     return open_sweep(out)
+
+
+# ---------------------------------------------------------------- learn, estimate
+
+class PatternModel:
+    """A style-phase observation model (``stylephase learn``'s .model file): ``styles`` (J),
+    ``channels``, ``mean_style``, ``training_styles``, ``save(path)``; ``report`` after learn."""
+
+    def __init__(self, core, report=None, warnings=()):
+        self._core = core
+        self.report = report
+        self.warnings = list(warnings)
+
+    styles = property(lambda self: self._core.styles)
+    channels = property(lambda self: list(self._core.channels))
+    mean_style = property(lambda self: list(self._core.mean_style))
+    training_styles = property(lambda self: self._core.training_styles)
+
+    def save(self, path: str) -> None:
+        self._core.save(os.fspath(path))
+
+    def __repr__(self) -> str:
+        return f"<stylephase.PatternModel J={self.styles}, {len(self.channels)} channels>"
+
+
+def load_pattern_model(path: str) -> PatternModel:
+    return PatternModel(_core._load_pattern_model(os.fspath(path)))
+
+
+class _DataFiles:
+    """Demonstrations given as arrays or DataFrames, written as the CSV files the CLI reads
+    (17 significant digits: exact), so that every check of the CLI's reader applies; messages
+    name them "<data K>" instead of the temporary file."""
+
+    def __init__(self, items, columns):
+        import tempfile
+        self.dir = tempfile.TemporaryDirectory(prefix="stylephase.")
+        self.paths, self.names, self.arrays = [], {}, False
+        for k, item in enumerate(items):
+            if isinstance(item, (str, os.PathLike)):
+                self.paths.append(os.fspath(item))
+                continue
+            self.arrays = True
+            path = os.path.join(self.dir.name, f"data_{k}.csv")
+            names, table = _table(item, columns)
+            import numpy as np
+            np.savetxt(path, table, fmt="%.17g", delimiter=",", header=",".join(names), comments="")
+            self.paths.append(path)
+            self.names[path] = f"<data {k}>"
+
+    def text(self, message: str) -> str:
+        for path, name in self.names.items():
+            message = message.replace(path, name)
+        return message
+
+    def close(self):
+        self.dir.cleanup()
+
+
+def _table(item, columns):
+    import numpy as np
+    try:
+        import pandas as pd
+    except ImportError:   # pragma: no cover
+        pd = None
+    if pd is not None and isinstance(item, pd.DataFrame):
+        df = item if "t" in item.columns else item.reset_index().rename(columns={item.index.name or "index": "t"})
+        names = ["t"] + [c for c in df.columns if c != "t"]
+        return names, df[names].to_numpy(dtype=float)
+    a = np.asarray(item, dtype=float)
+    if a.ndim != 2 or columns is None or a.shape[1] != len(columns) + 1:
+        raise ValueError("an array of demonstration data: 2-D, time first, then one column per name in `columns`")
+    return ["t"] + list(columns), a
+
+
+def learn(data, *, columns=None, units=None, event=None, styles=0, energy=0.98, samples=0, restarts=4,
+          average_cycles=False, table_points=1024, out=None) -> PatternModel:
+    """``stylephase learn DATA... [-o OUT]`` on files (CSV, run directories) or arrays: each item
+    of ``data`` a path, a DataFrame (a "t" column or the index as time, then the channels) or a
+    2-D array (time first, then ``columns``). Arrays are in rad unless ``units="deg"``.
+    Returns the model with its ``report`` (periods, energy, styles per demonstration)."""
+    items = [data] if isinstance(data, (str, os.PathLike)) else list(data)
+    files = _DataFiles(items, columns)
+    try:
+        u = units if units is not None else ("rad" if files.arrays else "")
+        cols = list(columns) if columns is not None else []
+        try:
+            core, report, warnings = _core._learn(files.paths, [files.names.get(p, "") for p in files.paths], cols, u, event or "", int(styles), float(energy),
+                                                  int(samples), int(restarts), bool(average_cycles), int(table_points))
+        except RuntimeError as e:
+            raise ValueError(files.text(str(e))) from None
+        for q in report["sequences"]:
+            q["source"] = files.text(q["source"])
+        model = PatternModel(core, report, [files.text(w) for w in warnings])
+    finally:
+        files.close()
+    if out is not None:
+        model.save(out)
+    return model
+
+
+def estimate(model, data, *, method="em", predict=0.0, units=None, truth=None, start=-1.0,
+             afo_channel="r_hip_flex"):
+    """``stylephase estimate --model M DATA --method em|afo|time --predict S [--truth COLUMN]``
+    on a file or an array / DataFrame (as for learn; the model's channels are read from it;
+    ``afo_channel``: the channel the AFO follows, as --afo-channel).
+    Returns a DataFrame t, phase, omega, phase_pred, style_1..J (EM) as the CLI's output file,
+    with ``attrs["accuracy"]`` (phase RMSE against ``truth`` events) when ``truth`` is given."""
+    import pandas as pd
+    if not isinstance(model, PatternModel):
+        model = load_pattern_model(model)
+    cols = None
+    if not isinstance(data, (str, os.PathLike)) and not isinstance(data, pd.DataFrame):
+        cols = model.channels + ([truth] if truth else [])
+    files = _DataFiles([data], cols)
+    try:
+        u = units if units is not None else ("rad" if files.arrays else "")
+        try:
+            r = _core._estimate(model._core, files.paths[0], method, float(predict), u, truth or "", float(start),
+                                afo_channel)
+        except RuntimeError as e:
+            raise ValueError(files.text(str(e))) from None
+    finally:
+        files.close()
+    frame = {"t": r["t"], "phase": r["phase"], "omega": r["omega"], "phase_pred": r["phase_pred"]}
+    if r["style"] is not None:
+        for j in range(r["style"].shape[1]):
+            frame[f"style_{j + 1}"] = r["style"][:, j]
+    df = pd.DataFrame(frame)
+    df.attrs["accuracy"] = r["accuracy"]
+    df.attrs["warnings"] = [files.text(w) for w in r["warnings"]]
+    df.attrs["rejected"] = list(r["rejected"])
+    return df
