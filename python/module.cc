@@ -29,6 +29,7 @@
 #include "controllers/pattern/model_file.h"
 #include "dsl/load.h"
 #include "engine/io/recorder.h"
+#include "engine/plugin/plugin_loader.h"
 #include "engine/run/run_dir.h"
 #include "engine/run/run_loop.h"
 #include "engine/run/state.h"
@@ -586,12 +587,18 @@ PYBIND11_MODULE(_core, m) {
     pm->source = path;
     return pm;
   });
+  // --plugin LIB: the plugin's kinds registered for checking and running (engine/plugin). The
+  // plugin resolves stylephase's symbols against this library (imported with RTLD_GLOBAL).
+  m.def("load_plugin", [](const std::string& path) {
+    const std::string err = plugin::load_plugin(path);
+    if (!err.empty()) throw std::runtime_error(err);
+  }, py::arg("path"));
   m.def("_learn", &learn);
   m.def("_estimate", &estimate);
 
   m.def("_sweep", [](const std::string& file, const py::dict& sets, const py::dict& sweeps, const std::string& out,
-                     int jobs, bool force, bool quiet, py::object progress) {
-    cli::SweepArgs a{file, set_list(sets), sweep_list(sweeps), {}};
+                     int jobs, bool force, bool quiet, py::object progress, const std::vector<std::string>& plugins) {
+    cli::SweepArgs a{file, set_list(sets), sweep_list(sweeps), plugins};
     int code = 0;
     std::vector<dsl::Diagnostic> diags;
     auto grid = cli::build_grid(a, &code, &diags);

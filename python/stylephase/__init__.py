@@ -21,12 +21,19 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Callable, Iterator
 
-from . import _core
+# Imported with RTLD_GLOBAL: an oscillator plugin (load_plugin) resolves the stylephase symbols
+# it calls against this library, as against the program (which exports them with -rdynamic).
+_flags = sys.getdlopenflags()
+sys.setdlopenflags(_flags | os.RTLD_GLOBAL)
+try:
+    from . import _core
+finally:
+    sys.setdlopenflags(_flags)
 
 __all__ = [
     "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
     "check", "load", "open_run", "open_sweep", "sweep", "learn", "estimate", "load_pattern_model",
-    "PatternModel",
+    "PatternModel", "load_plugin",
 ]
 
 
@@ -58,6 +65,15 @@ class RunError(Exception):
 
 
 _core._set_error_types(SceneError, Diagnostic)
+
+
+def load_plugin(path: str) -> None:
+    """``--plugin LIB``: loads an oscillator plugin (docs/plugins.md); its kinds are then
+    checked and run like built-in ones. A path without "/" is a library name for dlopen."""
+    try:
+        _core.load_plugin(os.fspath(path))
+    except RuntimeError as e:
+        raise RunError(str(e)) from None
 
 
 def _sets(set) -> dict:
@@ -306,18 +322,22 @@ def open_sweep(directory: str):
 
 def sweep(path: str, sweep: dict | None = None, *, set: dict | None = None, out: str | None = None,
           jobs: int = 1, force: bool = False, quiet: bool = True,
-          progress: Callable[[dict, int, int], None] | None = None):
+          progress: Callable[[dict, int, int], None] | None = None, plugins=()):
     """Runs a sweep as ``stylephase run PATH --sweep N=V1,V2 ... -j JOBS -o OUT`` does (the
     scene's own sweep lines and ``sweep``; every point in its own process, points with the
     same inputs reused) and returns open_sweep(OUT). ``progress(record, done, total)`` is
-    called after each point ends (record: point, dir, outcome, error, wall_s)."""
+    called after each point ends (record: point, dir, outcome, error, wall_s). ``plugins``: as
+    --plugin (loaded, and part of every point's inputs)."""
     path = os.fspath(path)
     if out is None:
         out = os.path.join("runs", os.path.splitext(os.path.basename(path))[0])
     if int(jobs) < 1:
         raise ValueError("jobs: a number of processes >= 1")
+    plugins = [os.fspath(p) for p in plugins]
+    for p in plugins:
+        load_plugin(p)
     ok, code, signal, err = _core._sweep(path, _sets(set), _sets(sweep), os.fspath(out), int(jobs),
-                                         bool(force), bool(quiet), progress)
+                                         bool(force), bool(quiet), progress, plugins)
     if err:
         sys.stderr.write(err)
     if signal:

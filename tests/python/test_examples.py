@@ -25,10 +25,10 @@ def run(script, *args):
 
 def test_fig9(tmp_path):
     out = str(tmp_path / "fig9.png")
-    text = run("fig9_imitation.py", "--duration", "6", "-o", out)
+    text = run("fig9_imitation.py", "-o", out)   # the whole 50 s experiment (about 2 s)
     assert png_size(out) == (1000, 600)
     assert os.path.getsize(out) > 20000
-    assert "completed" in text and "601 rows" in text, text
+    assert "completed" in text and "5001 rows" in text, text
 
 
 def test_fig17_quick(tmp_path):

@@ -104,3 +104,16 @@ def test_run_out_refuses_what_the_cli_refuses(tmp_path):
     with pytest.raises(sp.RunError) as e:
         sp.load(PENDULUM).run(out=str(f))
     assert str(e.value) == p.stderr.strip()
+
+
+def test_a_plugin_scene_runs_as_with_the_cli(tmp_path):
+    build = os.environ.get("SP_BUILD_DIR", "build")
+    lib = os.path.join(build, "examples", "custom_oscillator", "libsp_custom_oscillator.so")
+    scene = "examples/custom_oscillator/plugin_scene.sps"
+    cli_dir, py_dir = str(tmp_path / "cli"), str(tmp_path / "py")
+    cli("run", "--plugin", lib, scene, "-q", "-o", cli_dir, check=True)
+    with pytest.raises(sp.RunError, match="cannot load plugin"):
+        sp.load_plugin("no_such_plugin.so")
+    sp.load_plugin(lib)
+    sp.load(scene).run(out=py_dir)
+    same_run_dirs(cli_dir, py_dir)
