@@ -67,26 +67,33 @@ def main():
         print(f"  Python load + run() in memory      {min(memory):8.3f} s   {min(memory) / b:.3f}")
         print("  (run(out=DIR) also reads signals.csv back for its Result)")
 
+        # Threads: one thread and two threads alternately, --reps times each; the best of each
+        # (the least disturbed by other processes on a shared machine). CPU/wall: the cores the
+        # process kept busy (about 1 in one thread; about 2 in two if nothing serializes them).
         model = sp.load(a.scene, set=sets)
         n = a.runs
-        t0 = time.perf_counter()
-        for _ in range(2 * n):
-            model.run()
-        one = time.perf_counter() - t0
 
-        def work():
-            for _ in range(n):
-                model.run()
+        def timed(threads_n):
+            def work():
+                for _ in range(n * 2 // threads_n):
+                    model.run()
+            threads = [threading.Thread(target=work) for _ in range(threads_n)]
+            c0, t0 = self_cpu(), time.perf_counter()
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            wall = time.perf_counter() - t0
+            return wall, (self_cpu() - c0) / wall
 
-        threads = [threading.Thread(target=work) for _ in range(2)]
-        t0 = time.perf_counter()
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        two = time.perf_counter() - t0
-        print(f"threads: {2 * n} runs of one model: {one:.3f} s in one thread, {two:.3f} s in two: "
-              f"{one / two:.2f}x ({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
+        ones, twos = [], []
+        for _ in range(a.reps):
+            ones.append(timed(1))
+            twos.append(timed(2))
+        one, two = min(ones), min(twos)
+        print(f"threads: {2 * n} runs of one model, best of {a.reps}: {one[0]:.3f} s in one thread "
+              f"(CPU/wall {one[1]:.2f}), {two[0]:.3f} s in two (CPU/wall {two[1]:.2f}): {one[0] / two[0]:.2f}x "
+              f"({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

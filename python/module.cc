@@ -14,6 +14,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -236,12 +237,39 @@ py::dict check(const std::string& file, const py::dict& sets, const py::dict& sw
 
 // ---------------------------------------------------------------- stepping
 
+// Steps between two looks at Python's signals (Ctrl-C in a notebook stops a run in memory).
+constexpr long kStepsPerSignalCheck = 4096;
+
+// Python's signal handlers, run with the GIL taken for the moment: an exception they raise
+// (KeyboardInterrupt) is thrown.
+void check_python_signals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
+// run::run's loop (observe, then advance and observe until either ends), with the GIL released
+// and Python's signals looked at every kStepsPerSignalCheck steps.
+run::RunResult run_in_memory(const run::Model& model, run::State& state, io::Recorder& recorder) {
+  run::Stepper s(model, state, recorder);
+  bool going = s.observe();
+  while (going) {
+    for (long k = 0; k < kStepsPerSignalCheck && going; ++k) going = s.advance() && s.observe();
+    if (going) check_python_signals();
+  }
+  return s.finish();
+}
+
 struct Simulation {
   ModelPtr model;
   std::shared_ptr<MemoryRun> run;   // the recorder the rows go to
   run::State state;
   std::unique_ptr<run::Stepper> stepper;
   bool finished = false;
+  bool busy = false;   // stepping in some thread (set and read with the GIL held)
+
+  void not_busy() const {
+    if (busy) throw std::runtime_error("the simulation is being stepped in another thread");
+  }
 
   explicit Simulation(ModelPtr m) : model(std::move(m)) {
     run = std::make_shared<MemoryRun>(model, run::make_recorder(model->m()));
@@ -252,11 +280,21 @@ struct Simulation {
   // n steps (each: advance to t + dt, then observe there); the steps taken.
   long step(long n) {
     if (finished) throw std::runtime_error("the simulation was finished (result() was called)");
+    not_busy();
+    busy = true;
+    struct Unbusy {
+      bool& b;
+      ~Unbusy() { b = false; }
+    } unbusy{busy};
     long done = 0;
     py::gil_scoped_release nogil;
-    for (; done < n && !stepper->ended(); ++done) {
-      if (!stepper->advance()) break;
-      stepper->observe();
+    while (done < n && !stepper->ended()) {
+      const long until = std::min(n, done + kStepsPerSignalCheck);
+      for (; done < until && !stepper->ended(); ++done) {
+        if (!stepper->advance()) break;
+        stepper->observe();
+      }
+      if (done < n && !stepper->ended()) check_python_signals();   // KeyboardInterrupt between steps
     }
     return done;
   }
@@ -269,6 +307,7 @@ struct Simulation {
     return *s;
   }
   py::array signal(const std::string& name) const {
+    not_busy();
     const engine::SignalSlot s = slot(name);
     py::array_t<double> a(s.size);
     auto w = a.mutable_unchecked<1>();
@@ -285,6 +324,7 @@ struct Simulation {
     return nullptr;
   }
   void set_input(const std::string& name, const py::object& value) {
+    not_busy();
     const run::GraphNode* g = external(name);
     if (!g) {
       std::string names;
@@ -307,6 +347,7 @@ struct Simulation {
   }
   MemoryRunPtr finish() {
     if (finished) throw std::runtime_error("result() was called already");
+    not_busy();
     finished = true;
     run::RunResult r;
     {
@@ -493,7 +534,7 @@ PYBIND11_MODULE(_core, m) {
         {
           py::gil_scoped_release nogil;
           run::State state = run::make_state(h->m());
-          res = run::run(h->m(), state, r->recorder);
+          res = run_in_memory(h->m(), state, r->recorder);
         }
         r->finish(std::move(res));
         return r;

@@ -74,3 +74,29 @@ def test_result_before_the_end_is_interrupted():
     assert r.signals["t"][-1] == pytest.approx(0.05)
     with pytest.raises(RuntimeError):
         sim.step(1)
+
+
+def _interrupt_soon():
+    import signal
+    import threading
+    t = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t.start()
+    return t
+
+
+def test_ctrl_c_stops_a_run_in_memory_and_a_step():
+    # An hour of simulated time would take minutes: SIGINT (Ctrl-C) stops it between steps.
+    model = sp.load(PENDULUM, set={"experiment.duration": "3600 s", "amp": "5 deg"})
+    t = _interrupt_soon()
+    with pytest.raises(KeyboardInterrupt):
+        model.run()
+    t.join()
+    sim = model.simulate()
+    t = _interrupt_soon()
+    with pytest.raises(KeyboardInterrupt):
+        sim.step(10**9)
+    t.join()
+    # the simulation is usable after it: at a step boundary, and steps on
+    t0 = sim.t
+    assert 0 < t0 < 3600 and sim.steps_done == round(t0 / 0.0005)
+    assert sim.step(10) == 10 and sim.t == pytest.approx(t0 + 0.005)
