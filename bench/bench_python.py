@@ -74,9 +74,14 @@ def main():
         n = a.runs
 
         def timed(threads_n):
+            cpu = []
+
             def work():
+                c = time.thread_time()
                 for _ in range(n * 2 // threads_n):
                     model.run()
+                cpu.append(time.thread_time() - c)
+
             threads = [threading.Thread(target=work) for _ in range(threads_n)]
             c0, t0 = self_cpu(), time.perf_counter()
             for t in threads:
@@ -84,7 +89,7 @@ def main():
             for t in threads:
                 t.join()
             wall = time.perf_counter() - t0
-            return wall, (self_cpu() - c0) / wall
+            return wall, (self_cpu() - c0) / wall, sum(cpu) / (2 * n)
 
         ones, twos = [], []
         for _ in range(a.reps):
@@ -94,6 +99,10 @@ def main():
         print(f"threads: {2 * n} runs of one model, best of {a.reps}: {one[0]:.3f} s in one thread "
               f"(CPU/wall {one[1]:.2f}), {two[0]:.3f} s in two (CPU/wall {two[1]:.2f}): {one[0] / two[0]:.2f}x "
               f"({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
+        c1, c2 = min(x[2] for x in ones), min(x[2] for x in twos)
+        print(f"  CPU time per run (thread_time): {c1:.3f} s in one thread, {c2:.3f} s in two "
+              f"({c2 / c1:.2f}x); with two idle cores two threads would give about {2 * c1 / c2:.2f}x "
+              "(a projection from CPU time, not a measurement of wall time)")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

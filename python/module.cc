@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -96,42 +97,71 @@ std::vector<std::string> sweep_list(const py::dict& sweeps) {
   return out;
 }
 
-// What a child process or a run prints on stderr (fd 2) while it runs, so that it can be given
-// to Python (sys.stderr, exceptions): the CLI's messages, word for word.
+// What a run or a sweep (and its child processes) prints on stderr (fd 2) while it goes on, so
+// that it can be given to Python (sys.stderr, exceptions): the CLI's messages, word for word.
+// Captures in several threads at once share one redirection (the first one made restores fd 2
+// when the last one ends); each gets what was written while it lasted (others' lines included).
 class StderrCapture {
  public:
   StderrCapture() {
-    std::fflush(stderr);
-    file_ = std::tmpfile();
-    saved_ = ::dup(2);
-    if (file_ && saved_ >= 0) ::dup2(::fileno(file_), 2);
+    std::lock_guard<std::mutex> lock(mutex());
+    Shared& s = shared();
+    if (s.depth == 0) {
+      std::fflush(stderr);
+      s.file = std::tmpfile();
+      s.saved = s.file ? ::dup(2) : -1;
+      if (s.saved >= 0) ::dup2(::fileno(s.file), 2);
+    }
+    ++s.depth;
+    if (s.file) start_ = ::lseek(::fileno(s.file), 0, SEEK_END);
   }
   std::string finish() {
     if (done_) return text_;
     done_ = true;
+    std::lock_guard<std::mutex> lock(mutex());
+    Shared& s = shared();
     std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
-    }
-    if (file_) {
-      std::rewind(file_);
+    if (s.file && start_ >= 0) {
+      const int fd = ::fileno(s.file);
+      const off_t end = ::lseek(fd, 0, SEEK_END);
       char buf[4096];
-      size_t n;
-      while ((n = std::fread(buf, 1, sizeof buf, file_)) > 0) text_.append(buf, n);
-      std::fclose(file_);
+      for (off_t at = start_; at < end;) {
+        const ssize_t n = ::pread(fd, buf, size_t(std::min<off_t>(sizeof buf, end - at)), at);
+        if (n <= 0) break;
+        text_.append(buf, size_t(n));
+        at += n;
+      }
+    }
+    if (--s.depth == 0) {
+      if (s.saved >= 0) {
+        ::dup2(s.saved, 2);
+        ::close(s.saved);
+      }
+      if (s.file) std::fclose(s.file);
+      s = Shared{};
     }
     return text_;
   }
   ~StderrCapture() { finish(); }
 
  private:
-  std::FILE* file_ = nullptr;
-  int saved_ = -1;
+  struct Shared {
+    int depth = 0;
+    std::FILE* file = nullptr;
+    int saved = -1;
+  };
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static Shared& shared() {
+    static Shared s;
+    return s;
+  }
+  off_t start_ = -1;
   bool done_ = false;
   std::string text_;
 };
-
 
 // ---------------------------------------------------------------- arrays
 

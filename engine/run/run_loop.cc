@@ -196,7 +196,11 @@ struct Stepper::Impl {
     ctx.t = t;
     if (stop_requested()) {
       if (hooks && hooks->checkpoint && state.step > first_step && !checkpoint()) return false;
-      result.outcome = {Outcome::Kind::Interrupted, t, "", {}, stop_signal()};
+      Outcome o;   // (not an aggregate temporary: GCC 12 warns of its empty span as maybe uninitialized)
+      o.kind = Outcome::Kind::Interrupted;
+      o.t = t;
+      o.signal = stop_signal();
+      result.outcome = std::move(o);
       return false;
     }
     if (hooks && hooks->checkpoint && hooks->checkpoint_every > 0 && state.step > first_step &&

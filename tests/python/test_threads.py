@@ -68,3 +68,26 @@ def test_simulations_step_in_threads():
             sim.step(20)
         np.testing.assert_array_equal(sim.result().array, out[g].array)
     assert out[20.0].metrics["final_angle"] != out[60.0].metrics["final_angle"]
+
+
+def test_runs_into_directories_in_threads(tmp_path):
+    # run(out=) passes the CLI's stderr to Python: several at once share the redirection of fd 2,
+    # which is the same file again afterwards.
+    fd2 = os.fstat(2)
+    model = sp.load(PENDULUM, set={"experiment.duration": "5 s", "amp": "5 deg"})
+    results = {}
+
+    def work(i):
+        results[i] = model.run(out=str(tmp_path / f"run{i}"))
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    after = os.fstat(2)
+    assert (after.st_dev, after.st_ino) == (fd2.st_dev, fd2.st_ino)
+    first = open(tmp_path / "run0" / "signals.csv", "rb").read()
+    for i in range(4):
+        assert results[i].outcome == "completed"
+        assert open(tmp_path / f"run{i}" / "signals.csv", "rb").read() == first
