@@ -1,7 +1,6 @@
 #include "cli/scene_loading.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include "controllers/common/node_params.h"
@@ -39,20 +38,13 @@ class ExternalInputNode : public engine::Node {
 
 std::unique_ptr<engine::Node> make_external_input(const spec::Node& n, engine::BuildContext& ctx) {
   controllers::NodeParams r(n, ctx);
-  const double size = r.number("size", 1.0);
-  std::vector<double> initial = r.numbers("initial", {});
+  std::vector<double> initial = r.numbers("initial", {0.0});
   if (!r.ok()) return nullptr;
-  if (size != std::floor(size) || size < 1) {
-    r.error("size", "'size' must be a whole number >= 1");
+  if (initial.empty()) {
+    r.error("initial", "'initial' must hold at least one number (its length is the value's size)");
     return nullptr;
   }
-  if (initial.empty()) initial.assign(size_t(size), 0.0);
-  if (initial.size() != size_t(size)) {
-    r.error("initial", "'initial' has " + std::to_string(initial.size()) + " numbers; 'size' is " +
-                           std::to_string(long(size)));
-    return nullptr;
-  }
-  engine::SignalSlot value = ctx.output(n.name, "value", int(size), false, n.span);
+  engine::SignalSlot value = ctx.output(n.name, "value", int(initial.size()), false, n.span);
   if (!value.valid()) return nullptr;
   return std::make_unique<ExternalInputNode>(std::move(initial), value);
 }

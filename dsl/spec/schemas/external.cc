@@ -10,12 +10,9 @@ void register_external_schemas(SchemaRegistry& reg) {
   s.category = Node::Category::Controller;
   s.doc = "a value set from outside between steps (Python: Simulation.set_input); holds `initial` otherwise. "
           "Values in SI units, written without a unit";
-  ParamSchema size = make_param("size", Value::Kind::Expr, dims::none, false, "elements of the value (default 1)");
-  size.fallback = Value::constant(1.0);
-  size.min = 1;
-  size.max = 4096;
-  s.params = {size, make_param("initial", Value::Kind::Vector, dims::none, false,
-                               "the value until it is set (`size` numbers; default zeros)")};
+  // The value's size is the length of `initial` (no separate size to disagree with it).
+  s.params = {make_param("initial", Value::Kind::Vector, dims::none, false,
+                         "the value until it is set, one number per element (default [0]: one element)")};
   s.outputs = {{"value", -1, "the value last set (or `initial`)"}};
   reg.add(s);
 }

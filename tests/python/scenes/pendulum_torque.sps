@@ -13,7 +13,7 @@ body pendulum {
     mass = 1 kg
   }
 }
-controller cmd = external_input { size = 1; initial = [0] }
+controller cmd = external_input { initial = [0] }
 controller drive = joint_torque { body = pendulum; torque = cmd.value }
 experiment e {
   duration = 4 s
