@@ -101,3 +101,31 @@ def test_errors_from_python_values_are_exceptions():
     result = model.run()
     with pytest.raises(KeyError):
         result.signals["nope"]
+
+
+def test_compile_errors_from_load_have_locations(tmp_path):
+    # `initial = []` checks (a vector) but does not compile (no element): an error at the value.
+    bad = tmp_path / "empty_input.sps"
+    bad.write_text(open(os.path.join(SCENES, "pendulum_torque.sps")).read().replace("initial = [0]", "initial = []"))
+    sp.check(str(bad))
+    with pytest.raises(sp.SceneError) as e:
+        sp.load(str(bad))
+    p = cli("run", str(bad), "-q", "-o", str(tmp_path / "out"))
+    assert p.returncode == 1
+    assert str(e.value) + "\n" == p.stderr
+    d = e.value.diagnostics[0]
+    assert (d.file, d.line) == (str(bad), 16) and "at least one number" in d.message
+    assert open(bad).read().splitlines()[d.line - 1][d.column - 1:].startswith("[]")
+
+
+def test_a_diverged_run_is_a_result_with_the_cli_message(tmp_path, capsys):
+    scene = tmp_path / "diverges.sps"
+    scene.write_text(open(os.path.join(SCENES, "pendulum_torque.sps")).read().replace("initial = [0]", "initial = [1e12]"))
+    model = sp.load(str(scene))
+    r = model.run()
+    assert r.outcome == "diverged" and not r.complete and "pinned" in r.outcome_text
+    p = cli("run", str(scene), "-q", "-o", str(tmp_path / "cli"))
+    assert p.returncode == 1
+    r2 = model.run(out=str(tmp_path / "py"))
+    assert r2.outcome == "diverged" and r2.outcome_text == r.outcome_text
+    assert capsys.readouterr().err == p.stderr
