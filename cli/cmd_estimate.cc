@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/estimate_data.h"
 #include "controllers/estimation/leave_out_table.h"
 #include "controllers/estimation/phase_metrics.h"
 #include "controllers/estimation/recorded_estimation.h"
@@ -172,22 +173,13 @@ int run_estimate(const EstimateArgs& a) {
   if (!apply_overrides(a, &ro, &err)) return fail(err, 2);
   auto model = pattern::load_model(a.model, &err);
   if (!model) return fail(err);
-  pattern::SequenceOptions so{model->channel_names(), a.units, a.truth};
-  pattern::Sequence seq;
-  if (!pattern::load_sequence(a.data, so, &seq, &err)) {
-    if (err.find("no column") != std::string::npos) err += " (a channel of the model " + a.model + ")";
-    return fail(err);
-  }
-  print_warnings(seq.warnings);
-  // Everything the accuracy needs is checked before the output is written.
-  if (!a.truth.empty() && !estimation::check_truth_events(seq, &err)) return fail(err);
-  if (ro.method == estimation::Method::Time && !estimation::check_truth_events(seq, &err))
-    return fail(err + "; the time-based estimator needs --truth with at least two events");
-  estimation::RecordedEstimate est;
-  if (!estimation::estimate_recorded(*model, seq, ro, &est, &err)) return fail(err);
-  estimation::RecordedAccuracy acc;
-  if (!a.truth.empty() && !estimation::recorded_accuracy(seq, est, a.predict, a.from, &acc, &err))
-    return fail(err);
+  EstimatedData d;
+  const bool ok = estimate_data(*model, a.model, a.data, a.units, a.truth, ro, a.from, &d, &err);
+  if (d.loaded) print_warnings(d.seq.warnings);
+  if (!ok) return fail(err);
+  const pattern::Sequence& seq = d.seq;
+  const estimation::RecordedEstimate& est = d.est;
+  const estimation::RecordedAccuracy& acc = d.acc;
   const bool styles = ro.method == estimation::Method::Em;
   if (!write_estimate(a.output, est, styles ? model->styles() : 0, &err)) return fail(err);
   report_rejections(seq, est);

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/estimate_data.h"
 #include "cli/scene_loading.h"
 #include "cli/sweep.h"
 #include "controllers/estimation/recorded_estimation.h"
@@ -462,8 +463,8 @@ py::tuple learn(const std::vector<std::string>& paths, const std::vector<std::st
   return py::make_tuple(pm, r, warnings);
 }
 
-// `stylephase estimate --model M DATA.csv --method ... --predict S [--truth COLUMN]`: the same
-// library calls (load_sequence with the model's channels, estimate_recorded, recorded_accuracy).
+// `stylephase estimate --model M DATA.csv --method ... --predict S [--truth COLUMN]`: its steps
+// after the options (cli/estimate_data.h).
 py::dict estimate(const PatternModel& pm, const std::string& data, const std::string& method, double predict,
                   const std::string& units, const std::string& truth, double from, const std::string& afo_channel) {
   estimation::RecordedOptions ro;
@@ -472,25 +473,18 @@ py::dict estimate(const PatternModel& pm, const std::string& data, const std::st
   ro.method = *m;
   ro.predict = predict;
   ro.afo_channel = afo_channel;
-  pattern::SequenceOptions so{pm.model->channel_names(), units, truth};
-  pattern::Sequence seq;
-  estimation::RecordedEstimate est;
-  estimation::RecordedAccuracy acc;
+  cli::EstimatedData d;
   std::string err;
+  bool ok;
   {
     py::gil_scoped_release nogil;
-    if (!pattern::load_sequence(data, so, &seq, &err)) {
-      if (err.find("no column") != std::string::npos) err += " (a channel of the model)";
-    } else if (!truth.empty() && !estimation::check_truth_events(seq, &err)) {
-    } else if (ro.method == estimation::Method::Time && !estimation::check_truth_events(seq, &err)) {
-      err += "; the time-based estimator needs --truth with at least two events";
-    } else if (!estimation::estimate_recorded(*pm.model, seq, ro, &est, &err)) {
-    } else if (!truth.empty() && !estimation::recorded_accuracy(seq, est, predict, from, &acc, &err)) {
-    } else {
-      err.clear();
-    }
+    ok = cli::estimate_data(*pm.model, pm.source.empty() ? "learned in this process" : pm.source, data, units, truth,
+                            ro, from, &d, &err);
   }
-  if (!err.empty()) throw std::runtime_error(err);
+  if (!ok) throw std::runtime_error(err);
+  const pattern::Sequence& seq = d.seq;
+  const estimation::RecordedEstimate& est = d.est;
+  const estimation::RecordedAccuracy& acc = d.acc;
   auto vec = [](const std::vector<double>& v, bool wrap) {
     py::array_t<double> a(py::ssize_t(v.size()));
     auto w = a.mutable_unchecked<1>();

@@ -237,10 +237,15 @@ class Model:
         if out is None:
             return _memory_result(self._core._run_memory())
         out = os.fspath(out)
+        # the usage checks of `stylephase run` (cli/cmd_run.cc) for these options
         if format not in ("csv", "hdf5"):
-            raise ValueError("format: csv or hdf5")
+            raise ValueError("format: csv (signals.csv) or hdf5 (signals.h5)")
+        if checkpoint_every < 0:
+            raise ValueError("checkpoint_every expects a number of seconds >= 0")
+        if checkpoint_every > 0 and format != "csv":
+            raise ValueError("checkpoint_every: checkpoints are written for runs that write signals.csv (format csv)")
         if not flush_every > 0:
-            raise ValueError("flush_every: a positive number of seconds")
+            raise ValueError("flush_every expects a positive number of seconds")
         manifest_path = os.path.join(out, "manifest.json")
 
         def stamp():
