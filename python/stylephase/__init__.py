@@ -165,7 +165,7 @@ def _memory_result(run) -> Result:
 
 
 def open_run(directory: str) -> Result:
-    """Reads a run directory (signals.csv, metrics.json, manifest.json) as a Result."""
+    """Reads a run directory (signals.csv or signals.h5, metrics.json, manifest.json) as a Result."""
     directory = os.fspath(directory)
     with open(os.path.join(directory, "manifest.json")) as f:
         manifest = json.load(f)
@@ -174,8 +174,8 @@ def open_run(directory: str) -> Result:
         with open(os.path.join(directory, "metrics.json")) as f:
             metrics = json.load(f)
     signals_file = manifest.get("signals_file", "signals.csv")
-    if signals_file != "signals.csv":
-        raise RunError(f"{directory}: {signals_file}: open_run reads signals.csv; read {signals_file} with h5py")
+    if signals_file == "signals.h5":
+        return Result(_H5Run(os.path.join(directory, signals_file)), manifest, metrics, directory)
     try:
         backend = _core._read_signals(os.path.join(directory, signals_file))
     except RuntimeError as e:
@@ -271,12 +271,6 @@ class Model:
                     final = json.load(f).get("outcome") != "running"
             if not final:
                 raise RunError(err.strip() or f"the run into {out} failed (exit status {rc})")
-        if format != "csv":
-            with open(os.path.join(out, "manifest.json")) as f:
-                manifest = json.load(f)
-            with open(os.path.join(out, "metrics.json")) as f:
-                metrics = json.load(f)
-            return Result(_NoSignals(), manifest, metrics, out)
         return open_run(out)
 
     def simulate(self) -> Simulation:
@@ -287,12 +281,34 @@ class Model:
         return f"<stylephase.Model {self.file} {self.sets}>"
 
 
-class _NoSignals:
-    names: list = []
-    rows = 0
+class _H5Run:
+    """signals.h5 (`--format hdf5`, docs/long-runs.md) read with h5py (Debian's python3-h5py):
+    t, and per entity a dataset of columns x rows; each signal a row of it (read into memory)."""
+
+    def __init__(self, path):
+        try:
+            import h5py
+        except ImportError:
+            raise RunError(f"{path}: reading signals.h5 needs h5py (Debian: python3-h5py)") from None
+        self._cols = {}
+        with h5py.File(path, "r") as f:
+            self.names = [str(n) for n in f.attrs["columns"]]
+            self._cols["t"] = f["t"][()]
+            for name, ds in f.items():
+                if name == "t":
+                    continue
+                data = ds[()]
+                for j, col in enumerate(ds.attrs["columns"]):
+                    self._cols[str(col)] = data[j]
+        self.rows = len(self._cols["t"])
+        for a in self._cols.values():
+            a.setflags(write=False)
 
     def column(self, name):
-        raise KeyError("signals.h5: read it with h5py")
+        try:
+            return self._cols[name]
+        except KeyError:
+            raise KeyError(f"no column '{name}' in signals.h5") from None
 
 
 def load(path: str, set: dict | None = None) -> Model:

@@ -117,3 +117,20 @@ def test_a_plugin_scene_runs_as_with_the_cli(tmp_path):
     sp.load_plugin(lib)
     sp.load(scene).run(out=py_dir)
     same_run_dirs(cli_dir, py_dir)
+
+
+def test_hdf5_run_reads_back_equal_to_csv(tmp_path):
+    pytest.importorskip("h5py")
+    model = sp.load(PENDULUM)
+    h5 = model.run(out=str(tmp_path / "h5"), format="hdf5")
+    assert os.path.exists(tmp_path / "h5" / "signals.h5") and not os.path.exists(tmp_path / "h5" / "signals.csv")
+    mem = model.run()
+    assert list(h5.signals) == list(mem.signals)
+    for n in mem.signals:
+        np.testing.assert_array_equal(h5.signals[n], mem.signals[n])
+    assert h5.metrics == mem.metrics and h5.outcome == "completed"
+    d = str(tmp_path / "cli")
+    cli("run", PENDULUM, "--no-sweep", "-q", "--format", "hdf5", "-o", d, check=True)
+    assert open(os.path.join(d, "signals.h5"), "rb").read() == open(tmp_path / "h5" / "signals.h5", "rb").read()
+    with pytest.raises(ValueError, match="checkpoints are written for runs that write signals.csv"):
+        model.run(out=str(tmp_path / "x"), format="hdf5", checkpoint_every=1.0)
