@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "cli/estimate_data.h"
+#include "cli/report_files.h"
 #include "cli/scene_loading.h"
 #include "cli/sweep.h"
 #include "controllers/estimation/recorded_estimation.h"
@@ -658,6 +659,15 @@ PYBIND11_MODULE(_core, m) {
     const std::string err = plugin::load_plugin(path);
     if (!err.empty()) throw std::runtime_error(err);
   }, py::arg("path"));
+  m.def("_report", [](const std::vector<std::string>& dirs, const std::string& out) {
+    std::string message, written;
+    int code;
+    {
+      py::gil_scoped_release nogil;
+      code = cli::write_reports(dirs, out, &message, &written);
+    }
+    return py::make_tuple(code, message, written);
+  });
   m.def("_learn", &learn);
   m.def("_estimate", &estimate);
 

@@ -33,7 +33,7 @@ finally:
 __all__ = [
     "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
     "check", "load", "open_run", "open_sweep", "sweep", "learn", "estimate", "load_pattern_model",
-    "PatternModel", "load_plugin",
+    "PatternModel", "load_plugin", "report",
 ]
 
 
@@ -154,6 +154,12 @@ class Result:
         if not hasattr(self._backend, "write"):
             raise RunError(f"this run is already in {self.dir}")
         self._backend.write(os.fspath(directory))
+
+    def report(self, out: str | None = None) -> str:
+        """``stylephase report DIR [-o OUT]`` of this run's directory; returns the file written."""
+        if self.dir is None:
+            raise RunError("a run held in memory has no directory: write() it first, or run(out=DIR)")
+        return report(self.dir, out=out)
 
     def __repr__(self) -> str:
         where = f" in {self.dir}" if self.dir else ""
@@ -499,3 +505,15 @@ def estimate(model, data, *, method="em", predict=0.0, units=None, truth=None, s
     df.attrs["warnings"] = [files.text(w) for w in r["warnings"]]
     df.attrs["rejected"] = list(r["rejected"])
     return df
+
+
+def report(*dirs, out: str | None = None) -> str:
+    """``stylephase report DIR... [-o OUT]`` (docs/report.md): a run's self-contained HTML report,
+    a sweep's index with every point's report, or one page overlaying several runs. Returns the
+    file written; RunError with the CLI's message when it cannot."""
+    if not dirs:
+        raise ValueError("report: one or more run or sweep directories")
+    code, message, written = _core._report([os.fspath(d) for d in dirs], "" if out is None else os.fspath(out))
+    if code != 0:
+        raise RunError(message)
+    return written

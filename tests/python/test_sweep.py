@@ -46,3 +46,23 @@ def test_sweep_errors_are_scene_errors(tmp_path):
     assert any("sweep point" in n for d in e.value.diagnostics for n in d.notes)
     with pytest.raises(sp.SceneError, match="given twice|one way only"):
         sp.sweep(PENDULUM, {"amp": ["4 deg"]}, set={"amp": "3 deg"}, out=str(tmp_path / "y"))
+
+
+def test_reports_as_the_cli_writes_them(tmp_path):
+    d = str(tmp_path / "sw")
+    sp.sweep(PENDULUM, {"amp": ["4 deg", "8 deg"]}, set={"experiment.duration": "0.5s"}, out=d, jobs=2)
+    path = sp.report(d)
+    assert path == os.path.join(d, "report.html")
+    for p in ("amp=4_deg", "amp=8_deg"):
+        assert os.path.getsize(os.path.join(d, p, "report.html")) > 1000
+    assert os.path.exists(os.path.join(d, "compare.html"))
+    r = sp.open_run(os.path.join(d, "amp=4_deg"))
+    out = str(tmp_path / "one.html")
+    assert r.report(out=out) == out
+    c = cli("report", os.path.join(d, "amp=4_deg"), "-o", str(tmp_path / "cli.html"))
+    assert c.returncode == 0 and c.stdout == f"wrote {tmp_path / 'cli.html'}\n"
+    assert open(out, "rb").read() == open(tmp_path / "cli.html", "rb").read()
+    with pytest.raises(sp.RunError) as e:
+        sp.report(d, os.path.join(d, "amp=4_deg"))
+    c = cli("report", d, os.path.join(d, "amp=4_deg"))
+    assert c.returncode == 2 and str(e.value) + "\n" == c.stderr
