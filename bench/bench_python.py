@@ -47,15 +47,18 @@ def main():
     set_args = [f"--set={k}={v}" for k, v in sets.items()]
     tmp = tempfile.mkdtemp(prefix="bench_python.")
     try:
-        cli, out_dir, memory = [], [], []
+        cli, out_dir, memory, read = [], [], [], []
         for _ in range(a.reps):
             c0 = child_cpu()
             subprocess.run([a.exe, "run", a.scene, "--no-sweep", "-q", "-o", os.path.join(tmp, "cli"), *set_args],
                            check=True)
             cli.append(child_cpu() - c0)
             c0 = self_cpu()
-            sp.load(a.scene, set=sets).run(out=os.path.join(tmp, "py"))
+            r = sp.load(a.scene, set=sets).run(out=os.path.join(tmp, "py"))
             out_dir.append(self_cpu() - c0)
+            c0 = self_cpu()
+            r.signals["t"]   # signals.csv read now
+            read.append(self_cpu() - c0)
             c0 = self_cpu()
             sp.load(a.scene, set=sets).run()
             memory.append(self_cpu() - c0)
@@ -65,7 +68,7 @@ def main():
         print(f"  Python load + run(out=DIR)         {min(out_dir):8.3f} s   {min(out_dir) / b:.3f}"
               f"   (overhead {100 * (min(out_dir) / b - 1):+.1f} %)")
         print(f"  Python load + run() in memory      {min(memory):8.3f} s   {min(memory) / b:.3f}")
-        print("  (run(out=DIR) also reads signals.csv back for its Result)")
+        print(f"  then reading signals.csv back (first use of result.signals): {min(read):.3f} s")
 
         # Threads: one thread and two threads alternately, --reps times each; the best of each
         # (the least disturbed by other processes on a shared machine). CPU/wall: the cores the

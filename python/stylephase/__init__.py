@@ -55,9 +55,12 @@ class SceneError(Exception):
     """A scene that does not check or compile. ``diagnostics``: every error with its location
     (file, line, column), message and notes; ``str(e)``: the text the CLI prints."""
 
-    def __init__(self, message: str, diagnostics: list):
+    def __init__(self, message: str, diagnostics: list = ()):
         super().__init__(message)
         self.diagnostics = list(diagnostics)
+
+    def __reduce__(self):   # pickled with its diagnostics (multiprocessing, concurrent.futures)
+        return (type(self), (str(self), self.diagnostics))
 
 
 class RunError(Exception):
@@ -96,7 +99,10 @@ class Signals(Mapping):
 
     def __init__(self, backend):
         self._backend = backend
-        self._names = list(backend.names)
+
+    @property
+    def _names(self):
+        return list(self._backend.names)
 
     def __getitem__(self, name: str):
         return self._backend.column(name)
@@ -182,11 +188,30 @@ def open_run(directory: str) -> Result:
     signals_file = manifest.get("signals_file", "signals.csv")
     if signals_file == "signals.h5":
         return Result(_H5Run(os.path.join(directory, signals_file)), manifest, metrics, directory)
-    try:
-        backend = _core._read_signals(os.path.join(directory, signals_file))
-    except RuntimeError as e:
-        raise RunError(str(e)) from None
-    return Result(backend, manifest, metrics, directory)
+    return Result(_CsvRun(os.path.join(directory, signals_file)), manifest, metrics, directory)
+
+
+class _CsvRun:
+    """signals.csv read with the CLI's CSV reader when a signal is first asked for (a run into a
+    directory costs what the CLI's run costs until then)."""
+
+    def __init__(self, path):
+        self._path = path
+        self._core = None
+
+    def _table(self):
+        if self._core is None:
+            try:
+                self._core = _core._read_signals(self._path)
+            except RuntimeError as e:
+                raise RunError(str(e)) from None
+        return self._core
+
+    names = property(lambda self: self._table().names)
+    rows = property(lambda self: self._table().rows)
+
+    def column(self, name):
+        return self._table().column(name)
 
 
 class Simulation:
@@ -239,7 +264,8 @@ class Model:
             flush_every: float = 1.0, checkpoint_every: float = 0.0) -> Result:
         """Runs the experiment. Without ``out``: in memory (the GIL released while it steps).
         With ``out``: into the run directory as ``stylephase run FILE --set ... -o OUT`` does
-        (the same code: identical files), then read back with open_run."""
+        (the same code: identical files); the result is open_run(OUT) (signals read when first
+        used)."""
         if out is None:
             return _memory_result(self._core._run_memory())
         out = os.fspath(out)

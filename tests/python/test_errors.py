@@ -47,6 +47,9 @@ def test_scene_error_has_locations_and_the_cli_text(tmp_path):
 def test_wrong_unit_in_an_override():
     with pytest.raises(sp.SceneError) as e:
         sp.load(PENDULUM, set={"amp": "3 m"})
+    import pickle
+    again = pickle.loads(pickle.dumps(e.value))
+    assert str(again) == str(e.value) and again.diagnostics == e.value.diagnostics
     d = e.value.diagnostics[0]
     assert d.file == "<--set amp>" and d.line == 1 and d.column >= 1
     assert str(e.value) + "\n" == cli_check_stderr(PENDULUM, "amp=3 m")
