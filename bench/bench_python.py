@@ -5,7 +5,8 @@
    the same run from Python, load + run(out=DIR) and load + run() in memory, each the best of
    --reps; the ratio in-process / CLI (the issue's goal: overhead <= 3 %);
 2. threads: the wall time of 2 * N runs of one model in one thread against the same runs in two
-   threads (the GIL is released while a run steps; the goal: >= 1.8x on two cores).
+   threads (the GIL is released while a run steps; the goal: >= 1.8x on two cores), and as a
+   control the same against two CLI processes at once (what the machine allows at the time).
 
     PYTHONPATH=build/python /usr/bin/python3 bench/bench_python.py [--scene scenes/imitation.sps]
         [--duration S] [--reps 3] [--runs 2] [--exe build/stylephase]
@@ -102,6 +103,26 @@ def main():
         print(f"threads: {2 * n} runs of one model, best of {a.reps}: {one[0]:.3f} s in one thread "
               f"(CPU/wall {one[1]:.2f}), {two[0]:.3f} s in two (CPU/wall {two[1]:.2f}): {one[0] / two[0]:.2f}x "
               f"({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
+        # The control: the CLI's processes, two one after the other against two at once (what the
+        # machine gives two runs at the moment; on an idle 2-core machine about 2x).
+        def cli_runs(parallel):
+            cmd = [a.exe, "run", a.scene, "--no-sweep", "-q", *set_args]
+            t0 = time.perf_counter()
+            if parallel:
+                ps = [subprocess.Popen(cmd + ["-o", os.path.join(tmp, f"p{k}")]) for k in range(2)]
+                for p in ps:
+                    p.wait()
+            else:
+                for k in range(2):
+                    subprocess.run(cmd + ["-o", os.path.join(tmp, f"p{k}")], check=True)
+            return time.perf_counter() - t0
+
+        seq_p, par_p = [], []
+        for _ in range(a.reps):
+            seq_p.append(cli_runs(False))
+            par_p.append(cli_runs(True))
+        print(f"control: two CLI processes one after the other {min(seq_p):.3f} s, at once {min(par_p):.3f} s: "
+              f"{min(seq_p) / min(par_p):.2f}x; threads / processes: {(one[0] / two[0]) / (min(seq_p) / min(par_p)):.2f}")
         c1, c2 = min(x[2] for x in ones), min(x[2] for x in twos)
         print(f"  CPU time per run (thread_time): {c1:.3f} s in one thread, {c2:.3f} s in two "
               f"({c2 / c1:.2f}x); with two idle cores two threads would give about {2 * c1 / c2:.2f}x "
