@@ -659,6 +659,28 @@ PYBIND11_MODULE(_core, m) {
     const std::string err = plugin::load_plugin(path);
     if (!err.empty()) throw std::runtime_error(err);
   }, py::arg("path"));
+  // `stylephase run --resume DIR` (cli/cmd_run.cc): the scene, --set list and options from
+  // DIR/checkpoint.bin, then run_into.
+  m.def("_resume", [](const std::string& dir, bool quiet) {
+    std::string file, err, text;
+    std::vector<std::string> sets;
+    cli::RunIntoOptions ro;
+    int rc;
+    {
+      py::gil_scoped_release nogil;
+      StderrCapture cap;
+      if (!cli::checkpointed_run(dir, &file, &sets, &ro, &err)) {
+        std::fprintf(stderr, "stylephase run: error: %s (nothing to resume)\n", err.c_str());
+        rc = 1;
+      } else {
+        rc = cli::run_into(file, sets, dir, quiet, nullptr, ro);
+      }
+      std::fflush(stdout);
+      text = cap.finish();
+      run::clear_stop_request();
+    }
+    return py::make_tuple(rc, text);
+  });
   m.def("_report", [](const std::vector<std::string>& dirs, const std::string& out) {
     std::string message, written;
     int code;

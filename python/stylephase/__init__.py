@@ -33,7 +33,7 @@ finally:
 __all__ = [
     "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
     "check", "load", "open_run", "open_sweep", "sweep", "learn", "estimate", "load_pattern_model",
-    "PatternModel", "load_plugin", "report",
+    "PatternModel", "load_plugin", "report", "resume",
 ]
 
 
@@ -278,32 +278,9 @@ class Model:
             raise ValueError("checkpoint_every: checkpoints are written for runs that write signals.csv (format csv)")
         if not flush_every > 0:
             raise ValueError("flush_every expects a positive number of seconds")
-        manifest_path = os.path.join(out, "manifest.json")
-
-        def stamp():
-            try:
-                return os.stat(manifest_path).st_mtime_ns
-            except OSError:
-                return None
-
-        before = stamp()
+        before = _manifest_stamp(out)
         rc, err = self._core._run_into(out, quiet, format, float(flush_every), float(checkpoint_every))
-        if err:
-            sys.stderr.write(err)
-        if rc >= 128:
-            raise KeyboardInterrupt(f"the run into {out} was interrupted by signal {rc - 128}; "
-                                    "its partial results are written")
-        # Exit status 1 with a new final manifest is a run that diverged or failed while running
-        # (a result); without one, the directory could not be written (the CLI's message).
-        if rc != 0:
-            after = stamp()
-            final = False
-            if after is not None and after != before:
-                with open(manifest_path) as f:
-                    final = json.load(f).get("outcome") != "running"
-            if not final:
-                raise RunError(err.strip() or f"the run into {out} failed (exit status {rc})")
-        return open_run(out)
+        return _run_dir_result(out, rc, err, before, _manifest_stamp(out))
 
     def simulate(self) -> Simulation:
         """A run to step from Python; its signals are those at t = 0."""
@@ -311,6 +288,42 @@ class Model:
 
     def __repr__(self) -> str:
         return f"<stylephase.Model {self.file} {self.sets}>"
+
+
+def _run_dir_result(out, rc, err, before, after):
+    """The Result of a run into `out` that ended with the CLI's exit status `rc` and messages."""
+    if err:
+        sys.stderr.write(err)
+    if rc >= 128:
+        raise KeyboardInterrupt(f"the run into {out} was interrupted by signal {rc - 128}; "
+                                "its partial results are written (resume(DIR) continues it from its checkpoint)")
+    # Exit status 1 with a new final manifest is a run that diverged or failed while running
+    # (a result); without one, the directory could not be written (the CLI's message).
+    if rc != 0:
+        final = False
+        if after is not None and after != before:
+            with open(os.path.join(out, "manifest.json")) as f:
+                final = json.load(f).get("outcome") != "running"
+        if not final:
+            raise RunError(err.strip() or f"the run into {out} failed (exit status {rc})")
+    return open_run(out)
+
+
+def _manifest_stamp(out):
+    try:
+        return os.stat(os.path.join(out, "manifest.json")).st_mtime_ns
+    except OSError:
+        return None
+
+
+def resume(directory: str, *, quiet: bool = True) -> Result:
+    """``stylephase run --resume DIR``: continues the run in DIR from its last checkpoint
+    (DIR/checkpoint.bin: a run with checkpoint_every, or one stopped by a signal) with the same
+    scene, overrides and options, bit-identically (docs/long-runs.md)."""
+    directory = os.fspath(directory)
+    before = _manifest_stamp(directory)
+    rc, err = _core._resume(directory, bool(quiet))
+    return _run_dir_result(directory, rc, err, before, _manifest_stamp(directory))
 
 
 class _H5Run:

@@ -134,3 +134,36 @@ def test_hdf5_run_reads_back_equal_to_csv(tmp_path):
     assert open(os.path.join(d, "signals.h5"), "rb").read() == open(tmp_path / "h5" / "signals.h5", "rb").read()
     with pytest.raises(ValueError, match="checkpoints are written for runs that write signals.csv"):
         model.run(out=str(tmp_path / "x"), format="hdf5", checkpoint_every=1.0)
+
+
+def test_interrupted_run_resumes_bit_identically(tmp_path):
+    # SIGINT stops a run into a directory as it stops the CLI's (rows, metrics, a checkpoint);
+    # resume() continues it to the signals of an uninterrupted run.
+    import signal
+    import threading
+    import time
+    sets = {"experiment.duration": "600 s", "amp": "5 deg"}
+    model = sp.load(PENDULUM, set=sets)
+    d = str(tmp_path / "run")
+    def interrupt_once_running():   # the running manifest is written when the run starts
+        path = os.path.join(d, "manifest.json")
+        while not (os.path.exists(path) and '"running"' in open(path).read()):
+            time.sleep(0.001)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Thread(target=interrupt_once_running)
+    timer.start()
+    with pytest.raises(KeyboardInterrupt, match="signal 2"):
+        model.run(out=d, checkpoint_every=10.0)
+    timer.join()
+    m = json.load(open(os.path.join(d, "manifest.json")))
+    assert m["outcome"] == "interrupted" and not m["complete"]
+    assert os.path.exists(os.path.join(d, "checkpoint.bin"))
+    r = sp.resume(d)
+    assert r.outcome == "completed"
+    whole = model.run()
+    for n in whole.signals:
+        np.testing.assert_array_equal(r.signals[n], whole.signals[n])
+    assert r.metrics == whole.metrics
+    with pytest.raises(sp.RunError, match="nothing to resume"):
+        sp.resume(d)   # the finished run's checkpoint is removed
