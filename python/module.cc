@@ -681,6 +681,36 @@ PYBIND11_MODULE(_core, m) {
     }
     return py::make_tuple(rc, text);
   });
+  // The point states `stylephase status DIR` counts (cli/cmd_status.cc): the grid rebuilt from
+  // DIR/batch.json, each point's state from its directory (done, stale, running, failed, missing).
+  m.def("_sweep_status", [](const std::string& dir) {
+    cli::SweepArgs args;
+    long per_task = 1;
+    std::string err;
+    if (!cli::read_batch_json(dir, &args, &per_task, &err))
+      throw std::runtime_error(err + " (not a sweep directory written by `run` or `submit`)");
+    for (const auto& p : args.plugins)
+      if (std::string e = plugin::load_plugin(p); !e.empty()) throw std::runtime_error(e);
+    int code = 0;
+    std::vector<dsl::Diagnostic> diags;
+    auto grid = cli::build_grid(args, &code, &diags);
+    if (!grid) raise_scene_error(diags, "");
+    py::list rows;
+    for (const auto& p : grid->points) {
+      cli::PointState st = cli::point_state(dir, p);
+      py::dict d;
+      d["point"] = p.index;
+      d["dir"] = p.dir;
+      d["state"] = st.state;
+      d["outcome"] = st.record.outcome;
+      d["error"] = st.record.error ? py::cast(*st.record.error) : py::none();
+      d["holder"] = st.holder.empty() ? py::none() : py::cast(st.holder);
+      d["wall_s"] = st.state == "done" ? py::cast(st.record.wall_s) : py::none();
+      d["max_rss_mb"] = st.state == "done" ? py::cast(st.record.max_rss_mb) : py::none();
+      rows.append(d);
+    }
+    return py::make_tuple(args.file, args.sets, args.sweeps, args.plugins, rows);
+  });
   m.def("_report", [](const std::vector<std::string>& dirs, const std::string& out) {
     std::string message, written;
     int code;

@@ -33,7 +33,7 @@ finally:
 __all__ = [
     "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
     "check", "load", "open_run", "open_sweep", "sweep", "learn", "estimate", "load_pattern_model",
-    "PatternModel", "load_plugin", "report", "resume",
+    "PatternModel", "load_plugin", "report", "resume", "sweep_status",
 ]
 
 
@@ -556,3 +556,18 @@ def report(*dirs, out: str | None = None) -> str:
     if code != 0:
         raise RunError(message)
     return written
+
+
+def sweep_status(directory: str):
+    """What ``stylephase status DIR`` counts, as a DataFrame: per point its state ("done",
+    "stale", "running", "failed", "missing"), outcome, error, the process holding it, wall
+    time and peak memory; ``attrs``: the sweep's scene, sets, sweeps and plugins (DIR/batch.json).
+    Running sweep() again with those finishes the points not done."""
+    import pandas as pd
+    try:
+        file, sets, sweeps, plugins, rows = _core._sweep_status(os.fspath(directory))
+    except RuntimeError as e:
+        raise RunError(str(e)) from None
+    df = pd.DataFrame(rows)
+    df.attrs.update(scene=file, sets=list(sets), sweeps=list(sweeps), plugins=list(plugins))
+    return df

@@ -66,3 +66,23 @@ def test_reports_as_the_cli_writes_them(tmp_path):
         sp.report(d, os.path.join(d, "amp=4_deg"))
     c = cli("report", d, os.path.join(d, "amp=4_deg"))
     assert c.returncode == 2 and str(e.value) + "\n" == c.stderr
+
+
+def test_sweep_status_counts_as_the_cli(tmp_path):
+    d = str(tmp_path / "sw")
+    sp.sweep(PENDULUM, {"amp": ["4 deg", "8 deg", "16 deg"]}, set={"experiment.duration": "0.5s"}, out=d, jobs=2)
+    import shutil
+    shutil.rmtree(os.path.join(d, "amp=8_deg"))   # a point lost
+    st = sp.sweep_status(d)
+    assert list(st["state"]) == ["done", "missing", "done"]
+    assert st.attrs["sweeps"] == ["amp=4 deg,8 deg,16 deg"] and st.attrs["sets"] == ["experiment.duration=0.5s"]
+    c = cli("status", d)
+    assert c.returncode == 1
+    # The CLI counts the same missing point; the points the module ran are stale to it (a point's
+    # inputs name the build that ran it: the module's library, not the program; docs/python.md).
+    words = " ".join(c.stdout.split())
+    assert "missing 1 point 1 " in words and "stale 2 point 0" in words, c.stdout
+    df = sp.sweep(PENDULUM, {"amp": ["4 deg", "8 deg", "16 deg"]}, set={"experiment.duration": "0.5s"}, out=d)
+    assert list(sp.sweep_status(d)["state"]) == ["done"] * 3 and len(df) == 3
+    with pytest.raises(sp.RunError, match="not a sweep directory"):
+        sp.sweep_status(str(tmp_path))
