@@ -15,8 +15,9 @@ PENDULUM = os.path.join(SCENES, "pendulum.sps")
 
 
 def test_threads_run_in_parallel_with_the_same_results():
-    model = sp.load(PENDULUM, set={"experiment.duration": "30 s", "amp": "5 deg"})
-    other = sp.load(PENDULUM, set={"experiment.duration": "30 s", "amp": "8 deg"})
+    # runs of about 0.4 s each: long beside the moments a thread waits to be scheduled
+    model = sp.load(PENDULUM, set={"experiment.duration": "120 s", "amp": "5 deg"})
+    other = sp.load(PENDULUM, set={"experiment.duration": "120 s", "amp": "8 deg"})
     t0 = time.perf_counter()
     alone = [model.run(), other.run()]
     serial = time.perf_counter() - t0
