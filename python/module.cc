@@ -37,6 +37,7 @@
 #include "engine/run/run_dir.h"
 #include "engine/run/run_loop.h"
 #include "engine/run/state.h"
+#include "stylephase_version.h"
 
 namespace py = pybind11;
 
@@ -526,6 +527,8 @@ PYBIND11_MODULE(_core, m) {
     if (::dladdr(reinterpret_cast<void*>(&load), &info) && info.dli_fname)
       cli::set_build_binary(std::filesystem::absolute(info.dli_fname).string());
   }
+  m.attr("__version__") = STYLEPHASE_VERSION;
+  m.attr("versions") = cli::run_info("", {}).versions;   // as a manifest records them
   m.def("_set_error_types", [](py::object scene_error, py::object diagnostic) {
     scene_error_type() = std::move(scene_error);
     diagnostic_type() = std::move(diagnostic);

@@ -30,6 +30,10 @@ try:
 finally:
     sys.setdlopenflags(_flags)
 
+__version__ = _core.__version__
+#: the versions a run's manifest records: stylephase, bullet, sundials, cgal, eigen
+versions = dict(_core.versions)
+
 __all__ = [
     "Diagnostic", "SceneError", "RunError", "Model", "Result", "Signals", "Simulation",
     "check", "load", "open_run", "open_sweep", "sweep", "learn", "estimate", "load_pattern_model",

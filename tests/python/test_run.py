@@ -40,6 +40,8 @@ def test_run_out_equals_the_cli(tmp_path, sets):
     assert r.dir == py_dir
     assert r.metrics == json.load(open(os.path.join(cli_dir, "metrics.json")))
     assert r.manifest["command_line"] == json.load(open(os.path.join(cli_dir, "manifest.json")))["command_line"]
+    assert r.manifest["versions"] == sp.versions and sp.versions["stylephase"] == sp.__version__
+    assert cli("--version").stdout.strip() == f"stylephase {sp.__version__}"
 
 
 def test_run_in_memory_equals_the_cli(tmp_path):
