@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import os
 import sys
+import warnings as _warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Callable, Iterator
@@ -502,13 +503,16 @@ def learn(data, *, columns=None, units=None, event=None, styles=0, energy=0.98, 
         u = units if units is not None else ("rad" if files.arrays else "")
         cols = list(columns) if columns is not None else []
         try:
-            core, report, warnings = _core._learn(files.paths, [files.names.get(p, "") for p in files.paths], cols, u, event or "", int(styles), float(energy),
-                                                  int(samples), int(restarts), bool(average_cycles), int(table_points))
+            core, report, warns = _core._learn(files.paths, [files.names.get(p, "") for p in files.paths], cols, u,
+                                               event or "", int(styles), float(energy), int(samples), int(restarts),
+                                               bool(average_cycles), int(table_points))
         except RuntimeError as e:
             raise ValueError(files.text(str(e))) from None
         for q in report["sequences"]:
             q["source"] = files.text(q["source"])
-        model = PatternModel(core, report, [files.text(w) for w in warnings])
+        model = PatternModel(core, report, [files.text(w) for w in warns])
+        for w in model.warnings:   # what `stylephase learn` prints as "warning: ..."
+            _warnings.warn(w, stacklevel=2)
     finally:
         files.close()
     if out is not None:
@@ -546,6 +550,8 @@ def estimate(model, data, *, method="em", predict=0.0, units=None, truth=None, s
     df = pd.DataFrame(frame)
     df.attrs["accuracy"] = r["accuracy"]
     df.attrs["warnings"] = [files.text(w) for w in r["warnings"]]
+    for w in df.attrs["warnings"]:   # what `stylephase estimate` prints as "warning: ..."
+        _warnings.warn(w, stacklevel=2)
     df.attrs["rejected"] = list(r["rejected"])
     return df
 
