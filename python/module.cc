@@ -192,10 +192,14 @@ struct MemoryRun {
   run::RunResult result;
   std::string metrics_json, manifest_json;
   MemoryRun(ModelPtr m, io::Recorder r) : model(std::move(m)), recorder(std::move(r)) {}
-  void finish(run::RunResult res) {
+  /// `stepped`: a Simulation stepped from Python (its inputs may have been set there), so the
+  /// manifest's command line does not claim that `stylephase run` reproduces it.
+  void finish(run::RunResult res, bool stepped = false) {
     result = std::move(res);
     metrics_json = run::metrics_json_text(result);
-    manifest_json = run::manifest_json_text(model->m(), recorder, result, cli::run_info(model->file, model->sets));
+    run::RunInfo info = cli::run_info(model->file, model->sets);
+    if (stepped) info.command_line[1] = "simulate (stepped from Python: stylephase.Model.simulate)";
+    manifest_json = run::manifest_json_text(model->m(), recorder, result, info);
   }
   std::vector<std::string> names() const {
     std::vector<std::string> n{"t"};
@@ -387,7 +391,7 @@ struct Simulation {
       py::gil_scoped_release nogil;
       r = stepper->finish();
     }
-    run->finish(std::move(r));
+    run->finish(std::move(r), true);
     return run;
   }
 };

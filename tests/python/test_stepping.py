@@ -27,6 +27,8 @@ def test_stepped_to_the_end_equals_run(chunk):
     np.testing.assert_array_equal(r.array, whole.array)
     np.testing.assert_array_equal(r.signals["t"], whole.signals["t"])
     assert r.metrics == whole.metrics
+    # the manifest does not claim that `stylephase run` reproduces a stepped run
+    assert r.manifest["command_line"][1].startswith("simulate") and whole.manifest["command_line"][1] == "run"
 
 
 def test_signal_between_steps_is_the_recorded_value():
