@@ -7,6 +7,7 @@
 // base object that keeps the run alive. The GIL is released while a run steps, so Python
 // threads run models in parallel (a Model is immutable; each run owns its State).
 #include <dlfcn.h>
+#include <pthread.h>
 #include <unistd.h>
 
 #include <pybind11/functional.h>
@@ -20,6 +21,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -166,6 +168,17 @@ class StderrCapture {
   std::string text_;
 };
 
+// ---------------------------------------------------------------- the front end and fork()
+
+// Held while this module loads, checks or compiles a scene (the front end's source registry and
+// the pattern-model cache have mutexes of their own). A sweep forks a process per point, which
+// loads its scene again: were another thread inside the front end at the fork, the child would
+// inherit its locks held, for ever. So fork() waits for this (pthread_atfork, below).
+std::mutex& front_end_mutex() {
+  static std::mutex* m = new std::mutex;
+  return *m;
+}
+
 // ---------------------------------------------------------------- arrays
 
 py::array view(const double* data, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
@@ -242,7 +255,11 @@ ModelPtr load(const std::string& file, const py::dict& sets) {
   auto h = std::make_shared<ModelHandle>();
   h->file = file;
   h->sets = set_list(sets);
-  cli::QuietCompile q = cli::load_quietly(file, h->sets, true);
+  cli::QuietCompile q;
+  {
+    std::lock_guard<std::mutex> lock(front_end_mutex());
+    q = cli::load_quietly(file, h->sets, true);
+  }
   if (!q.model) raise_scene_error(q.diagnostics, q.text);
   h->model = std::move(q.model);
   return h;
@@ -251,6 +268,7 @@ ModelPtr load(const std::string& file, const py::dict& sets) {
 // As `stylephase check FILE --set ...` (with `sweep`, --sweep as well): nothing, or SceneError.
 py::dict check(const std::string& file, const py::dict& sets, const py::dict& sweeps, int max_errors) {
   const std::vector<std::string> s = set_list(sets);
+  std::unique_lock<std::mutex> lock(front_end_mutex());
   cli::QuietCompile q = cli::load_quietly(file, s, false, max_errors);
   if (!q.scene) raise_scene_error(q.diagnostics, q.text);
   const spec::Scene& sc = *q.scene;
@@ -265,6 +283,7 @@ py::dict check(const std::string& file, const py::dict& sets, const py::dict& sw
     int code = 0;
     std::vector<dsl::Diagnostic> diags;
     auto grid = cli::build_grid(a, &code, &diags);
+    lock.unlock();
     if (!grid) raise_scene_error(diags, "");
     points = grid->points.size();
   }
@@ -531,6 +550,8 @@ PYBIND11_MODULE(_core, m) {
     if (::dladdr(reinterpret_cast<void*>(&load), &info) && info.dli_fname)
       cli::set_build_binary(std::filesystem::absolute(info.dli_fname).string());
   }
+  ::pthread_atfork([] { front_end_mutex().lock(); }, [] { front_end_mutex().unlock(); },
+                   [] { front_end_mutex().unlock(); });
   m.attr("__version__") = STYLEPHASE_VERSION;
   m.attr("versions") = cli::run_info("", {}).versions;   // as a manifest records them
   m.def("_set_error_types", [](py::object scene_error, py::object diagnostic) {
@@ -663,7 +684,11 @@ PYBIND11_MODULE(_core, m) {
   // --plugin LIB: the plugin's kinds registered for checking and running (engine/plugin). The
   // plugin resolves stylephase's symbols against this library (imported with RTLD_GLOBAL).
   m.def("load_plugin", [](const std::string& path) {
-    const std::string err = plugin::load_plugin(path);
+    std::string err;
+    {
+      std::lock_guard<std::mutex> lock(front_end_mutex());   // it registers kinds and schemas
+      err = plugin::load_plugin(path);
+    }
     if (!err.empty()) throw std::runtime_error(err);
   }, py::arg("path"));
   // `stylephase run --resume DIR` (cli/cmd_run.cc): the scene, --set list and options from
@@ -696,11 +721,21 @@ PYBIND11_MODULE(_core, m) {
     std::string err;
     if (!cli::read_batch_json(dir, &args, &per_task, &err))
       throw std::runtime_error(err + " (not a sweep directory written by `run` or `submit`)");
-    for (const auto& p : args.plugins)
-      if (std::string e = plugin::load_plugin(p); !e.empty()) throw std::runtime_error(e);
+    for (const auto& p : args.plugins) {
+      std::string e;
+      {
+        std::lock_guard<std::mutex> lock(front_end_mutex());
+        e = plugin::load_plugin(p);
+      }
+      if (!e.empty()) throw std::runtime_error(e);
+    }
     int code = 0;
     std::vector<dsl::Diagnostic> diags;
-    auto grid = cli::build_grid(args, &code, &diags);
+    std::optional<cli::Grid> grid;
+    {
+      std::lock_guard<std::mutex> lock(front_end_mutex());
+      grid = cli::build_grid(args, &code, &diags);
+    }
     if (!grid) raise_scene_error(diags, "");
     py::list rows;
     for (const auto& p : grid->points) {
@@ -735,7 +770,11 @@ PYBIND11_MODULE(_core, m) {
     cli::SweepArgs a{file, set_list(sets), sweep_list(sweeps), plugins};
     int code = 0;
     std::vector<dsl::Diagnostic> diags;
-    auto grid = cli::build_grid(a, &code, &diags);
+    std::optional<cli::Grid> grid;
+    {
+      std::lock_guard<std::mutex> lock(front_end_mutex());
+      grid = cli::build_grid(a, &code, &diags);
+    }
     if (!grid) raise_scene_error(diags, "");
     if (grid->points.empty()) throw py::value_error(file + ": nothing is swept (give sweep={name: values})");
     std::vector<long> which;

@@ -92,3 +92,24 @@ def test_runs_into_directories_in_threads(tmp_path):
     for i in range(4):
         assert results[i].outcome == "completed"
         assert open(tmp_path / f"run{i}" / "signals.csv", "rb").read() == first
+
+
+def test_a_sweep_in_a_thread_while_another_loads(tmp_path):
+    # A sweep forks a process per point while another thread loads and checks scenes: fork()
+    # waits for the front end (a child must not inherit its locks held).
+    done = {}
+
+    def sweeping():
+        done["df"] = sp.sweep(PENDULUM, {"amp": [f"{a} deg" for a in range(1, 9)]},
+                              set={"experiment.duration": "0.2s"}, out=str(tmp_path / "sw"), jobs=2)
+
+    t = threading.Thread(target=sweeping)
+    t.start()
+    loads = 0
+    while t.is_alive():
+        sp.load(PENDULUM, set={"amp": f"{1 + loads % 9} deg"})
+        sp.check(os.path.join(SCENES, "pendulum_torque.sps"))
+        loads += 1
+    t.join()
+    assert list(done["df"]["outcome"]) == ["completed"] * 8
+    print(f"{loads} loads and checks while the sweep ran")
