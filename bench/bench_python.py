@@ -95,14 +95,6 @@ def main():
             wall = time.perf_counter() - t0
             return wall, (self_cpu() - c0) / wall, sum(cpu) / (2 * n)
 
-        ones, twos = [], []
-        for _ in range(a.reps):
-            ones.append(timed(1))
-            twos.append(timed(2))
-        one, two = min(ones), min(twos)
-        print(f"threads: {2 * n} runs of one model, best of {a.reps}: {one[0]:.3f} s in one thread "
-              f"(CPU/wall {one[1]:.2f}), {two[0]:.3f} s in two (CPU/wall {two[1]:.2f}): {one[0] / two[0]:.2f}x "
-              f"({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
         # The control: the CLI's processes, two one after the other against two at once (what the
         # machine gives two runs at the moment; on an idle 2-core machine about 2x).
         def cli_runs(parallel):
@@ -117,12 +109,22 @@ def main():
                     subprocess.run(cmd + ["-o", os.path.join(tmp, f"p{k}")], check=True)
             return time.perf_counter() - t0
 
-        seq_p, par_p = [], []
+        # Each repetition measures the four back to back (one thread, two threads, two processes
+        # one after the other, at once), so that its two ratios saw the same machine.
+        ones, twos, pairs = [], [], []
         for _ in range(a.reps):
-            seq_p.append(cli_runs(False))
-            par_p.append(cli_runs(True))
-        print(f"control: two CLI processes one after the other {min(seq_p):.3f} s, at once {min(par_p):.3f} s: "
-              f"{min(seq_p) / min(par_p):.2f}x; threads / processes: {(one[0] / two[0]) / (min(seq_p) / min(par_p)):.2f}")
+            ones.append(timed(1))
+            twos.append(timed(2))
+            seq, par = cli_runs(False), cli_runs(True)
+            pairs.append((ones[-1][0] / twos[-1][0], seq / par))
+        one, two = min(ones), min(twos)
+        print(f"threads: {2 * n} runs of one model, best of {a.reps}: {one[0]:.3f} s in one thread "
+              f"(CPU/wall {one[1]:.2f}), {two[0]:.3f} s in two (CPU/wall {two[1]:.2f}): {one[0] / two[0]:.2f}x "
+              f"({os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f})")
+        print("  per repetition, two threads / one thread and (control) two CLI processes at once / one after "
+              "the other: " + ", ".join(f"{t:.2f}x and {p:.2f}x" for t, p in pairs))
+        ratios = sorted(t / p for t, p in pairs)
+        print(f"  the threads' speed-up over the processes': median {ratios[len(ratios) // 2]:.2f}")
         c1, c2 = min(x[2] for x in ones), min(x[2] for x in twos)
         print(f"  CPU time per run (thread_time): {c1:.3f} s in one thread, {c2:.3f} s in two "
               f"({c2 / c1:.2f}x); with two idle cores two threads would give about {2 * c1 / c2:.2f}x "
