@@ -61,7 +61,10 @@ void Checker::body(const ast::Stmt& s, const Env& env) {
   urdf_links_.clear();
   // `urdf("file")`: the URDF's links; the block then overrides (dsl/check/urdf_body.cc).
   const bool from_urdf = s.value && s.value->kind == ast::Expr::Kind::Call && s.value->text == "urdf";
-  if (from_urdf && !urdf_body(b, *s.value)) return;
+  if (from_urdf && !urdf_body(b, *s.value)) {
+    failed_bodies_.insert(b.name);   // references to it would only repeat the URDF's errors
+    return;
+  }
   auto stmt = [&](const ast::Stmt& x, const Env& e) {
     if (!from_urdf || !urdf_setting(b, x, e)) body_statement(b, x, e);
   };
@@ -213,14 +216,14 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
   const bool overriding = existing >= 0 && urdf_links_.erase(*n) > 0;
   if (existing >= 0 && !overriding) {
     diags_.error(s.name.span, "duplicate link '" + *n + "' in body '" + b.name + "'",
-                 {"first defined at " + at_text(b.links[existing].span)});
+                 {"first defined at " + at_text(b.links[existing].span, s.name.span)});
     return;
   }
   spec::Link l = overriding ? b.links[existing] : spec::Link{};
   l.name = *n;
   if (!overriding) l.span = decl_span(s);
   const std::string where = "link '" + *n + "'";
-  bool has_mass = overriding, has_com = overriding, inertia_set = false;
+  bool has_mass = overriding, has_com = overriding, inertia_set = false, has_mass_given = false;
   const double urdf_mass = l.mass;
   std::string parent;
   spec::Span parent_span;
@@ -246,6 +249,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
       return;
     }
     has_mass = true;
+    has_mass_given = true;
     if (*m <= 0) diags_.error(v.span, "mass must be positive, got " + number_text(*m) + " kg");
     else if (*m > kMaxMass)
       diags_.error(v.span, "mass " + number_text(*m) + " kg is too large (at most " + number_text(kMaxMass) + " kg)",
@@ -291,7 +295,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
     }
     for (const auto& p : l.points)
       if (p.name == *pn) {
-        diags_.error(x.name.span, "duplicate point '" + *pn + "' in " + where, {"first defined at " + at_text(p.span)});
+        diags_.error(x.name.span, "duplicate point '" + *pn + "' in " + where, {"first defined at " + at_text(p.span, x.name.span)});
         return true;
       }
     QVal v = eval(*x.value, e);
@@ -302,6 +306,10 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
   });
   if (overriding) {
     if (!parent.empty()) diags_.error(parent_span, "the parent of link '" + *n + "' is given by the URDF");
+    UrdfSet& set = urdf_set_[*n];
+    set.mass = set.mass || l.mass != urdf_mass || has_mass_given;
+    set.inertia = set.inertia || inertia_set;
+    set.shape = set.shape || has_shape;
     // A new mass without a new inertia scales the URDF's inertia with it.
     if (l.mass != urdf_mass && !inertia_set && urdf_mass > 0)
       for (double& x : l.inertia) x *= l.mass / urdf_mass;
@@ -523,7 +531,7 @@ void Checker::finish_body(spec::Body& b) {
       diags_.error(p.span, "unknown link '" + p.name + "' in body '" + b.name + "'", did_you_mean(p.name, names));
     } else if (idx >= p.link) {
       diags_.error(p.span, "parent '" + p.name + "' of link '" + l.name + "' must be defined before it",
-                   {"'" + p.name + "' is defined at " + at_text(b.links[idx].span)});
+                   {"'" + p.name + "' is defined at " + at_text(b.links[idx].span, p.span)});
     } else {
       l.parent = idx;
     }

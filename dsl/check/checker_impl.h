@@ -155,7 +155,10 @@ class Checker {
   struct SweepCheck { std::string path; std::vector<QVal> values; spec::Span span; };
   std::vector<SweepCheck> sweeps_;
   std::set<std::string> urdf_links_;   ///< of the URDF body being checked, not yet overridden
-  std::vector<UrdfShapeProblem> urdf_problems_;
+  std::vector<UrdfProblem> urdf_problems_;   ///< deferred to urdf_finish (after the block's overrides)
+  struct UrdfSet { bool mass = false, inertia = false, shape = false; };
+  std::map<std::string, UrdfSet> urdf_set_;   ///< what the block set on each URDF link
+  std::set<std::string> failed_bodies_;       ///< bodies whose URDF did not import: no follow-on errors
   std::string urdf_note_;              ///< "in the URDF body ... at file:line:col"
   std::optional<double> mass_scale_;
   std::vector<spec::SourceFile> urdf_files_;   ///< URDF files read (manifest hashes)
@@ -166,5 +169,7 @@ class Checker {
 
 /// "1:12" for notes.
 std::string at_text(const spec::Span& s);
+/// "1:12", or "file:1:12" when `s` is in another file than `from` (a URDF's link, an import).
+std::string at_text(const spec::Span& s, const spec::Span& from);
 
 }  // namespace sp::dsl

@@ -117,6 +117,9 @@ spec::Dim common(const QVal& a, const QVal& b) { return (a.zero && !b.zero) || a
 }  // namespace
 
 std::string at_text(const spec::Span& s) { return std::to_string(s.line) + ":" + std::to_string(s.col); }
+std::string at_text(const spec::Span& s, const spec::Span& from) {
+  return (s.file != from.file && !s.file.empty() ? s.file + ":" : std::string()) + at_text(s);
+}
 
 std::optional<std::string> Checker::resolve(const ast::NamePat& n, const Env& env) {
   std::string out;

@@ -31,7 +31,7 @@ bool has(const std::vector<std::string>& v, const std::string& x) { return std::
 bool Checker::claim(const std::string& n, const spec::Span& at, const std::string& what) {
   auto [it, fresh] = entities_.emplace(n, at);
   if (fresh) return true;
-  diags_.error(at, "duplicate name '" + n + "' (" + what + ")", {"first defined at " + at_text(it->second)});
+  diags_.error(at, "duplicate name '" + n + "' (" + what + ")", {"first defined at " + at_text(it->second, at)});
   return false;
 }
 
@@ -106,6 +106,7 @@ void Checker::check_signals() {
     size_t br = n.find('[');
     if (br != std::string::npos) n = n.substr(0, br);
     auto parts = split(n);
+    if (failed_bodies_.count(parts[0])) continue;   // its URDF's errors are reported
     const spec::Body* body = scene_.find_body(parts[0]);
     if (body) {
       if (parts.size() == 1) {
@@ -178,6 +179,7 @@ void Checker::check_signals() {
     if (diags_.full()) return;
     auto parts = split(lr.name);
     auto& c = scene_.couplings[lr.coupling];
+    if (failed_bodies_.count(parts[0])) continue;
     const spec::Body* body = scene_.find_body(parts[0]);
     if (!body) {
       std::vector<std::string> names;

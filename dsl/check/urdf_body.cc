@@ -15,6 +15,7 @@ namespace sp::dsl {
 bool Checker::urdf_body(spec::Body& b, const ast::Expr& call) {
   urdf_links_.clear();
   urdf_problems_.clear();
+  urdf_set_.clear();
   mass_scale_.reset();
   if (call.args.size() != 1 || !call.args[0].name.empty() || call.args[0].value->kind != ast::Expr::Kind::String) {
     diags_.error(call.span, "a URDF body is written `urdf(\"path/robot.urdf\")` (the path relative to this file)");
@@ -33,8 +34,16 @@ bool Checker::urdf_body(spec::Body& b, const ast::Expr& call) {
     diags_.error(arg.span, err);
     return false;
   }
-  auto imported = import_urdf_text(*text, path, note, diags_);
+  UrdfSearch search;
+  search.package_path = ros_package_path();
+  search.scene_dir = fs::path(call.span.file).parent_path().string();
+  auto imported = import_urdf_text(*text, path, note, diags_, search);
   if (!imported) return false;
+  if (!imported->ok) {
+    // The rest of the file's problems, in the same pass (the body is not built).
+    for (const auto& p : imported->shape_problems) diags_.error(p.span, p.message, {urdf_note_});
+    return false;
+  }
   for (auto& l : imported->body.links) urdf_links_.insert(l.name);
   urdf_problems_ = std::move(imported->shape_problems);
   b.fixed_base = imported->body.fixed_base;
@@ -58,14 +67,35 @@ bool Checker::urdf_setting(spec::Body& b, const ast::Stmt& s, const Env& env) {
   return true;
 }
 
+// The URDF's problems that the block can fix, checked after it: a contact shape it cannot
+// use (fixed by the link's `shape`), a mass (by `mass`, or for the base by `fixed_base`),
+// an inertia (by `inertia`).
 void Checker::urdf_finish(spec::Body& b) {
   for (const auto& p : urdf_problems_) {
-    const int i = b.find_link(p.link);
-    // The scene's `shape = ...` for the link replaces the URDF's collision geometry.
-    if (i >= 0 && b.links[i].shape.span.valid() && b.links[i].shape.span.file != p.span.file) continue;
-    diags_.error(p.span, p.message,
-                 {"set the link's contact shape in the scene: `link " + p.link + " { shape = box(...) }` (or `none`)",
-                  urdf_note_});
+    const UrdfSet set = urdf_set_.count(p.link) ? urdf_set_.at(p.link) : UrdfSet{};
+    const bool base = b.find_link(p.link) == 0;
+    std::string fix;
+    switch (p.fix) {
+      case UrdfProblem::Fix::Shape:
+        if (set.shape) continue;
+        fix = "set the link's contact shape in the scene: `link " + p.link + " { shape = box(...) }` (or `none`)";
+        break;
+      case UrdfProblem::Fix::Mass:
+        if (set.mass && set.inertia) continue;
+        if (set.mass) {   // a new mass scales the URDF's inertia, if it has one
+          const auto& I = b.links[b.find_link(p.link)].inertia;
+          if (I[0] + I[4] + I[8] > 0) continue;
+        }
+        if (base && b.fixed_base) continue;
+        fix = "set it in the scene: `link " + p.link + " { mass = ... kg; inertia = [...] kg*m^2 }`" +
+              std::string(base ? ", or `fixed_base = true`" : "");
+        break;
+      case UrdfProblem::Fix::Inertia:
+        if (set.inertia) continue;
+        fix = "set it in the scene: `link " + p.link + " { inertia = [...] kg*m^2 }`";
+        break;
+    }
+    diags_.error(p.span, p.message, {fix, urdf_note_});
   }
   if (mass_scale_)
     for (auto& l : b.links) {

@@ -1,5 +1,9 @@
 #include "dsl/export/export.h"
 
+#include "dsl/spec/principal_axes.h"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -45,8 +49,17 @@ std::string points_block(const spec::Body& b) {
 // URDF geometry elements (a capsule is a cylinder capped by two spheres: URDF has no capsule).
 void urdf_geometry(const spec::Link& l, const std::string& element, std::string& out) {
   const spec::Shape& s = l.shape;
+  // A turned shape's rpy (fixed axes x, y, z, URDF's convention) from its quaternion.
+  std::string rpy = "0 0 0";
+  if (s.turned()) {
+    const double x = s.quat[0], y = s.quat[1], z = s.quat[2], w = s.quat[3];
+    const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+    const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
+    const double yaw = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+    rpy = num(roll) + " " + num(pitch) + " " + num(yaw);
+  }
   auto one = [&](const spec::Vec3& at, const std::string& geometry) {
-    out += "    <" + element + ">\n      <origin xyz=\"" + vec(at) + "\" rpy=\"0 0 0\"/>\n      <geometry>" + geometry +
+    out += "    <" + element + ">\n      <origin xyz=\"" + vec(at) + "\" rpy=\"" + rpy + "\"/>\n      <geometry>" + geometry +
            "</geometry>\n    </" + element + ">\n";
   };
   const spec::Vec3& o = l.shape_offset;
@@ -86,10 +99,21 @@ void mjcf_body(const spec::Body& b, int li, const std::vector<std::vector<int>>&
     out += " damping=\"" + num(j.damping) + "\" armature=\"" + num(j.armature) + "\"/>\n";
   }
   const auto& I = l.inertia;
-  out += in + "  <inertial pos=\"" + vec(l.com) + "\" mass=\"" + num(l.mass) + "\" fullinertia=\"" + num(I[0]) + " " +
-         num(I[4]) + " " + num(I[8]) + " " + num(I[1]) + " " + num(I[2]) + " " + num(I[5]) + "\"/>\n";
+  std::array<double, 3> moments;
+  std::array<double, 4> q;
+  if ((I[1] != 0 || I[2] != 0 || I[5] != 0) && spec::principal_axes(I, moments, q))
+    // A full tensor: its principal axes and moments, as the world builds the link (MuJoCo's own
+    // diagonalisation of a fullinertia is good to ~1e-6 rad only: dsl/spec/principal_axes.h).
+    out += in + "  <inertial pos=\"" + vec(l.com) + "\" quat=\"" + num(q[3]) + " " + num(q[0]) + " " + num(q[1]) + " " +
+           num(q[2]) + "\" mass=\"" + num(l.mass) + "\" diaginertia=\"" + vec(moments) + "\"/>\n";
+  else
+    out += in + "  <inertial pos=\"" + vec(l.com) + "\" mass=\"" + num(l.mass) + "\" fullinertia=\"" + num(I[0]) + " " +
+           num(I[4]) + " " + num(I[8]) + " " + num(I[1]) + " " + num(I[2]) + " " + num(I[5]) + "\"/>\n";
   const spec::Shape& s = l.shape;
-  const std::string geom = in + "  <geom name=\"" + p + l.name + "\" pos=\"" + vec(l.shape_offset) + "\" ";
+  const std::string geom = in + "  <geom name=\"" + p + l.name + "\" pos=\"" + vec(l.shape_offset) + "\" " +
+                           (s.turned() ? "quat=\"" + num(s.quat[3]) + " " + num(s.quat[0]) + " " + num(s.quat[1]) + " " +
+                                             num(s.quat[2]) + "\" "
+                                       : std::string());
   switch (s.kind) {
     case K::None: break;
     case K::Box: out += geom + "type=\"box\" size=\"" + num(s.size[0] / 2) + " " + num(s.size[1] / 2) + " " +
@@ -170,13 +194,7 @@ std::optional<std::string> body_to_urdf(const spec::Body& b, const std::string& 
 }
 
 std::optional<std::string> scene_to_mjcf(const spec::Scene& s, const std::string& source, std::string* error) {
-  for (const auto& b : s.bodies)
-    for (const auto& l : b.links)
-      for (int k : {1, 2, 5})
-        if (l.inertia[k] != 0) {
-          *error = "body '" + b.name + "', link '" + l.name + "': inertia is not diagonal";
-          return std::nullopt;
-        }
+  (void)error;   // a full inertia tensor is written as it is (fullinertia)
   std::string out = "<!-- The bodies of " + source + ", written by `stylephase export --mjcf` (docs/urdf.md). -->\n";
   out += "<mujoco model=\"stylephase\">\n  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   out += "  <option timestep=\"" + num(s.experiment.step > 0 ? s.experiment.step : 0.5e-3) + "\" gravity=\"" +

@@ -6,13 +6,16 @@
 namespace sp::spec {
 
 /// Collision / inertia shape of a link, centred at Link::shape_offset in the link frame.
-/// Capsules and cylinders are along the link frame's z axis.
+/// Capsules and cylinders are along the shape's z axis; the shape's axes are the link
+/// frame's unless `quat` turns them (a URDF's turned collision box or cylinder).
 struct Shape {
   enum class Kind { None, Box, Capsule, Sphere, Cylinder };
   Kind kind = Kind::None;
   Vec3 size{0, 0, 0};    ///< Box: full edge lengths (x, y, z)
   double radius = 0.0;   ///< Sphere, Capsule, Cylinder
   double length = 0.0;   ///< Capsule (between the cap centres), Cylinder
+  std::array<double, 4> quat{0, 0, 0, 1};   ///< shape axes -> link axes (x, y, z, w)
+  bool turned() const { return quat[0] != 0 || quat[1] != 0 || quat[2] != 0 || quat[3] != 1; }
   Span span;
 };
 

@@ -2,20 +2,28 @@
 // the line of each element for diagnostics. stylephase's link frames are parallel to the
 // world's in the zero pose (dsl/spec/body.h), so a URDF joint rotation (origin rpy) is folded
 // into the vectors of the links below it: positions, axes, centres of mass and inertias are
-// re-expressed in world-parallel frames, which is exact for any rotation. What cannot be
-// re-expressed (an inertia that is not diagonal in those frames, a box or cylinder turned off
-// the axes) is reported at its URDF line.
+// re-expressed in world-parallel frames, which is exact for any rotation. A full inertia
+// tensor is kept as it is (the world turns Bullet's link frame to its principal axes). A link
+// without mass on a fixed joint is merged into its parent (its frame kept as a point of its
+// name), as MuJoCo and Pinocchio do. Every problem of the file is reported in one pass; those
+// the scene's block can fix (a mass, an inertia, a contact shape) are left to the checker.
 #include "dsl/urdf/urdf_import.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include "dsl/source/source_registry.h"
 
@@ -59,7 +67,7 @@ struct Where {
 };
 struct LinkLines {
   Where at, inertial;
-  std::vector<Where> collisions;
+  std::vector<Where> collisions, collision_meshes, visual_meshes;   // meshes: one per <collision>/<visual>
 };
 struct Lines {
   Where robot;
@@ -69,6 +77,13 @@ struct Lines {
 };
 
 Where where(const TiXmlElement* e) { return e ? Where{e->Row(), e->Column()} : Where{}; }
+
+// The <mesh> element of a <collision> or <visual>, or the element itself.
+Where mesh_where(const TiXmlElement* e) {
+  const TiXmlElement* g = e->FirstChildElement("geometry");
+  const TiXmlElement* m = g ? g->FirstChildElement("mesh") : nullptr;
+  return where(m ? m : e);
+}
 
 Lines index_lines(const TiXmlElement* robot) {
   Lines out;
@@ -81,8 +96,12 @@ Lines index_lines(const TiXmlElement* robot) {
       LinkLines& l = out.links[name];
       l.at = where(e);
       l.inertial = where(e->FirstChildElement("inertial"));
-      for (const TiXmlElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision"))
+      for (const TiXmlElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
         l.collisions.push_back(where(c));
+        l.collision_meshes.push_back(mesh_where(c));
+      }
+      for (const TiXmlElement* c = e->FirstChildElement("visual"); c; c = c->NextSiblingElement("visual"))
+        l.visual_meshes.push_back(mesh_where(c));
       out.link_order.push_back(name);
     } else if (v == "joint") {
       out.joints[name] = where(e);
@@ -117,10 +136,47 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& text, std::v
   return model;
 }
 
+bool massless(const urdf::Link& l) { return !l.inertial || l.inertial->mass == 0.0; }
+
+// The unit quaternion (x, y, z, w) of a rotation matrix.
+std::array<double, 4> quat_of(const Mat& r) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[3 * i + j];
+  Eigen::Quaterniond q(m);
+  q.normalize();
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+
+// The principal moments of a symmetric tensor, ascending.
+Eigen::Vector3d moments_of(const Mat& I) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = I[3 * i + j];
+  if (!m.allFinite()) return Eigen::Vector3d::Constant(std::nan(""));
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m, Eigen::EigenvaluesOnly).eigenvalues();
+}
+
+// How far below zero a principal moment, or below the triangle inequality a sum of two, may
+// fall by rounding: relative 1e-12, and 1e-15 kg m^2 (MuJoCo's mjMINVAL) for tensors of zeros.
+double inertia_tolerance(const Eigen::Vector3d& e) { return std::max(1e-12 * e.cwiseAbs().maxCoeff(), 1e-15); }
+
+// A rigid body's mass and inertia: positive mass, principal moments not negative and
+// satisfying the triangle inequality (a + b >= c), up to rounding.
+bool physical(const urdf::Link& l) {
+  if (!l.inertial || !(l.inertial->mass > 0)) return false;
+  const urdf::Inertial& in = *l.inertial;
+  const Eigen::Vector3d e = moments_of({in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz});
+  const double tol = inertia_tolerance(e);
+  return e.allFinite() && e[0] >= -tol && e[0] + e[1] >= e[2] - tol;
+}
+
 class Importer {
  public:
-  Importer(const std::string& path, const std::string& note, Diagnostics& diags)
-      : path_(path), note_(note), diags_(diags) {}
+  Importer(const std::string& path, const std::string& note, Diagnostics& diags, const UrdfSearch& search)
+      : path_(path), note_(note), diags_(diags), search_(search) {}
 
   std::optional<UrdfBody> run(const std::string& text) {
     register_source(path_, text);
@@ -145,7 +201,7 @@ class Importer {
     }
     UrdfBody out;
     out.text = text;
-    if (!convert(*model, out)) return std::nullopt;
+    out.ok = convert(*model, out);
     return out;
   }
 
@@ -154,8 +210,9 @@ class Importer {
     if (w.row <= 0) w = lines_.robot.row > 0 ? lines_.robot : Where{1, 1};
     return spec::Span{path_, w.row, std::max(w.col, 1), w.row, std::max(w.col, 1)};
   }
-  void error(Where w, const std::string& message) {
-    diags_.error(span(w), message, {note_});
+  void error(Where w, const std::string& message, std::vector<std::string> notes = {}) {
+    notes.push_back(note_);
+    diags_.error(span(w), message, notes);
     failed_ = true;
   }
   Where link_at(const std::string& n) const {
@@ -165,6 +222,10 @@ class Importer {
   Where joint_at(const std::string& n) const {
     auto it = lines_.joints.find(n);
     return it == lines_.joints.end() ? Where{} : it->second;
+  }
+  Where inertial_at(const std::string& n) const {
+    auto it = lines_.links.find(n);
+    return it != lines_.links.end() && it->second.inertial.row > 0 ? it->second.inertial : link_at(n);
   }
   // urdfdom names the element in brackets ("joint [r_knee] is missing ...").
   Where locate(const std::string& message) const {
@@ -178,6 +239,16 @@ class Importer {
     }
     return lines_.robot;
   }
+
+  // Where a URDF link went: the spec link that carries it (itself, or the one it is merged
+  // into), the position of its frame origin in that link's frame, and its axes (URDF link
+  // axes -> the world-parallel zero-pose axes of every spec frame).
+  struct Place {
+    int owner = -1;
+    bool merged = false;
+    V3 offset{0, 0, 0};
+    Mat frame = identity();
+  };
 
   bool convert(const urdf::ModelInterface& model, UrdfBody& out) {
     spec::Body& b = out.body;
@@ -207,7 +278,7 @@ class Importer {
     }
     // Parents before children, otherwise in file order.
     std::vector<std::string> order;
-    std::map<std::string, int> index;
+    std::set<std::string> placed;
     std::vector<std::string> pending;
     for (const auto& n : lines_.link_order)
       if (n != skip && model.getLink(n)) pending.push_back(n);
@@ -219,8 +290,8 @@ class Importer {
         const urdf::Link* l = model.getLink(*it).get();
         const bool is_root = l == root;
         const std::string parent = l->parent_joint ? l->parent_joint->parent_link_name : "";
-        if (is_root || index.count(parent)) {
-          index[*it] = static_cast<int>(order.size());
+        if (is_root || placed.count(parent)) {
+          placed.insert(*it);
           order.push_back(*it);
           it = pending.erase(it);
         } else {
@@ -232,29 +303,72 @@ class Importer {
         return false;
       }
     }
-    std::vector<Mat> frame(order.size(), identity());  // link axes in the world-parallel zero pose
-    for (size_t i = 0; i < order.size(); ++i) {
-      const urdf::Link& ul = *model.getLink(order[i]);
-      spec::Link l;
+    // Placement: a link on a fixed joint is merged into its parent's spec link when it has no
+    // mass or an inertia no rigid body has (a point mass on a disc: hyq's feet), or when that
+    // spec link has none so far (a massless root such as `base` or `base_footprint`, a 1e-6 kg
+    // placeholder root, or a massless link moved by a joint, takes what is fixed to it).
+    std::map<std::string, Place> place;
+    std::vector<std::vector<const urdf::Link*>> members;   // URDF links of each spec link
+    std::vector<bool> has_mass, physical_group;
+    for (const auto& name : order) {
+      const urdf::Link& ul = *model.getLink(name);
+      Place pl;
+      if (&ul == root) {
+        pl.owner = 0;
+      } else {
+        const urdf::Joint& uj = *ul.parent_joint;
+        const Place& pp = place.at(uj.parent_link_name);
+        const auto& o = uj.parent_to_joint_origin_transform;
+        const V3 at = pp.offset == V3{0, 0, 0} ? apply(pp.frame, o.position) : add(pp.offset, apply(pp.frame, o.position));
+        pl.frame = is_identity(o.rotation) ? pp.frame : mul(pp.frame, rotation(o.rotation));
+        if (uj.type == urdf::Joint::FIXED &&
+            (massless(ul) || !physical(ul) || !has_mass[pp.owner] || !physical_group[pp.owner])) {
+          pl.owner = pp.owner;
+          pl.merged = true;
+          pl.offset = at;
+          out.merged.push_back({ul.name, members[pp.owner].front()->name});
+        } else {
+          pl.owner = static_cast<int>(members.size());
+          spec::Link l;
+          l.origin = at;
+          l.parent = pp.owner;
+          b.links.push_back(l);
+        }
+      }
+      if (pl.owner == static_cast<int>(members.size())) {
+        if (&ul == root) b.links.emplace_back();
+        members.emplace_back();
+        has_mass.push_back(false);
+        physical_group.push_back(false);
+      }
+      members[pl.owner].push_back(&ul);
+      has_mass[pl.owner] = has_mass[pl.owner] || !massless(ul);
+      physical_group[pl.owner] = physical_group[pl.owner] || physical(ul);
+      place[name] = pl;
+    }
+    for (size_t i = 0; i < b.links.size(); ++i) {
+      spec::Link& l = b.links[i];
+      const urdf::Link& ul = *members[i].front();
+      const Place& pl = place.at(ul.name);
       l.name = ul.name;
       l.span = span(link_at(ul.name));
-      if (i > 0) {
-        const urdf::Joint& uj = *ul.parent_joint;
-        l.parent = index.at(uj.parent_link_name);
-        const Mat& pf = frame[l.parent];
-        const auto& o = uj.parent_to_joint_origin_transform;
-        l.origin = apply(pf, o.position);
-        frame[i] = is_identity(o.rotation) ? pf : mul(pf, rotation(o.rotation));
-        joint(uj, frame[i], l);
+      if (i > 0) joint(*ul.parent_joint, pl.frame, l, out);
+      inertial(members[i], place, l, i == 0, out);
+      collision(members[i], place, l, out);
+      for (size_t k = 1; k < members[i].size(); ++k) {
+        const Place& mp = place.at(members[i][k]->name);
+        spec::Point pt;
+        pt.name = members[i][k]->name;
+        pt.pos = mp.offset;
+        pt.span = span(link_at(pt.name));
+        l.points.push_back(pt);
       }
-      inertial(ul, frame[i], l);
-      collision(ul, frame[i], l, out);
-      b.links.push_back(std::move(l));
     }
+    visual_meshes(model, out);
     return !failed_;
   }
 
-  void joint(const urdf::Joint& uj, const Mat& f, spec::Link& l) {
+  void joint(const urdf::Joint& uj, const Mat& f, spec::Link& l, UrdfBody& out) {
     using T = spec::Joint::Type;
     spec::Joint& j = l.joint;
     const Where at = joint_at(uj.name);
@@ -294,47 +408,130 @@ class Importer {
       if (!(j.damping >= 0) || !std::isfinite(j.damping))
         error(at, "joint '" + uj.name + "': damping must be finite and not negative");
       if (uj.dynamics->friction != 0)
-        error(at, "joint '" + uj.name + "': joint friction is not modelled by stylephase (set friction=\"0\" or "
-                  "remove it)");
+        error(at, "joint '" + uj.name + "': joint (Coulomb) friction is not modelled by stylephase yet (set "
+                  "friction=\"0\" or remove it)");
     }
-    if (uj.mimic) error(at, "joint '" + uj.name + "': <mimic> joints are not supported");
+    if (uj.mimic)
+      error(at, "joint '" + uj.name + "': <mimic> joints are not supported yet (stylephase has no gear "
+                "constraint); make the joint independent or fixed");
+    (void)out;
   }
 
-  void inertial(const urdf::Link& ul, const Mat& f, spec::Link& l) {
-    const auto it = lines_.links.find(ul.name);
-    const Where at = it != lines_.links.end() && it->second.inertial.row > 0 ? it->second.inertial : link_at(ul.name);
-    if (!ul.inertial) {
-      error(link_at(ul.name), "link '" + ul.name + "' has no <inertial> (stylephase needs every link's mass and inertia)");
+  // The mass, centre of mass and inertia of a spec link: its URDF link's, or with links merged
+  // into it, the sum (parallel-axis theorem) about the common centre of mass.
+  void inertial(const std::vector<const urdf::Link*>& ms, const std::map<std::string, Place>& place, spec::Link& l,
+                bool base, UrdfBody& out) {
+    const std::string& name = ms.front()->name;
+    const spec::Span at = span(inertial_at(name));
+    struct Part {
+      double m;
+      V3 c;
+      Mat I;
+    };
+    std::vector<Part> parts;
+    for (const urdf::Link* ul : ms) {
+      if (!ul->inertial) continue;
+      const urdf::Inertial& in = *ul->inertial;
+      const Place& pl = place.at(ul->name);
+      Part p;
+      p.m = in.mass;
+      p.c = pl.offset == V3{0, 0, 0} ? apply(pl.frame, in.origin.position) : add(pl.offset, apply(pl.frame, in.origin.position));
+      const Mat local = {in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz};
+      Mat r = pl.frame;
+      if (!is_identity(in.origin.rotation)) r = mul(pl.frame, rotation(in.origin.rotation));
+      p.I = r == identity() ? local : mul(mul(r, local), transpose(r));
+      const double scale = std::abs(in.ixx) + std::abs(in.iyy) + std::abs(in.izz);
+      if (!(in.mass >= 0) || !std::isfinite(in.mass) || !std::isfinite(scale)) {
+        out.shape_problems.push_back({UrdfProblem::Fix::Mass, name, span(inertial_at(ul->name)),
+                                      "link '" + ul->name + "': the mass must be finite and not negative"});
+        continue;
+      }
+      if (in.mass == 0 && scale == 0) continue;
+      parts.push_back(p);
+    }
+    l.inertia_given = true;
+    if (parts.empty()) {
+      l.mass = 0;
+      l.inertia = {};
+      const bool moving = !base && l.joint.type != spec::Joint::Type::Fixed;
+      if (moving || base)
+        out.shape_problems.push_back(
+            {base ? UrdfProblem::Fix::Mass : UrdfProblem::Fix::Mass, name, at,
+             "link '" + name + "' has no mass (no <inertial>, or mass 0) and " +
+                 (base ? std::string("is the base of a floating body (give it a mass and inertia, or fix the base)")
+                       : "is moved by joint '" + (l.joint.name.empty() ? name : l.joint.name) + "'") +
+                 "; links without mass on fixed joints are merged into their parent"});
       return;
     }
-    const urdf::Inertial& in = *ul.inertial;
-    l.mass = in.mass;
-    l.inertia_given = true;
-    if (!(in.mass > 0) || !std::isfinite(in.mass)) error(at, "link '" + ul.name + "': mass must be positive");
-    l.com = apply(f, in.origin.position);
-    const Mat local = {in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz};
-    Mat r = f;
-    if (!is_identity(in.origin.rotation)) r = mul(f, rotation(in.origin.rotation));
-    l.inertia = r == identity() ? local : mul(mul(r, local), transpose(r));
-    const Mat& I = l.inertia;
-    const double scale = std::abs(I[0]) + std::abs(I[4]) + std::abs(I[8]);
-    for (int k : {1, 2, 5})
-      if (std::abs(I[k]) > 1e-12 * std::max(scale, 1e-300)) {
-        error(at, "link '" + ul.name + "': the inertia is not diagonal in the link's zero-pose frame (axes parallel "
-                  "to the world's), which stylephase's bodies need (docs/urdf.md)");
-        return;
+    if (parts.size() == 1) {
+      l.mass = parts[0].m;
+      l.com = parts[0].c;
+      l.inertia = parts[0].I;
+    } else {
+      double m = 0;
+      V3 c{0, 0, 0};
+      for (const auto& p : parts) {
+        m += p.m;
+        for (int k = 0; k < 3; ++k) c[k] += p.m * p.c[k];
       }
-    for (int k : {1, 2, 3, 5, 6, 7}) l.inertia[k] = 0.0;
-    if (!(I[0] > 0 && I[4] > 0 && I[8] > 0))
-      error(at, "link '" + ul.name + "': the inertia must have positive diagonal elements");
-    else if (I[0] + I[4] < I[8] || I[0] + I[8] < I[4] || I[4] + I[8] < I[0])
-      error(at, "link '" + ul.name + "': the inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...)");
+      if (m > 0)
+        for (double& x : c) x /= m;
+      Mat I{};
+      for (const auto& p : parts) {
+        const double d[3] = {p.c[0] - c[0], p.c[1] - c[1], p.c[2] - c[2]};
+        const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) I[3 * i + j] += p.I[3 * i + j] + p.m * ((i == j ? d2 : 0.0) - d[i] * d[j]);
+      }
+      l.mass = m;
+      l.com = c;
+      l.inertia = I;
+    }
+    // Symmetric (R I R^T is, up to rounding; the diagonal is unchanged by this).
+    Mat& I = l.inertia;
+    for (auto [a, b] : {std::pair{1, 3}, std::pair{2, 6}, std::pair{5, 7}}) I[a] = I[b] = 0.5 * (I[a] + I[b]);
+    // Diagonal up to the rounding of a folded joint rotation (cos(pi/2) = 6e-17): diagonal.
+    const double scale = std::abs(I[0]) + std::abs(I[4]) + std::abs(I[8]);
+    if (std::abs(I[1]) <= 1e-12 * scale && std::abs(I[2]) <= 1e-12 * scale && std::abs(I[5]) <= 1e-12 * scale)
+      for (int k : {1, 2, 3, 5, 6, 7}) I[k] = 0.0;
+    // The checks (after the scene's block, which may replace the mass or the inertia).
+    if (!(l.mass > 0))
+      out.shape_problems.push_back({UrdfProblem::Fix::Mass, name, at, "link '" + name + "': the mass must be positive"});
+    std::string why;
+    if (!inertia_ok(l.inertia, l.joint.type == spec::Joint::Type::Fixed && !base, why))
+      out.shape_problems.push_back({UrdfProblem::Fix::Inertia, name, at, "link '" + name + "': the inertia " + why});
+  }
+
+  // A symmetric inertia tensor's principal moments must not be negative and must satisfy the
+  // triangle inequality (a + b >= c), as MuJoCo requires, up to rounding. Zero moments (a point
+  // mass) are accepted, as Pinocchio does: what a joint needs is that the subtree it moves has
+  // inertia about its axis, which the world's divergence checks would catch.
+  static bool inertia_ok(const Mat& I, bool, std::string& why) {
+    const Eigen::Vector3d e = moments_of(I);
+    if (!e.allFinite()) {
+      why = "must be finite";
+      return false;
+    }
+    const double tol = inertia_tolerance(e);
+    char buf[160];
+    if (e[0] < -tol) {
+      std::snprintf(buf, sizeof buf, "has a negative principal moment (%.6g, %.6g, %.6g kg m^2)", e[0], e[1], e[2]);
+      why = buf;
+      return false;
+    }
+    if (e[0] + e[1] < e[2] - tol) {
+      std::snprintf(buf, sizeof buf,
+                    "violates the triangle inequality (principal moments %.6g + %.6g < %.6g kg m^2)", e[0], e[1], e[2]);
+      why = buf;
+      return false;
+    }
+    return true;
   }
 
   // A URDF geometry turned into a spec shape in the link's frame; false with `why` if impossible.
-  static bool shape_of(const urdf::Collision& c, const Mat& f, spec::Shape& s, V3& offset, std::string& why) {
+  static bool shape_of(const urdf::Collision& c, const Mat& f, const V3& at, spec::Shape& s, V3& offset, std::string& why) {
     using K = spec::Shape::Kind;
-    offset = apply(f, c.origin.position);
+    offset = at == V3{0, 0, 0} ? apply(f, c.origin.position) : add(at, apply(f, c.origin.position));
     const Mat r = is_identity(c.origin.rotation) ? f : mul(f, rotation(c.origin.rotation));
     const urdf::Geometry* g = c.geometry.get();
     if (!g) {
@@ -352,67 +549,107 @@ class Importer {
         const auto& d = static_cast<const urdf::Box*>(g)->dim;
         const double e[3] = {d.x, d.y, d.z};
         s.kind = K::Box;
-        for (int i = 0; i < 3; ++i) {
+        bool permuted = true;
+        for (int i = 0; i < 3 && permuted; ++i) {
           int found = -1;
           for (int j = 0; j < 3; ++j)
             if (exact(std::abs(r[3 * i + j]), 1.0)) found = j;
-          if (found < 0) {
-            why = "is a box turned off the link's axes (only multiples of 90 degrees can be used)";
-            return false;
-          }
-          s.size[i] = e[found];
+          if (found < 0) permuted = false;
+          else s.size[i] = e[found];
+        }
+        if (!permuted) {   // turned otherwise: the box in its own axes, turned by quat
+          s.size = {d.x, d.y, d.z};
+          s.quat = quat_of(r);
         }
         return true;
       }
       case urdf::Geometry::CYLINDER: {
-        if (!exact(std::abs(r[8]), 1.0)) {
-          why = "is a cylinder whose axis is not the link's z axis";
-          return false;
-        }
         const auto* cy = static_cast<const urdf::Cylinder*>(g);
         s.kind = K::Cylinder;
         s.radius = cy->radius;
         s.length = cy->length;
+        if (!exact(std::abs(r[8]), 1.0)) s.quat = quat_of(r);   // along x, y or any other axis
         return true;
       }
       case urdf::Geometry::MESH:
-        why = "is a mesh (stylephase's contact geometry is a box, sphere, cylinder or capsule)";
+        why = "is a mesh";
         return false;
     }
     why = "has an unknown geometry";
     return false;
   }
 
-  void collision(const urdf::Link& ul, const Mat& f, spec::Link& l, UrdfBody& out) {
-    const auto& cs = ul.collision_array;
-    if (cs.empty()) return;
-    const auto it = lines_.links.find(ul.name);
-    auto at = [&](size_t k) {
-      return span(it != lines_.links.end() && k < it->second.collisions.size() ? it->second.collisions[k]
-                                                                               : link_at(ul.name));
-    };
-    std::vector<spec::Shape> shapes(cs.size());
-    std::vector<V3> offsets(cs.size());
-    for (size_t k = 0; k < cs.size(); ++k) {
-      std::string why;
-      if (!shape_of(*cs[k], f, shapes[k], offsets[k], why)) {
-        out.shape_problems.push_back({ul.name, at(k), "link '" + ul.name + "': the collision geometry " + why});
-        return;
-      }
-      shapes[k].span = at(k);
+  // A mesh file named by the URDF must exist (resolved as resolve_mesh does).
+  void check_mesh(const urdf::Geometry* g, Where at, const std::string& link, const char* what, UrdfBody& out) {
+    if (!g || g->type != urdf::Geometry::MESH) return;
+    const std::string& name = static_cast<const urdf::Mesh*>(g)->filename;
+    std::vector<std::string> tried;
+    const std::string file = resolve_mesh(name, path_, search_, &tried);
+    if (!file.empty()) {
+      if (std::find(out.meshes.begin(), out.meshes.end(), file) == out.meshes.end()) out.meshes.push_back(file);
+      return;
     }
-    if (cs.size() == 1) {
+    std::vector<std::string> notes;
+    if (name.rfind("package://", 0) == 0)
+      notes.push_back("a package:// path is looked for in the folders of ROS_PACKAGE_PATH, then in the URDF's folder "
+                      "and its parents and in the scene's folder, as the package's folder or a folder holding it");
+    else
+      notes.push_back("a relative path is looked for from the URDF's folder, then from the scene's");
+    error(at, "link '" + link + "': the " + what + " mesh '" + name + "' does not exist", notes);
+  }
+
+  void collision(const std::vector<const urdf::Link*>& ms, const std::map<std::string, Place>& place, spec::Link& l,
+                 UrdfBody& out) {
+    std::vector<spec::Shape> shapes;
+    std::vector<V3> offsets;
+    std::vector<spec::Span> spans;
+    std::string problem;
+    spec::Span problem_at;
+    for (const urdf::Link* ul : ms) {
+      const auto it = lines_.links.find(ul->name);
+      const Place& pl = place.at(ul->name);
+      for (size_t k = 0; k < ul->collision_array.size(); ++k) {
+        const bool known = it != lines_.links.end() && k < it->second.collisions.size();
+        const Where at = known ? it->second.collisions[k] : link_at(ul->name);
+        const urdf::Collision& c = *ul->collision_array[k];
+        if (c.geometry && c.geometry->type == urdf::Geometry::MESH) {
+          // A mesh is drawn, not used for contact: a mesh-only link has no contact shape.
+          check_mesh(c.geometry.get(), known ? it->second.collision_meshes[k] : at, ul->name, "collision", out);
+          continue;
+        }
+        spec::Shape sh;
+        V3 off;
+        std::string why;
+        if (!shape_of(c, pl.frame, pl.offset, sh, off, why)) {
+          if (problem.empty()) {
+            problem = "link '" + l.name + "': the collision geometry " + why;
+            problem_at = span(at);
+          }
+          continue;
+        }
+        sh.span = span(at);
+        shapes.push_back(sh);
+        offsets.push_back(off);
+        spans.push_back(span(at));
+      }
+    }
+    if (!problem.empty()) {
+      out.shape_problems.push_back({UrdfProblem::Fix::Shape, l.name, problem_at, problem});
+      return;
+    }
+    if (shapes.empty()) return;
+    if (shapes.size() == 1) {
       l.shape = shapes[0];
       l.shape_offset = offsets[0];
       return;
     }
     // A cylinder capped by two spheres of its radius at its ends is a capsule (how the exporter
     // writes one: URDF has no capsule).
-    if (cs.size() == 3) {
+    if (shapes.size() == 3) {
       using K = spec::Shape::Kind;
       int cyl = -1;
       for (int k = 0; k < 3; ++k)
-        if (shapes[k].kind == K::Cylinder) cyl = k;
+        if (shapes[k].kind == K::Cylinder && !shapes[k].turned()) cyl = k;
       if (cyl >= 0) {
         const spec::Shape& c = shapes[cyl];
         const V3& o = offsets[cyl];
@@ -434,32 +671,111 @@ class Importer {
       }
     }
     out.shape_problems.push_back(
-        {ul.name, at(1), "link '" + ul.name + "' has " + std::to_string(cs.size()) +
-                             " collision elements; stylephase's links have one shape (or a cylinder capped by two "
-                             "spheres: a capsule)"});
+        {UrdfProblem::Fix::Shape, l.name, spans[1],
+         "link '" + l.name + "' has " + std::to_string(shapes.size()) +
+             " collision shapes; stylephase's links have one shape (or a cylinder capped by two spheres: a capsule)"});
+  }
+
+  void visual_meshes(const urdf::ModelInterface& model, UrdfBody& out) {
+    for (const auto& name : lines_.link_order) {
+      const urdf::Link* ul = model.getLink(name).get();
+      if (!ul) continue;
+      const auto it = lines_.links.find(name);
+      for (size_t k = 0; k < ul->visual_array.size(); ++k) {
+        const bool known = it != lines_.links.end() && k < it->second.visual_meshes.size();
+        check_mesh(ul->visual_array[k]->geometry.get(), known ? it->second.visual_meshes[k] : link_at(name), name,
+                   "visual", out);
+      }
+    }
   }
 
   std::string path_, note_;
   Diagnostics& diags_;
+  UrdfSearch search_;
   Lines lines_;
   bool failed_ = false;
 };
 
 }  // namespace
 
-std::optional<UrdfBody> import_urdf_text(const std::string& text, const std::string& path,
-                                         const std::string& origin_note, Diagnostics& diags) {
-  return Importer(path, origin_note, diags).run(text);
+std::vector<std::string> ros_package_path() {
+  std::vector<std::string> out;
+  const char* v = std::getenv("ROS_PACKAGE_PATH");
+  if (!v) return out;
+  std::string s = v;
+  for (size_t a = 0; a <= s.size();) {
+    size_t b = s.find(':', a);
+    if (b == std::string::npos) b = s.size();
+    if (b > a) out.push_back(s.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
 }
 
-std::optional<UrdfBody> import_urdf(const std::string& path, const std::string& origin_note, Diagnostics& diags) {
+std::string resolve_mesh(const std::string& filename, const std::string& urdf_path, const UrdfSearch& search,
+                         std::vector<std::string>* tried) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  const fs::path urdf_dir = fs::path(urdf_path).parent_path();
+  if (filename.rfind("package://", 0) == 0) {
+    const std::string rest = filename.substr(10);
+    const size_t slash = rest.find('/');
+    const std::string pkg = rest.substr(0, slash);
+    const std::string sub = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    // ROS_PACKAGE_PATH: folders that are packages or hold them.
+    for (const auto& d : search.package_path) {
+      const fs::path p(d);
+      if (p.filename() == pkg) candidates.push_back(p / sub);
+      candidates.push_back(p / pkg / sub);
+    }
+    // The URDF's folder and its parents, then the scene's: a folder named like the package,
+    // or one that holds it (a description copied without its ROS workspace).
+    auto walk = [&](fs::path d) {
+      for (int up = 0; up < 32 && !d.empty(); ++up) {
+        if (d.filename() == pkg) candidates.push_back(d / sub);
+        candidates.push_back(d / pkg / sub);
+        if (d == d.parent_path()) break;
+        d = d.parent_path();
+      }
+    };
+    walk(fs::absolute(urdf_dir).lexically_normal());
+    if (!search.scene_dir.empty()) walk(fs::absolute(search.scene_dir).lexically_normal());
+  } else if (filename.rfind("file://", 0) == 0) {
+    candidates.push_back(filename.substr(7));
+  } else {
+    const fs::path f(filename);
+    if (f.is_absolute()) {
+      candidates.push_back(f);
+    } else {
+      candidates.push_back(urdf_dir / f);
+      if (!search.scene_dir.empty()) candidates.push_back(fs::path(search.scene_dir) / f);
+    }
+  }
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+  }
+  if (tried)
+    for (const auto& c : candidates) tried->push_back(c.lexically_normal().string());
+  return {};
+}
+
+std::optional<UrdfBody> import_urdf_text(const std::string& text, const std::string& path,
+                                         const std::string& origin_note, Diagnostics& diags, const UrdfSearch& search) {
+  return Importer(path, origin_note, diags, search).run(text);
+}
+
+std::optional<UrdfBody> import_urdf(const std::string& path, const std::string& origin_note, Diagnostics& diags,
+                                    const UrdfSearch& search) {
   std::string err;
   auto text = read_file(path, size_t(16) << 20, &err);
   if (!text) {
     diags.error(spec::Span{path, 0, 0, 0, 0}, err, {origin_note});
     return std::nullopt;
   }
-  return import_urdf_text(*text, path, origin_note, diags);
+  UrdfSearch s = search;
+  if (s.package_path.empty()) s.package_path = ros_package_path();
+  return import_urdf_text(*text, path, origin_note, diags, s);
 }
 
 }  // namespace sp::dsl

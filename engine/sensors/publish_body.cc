@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/sensors/support_polygon.h"
+#include "engine/world/link_axes.h"
 
 namespace sp::sensors {
 namespace {
@@ -38,7 +39,9 @@ struct Writer {
 };
 
 // Link frame origin (the joint) of link i and its velocity.
-btVector3 frame_origin(const BodyModel& b, const LinkState& l, int i) { return l.com - l.rot * world::to_bt(b.links[i].com); }
+btVector3 frame_origin(const BodyModel& b, const LinkState& l, int i) {
+  return l.com - l.rot * world::to_bullet_axes(b.links[i], world::to_bt(b.links[i].com));
+}
 
 // CoP = sum p_xy fz / sum fz over a set of contact points (paper Eq. 14 generalised to
 // every contact point); with no vertical force, the mean of the points' ground projections.
@@ -145,13 +148,18 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
     base_origin = frame_origin(b, l, 0);
     const btVector3 vel = l.vel + l.omega.cross(base_origin - l.com);
     w.vec(s.links[0].position, base_origin);
-    w.quat(s.links[0].quat, l.quat);
+    // the spec base frame's orientation (Bullet's is along the principal axes: link_axes.h)
+    const btQuaternion quat = world::spec_orientation(b.links[0], l.quat);
+    w.quat(s.links[0].quat, quat);
     w.vec(s.links[0].velocity, vel);
     w.vec(s.links[0].omega, l.omega);
     w.vec(s.base_position, base_origin);
     w.scalar(s.base_height, base_origin.z() - ground.height);
-    w.quat(s.base_quat, l.quat);
-    if (s.base_rpy.valid() || s.cop_heading.valid()) l.rot.getEulerYPR(yaw, pitch, roll);
+    w.quat(s.base_quat, quat);
+    if (s.base_rpy.valid() || s.cop_heading.valid()) {
+      if (b.links[0].rotated) btMatrix3x3(quat).getEulerYPR(yaw, pitch, roll);
+      else l.rot.getEulerYPR(yaw, pitch, roll);
+    }
     w.vec(s.base_rpy, btVector3(roll, pitch, yaw));
     w.vec(s.base_velocity, vel);
     w.vec(s.base_omega, l.omega);
@@ -161,7 +169,7 @@ void publish_body(const BodyModel& b, const btMultiBody& mb, const world::BodyKi
     const LinkState& l = kin.links()[i];
     const btVector3 origin = frame_origin(b, l, static_cast<int>(i));
     w.vec(s.links[i].position, origin);
-    w.quat(s.links[i].quat, l.quat);
+    w.quat(s.links[i].quat, world::spec_orientation(b.links[i], l.quat));
     if (s.links[i].velocity.valid()) w.vec(s.links[i].velocity, l.vel + l.omega.cross(origin - l.com));
     w.vec(s.links[i].omega, l.omega);
   }

@@ -1,5 +1,7 @@
 #include "engine/world/bullet_ground.h"
 
+#include "engine/world/link_axes.h"
+
 namespace sp::world {
 namespace {
 
@@ -23,7 +25,11 @@ std::unique_ptr<btCollisionShape> make_shape(const LinkModel& l, std::vector<std
   auto compound = std::make_unique<btCompoundShape>();
   btTransform offset;
   offset.setIdentity();
-  offset.setOrigin(to_bt(l.shape_offset) - to_bt(l.com));
+  offset.setOrigin(to_bullet_axes(l, to_bt(l.shape_offset) - to_bt(l.com)));
+  // the shape is along the spec link's axes (or turned from them by its quat)
+  const btQuaternion turn(s.quat[0], s.quat[1], s.quat[2], s.quat[3]);
+  if (l.rotated) offset.setRotation(s.turned() ? axes_quat(l).inverse() * turn : axes_quat(l).inverse());
+  else if (s.turned()) offset.setRotation(turn);
   compound->addChildShape(offset, child.get());
   keep.push_back(std::move(child));
   return compound;

@@ -1,8 +1,12 @@
 // spec::Scene -> WorldModel: checks what Bullet's Featherstone bodies can represent,
 // resolves names to indices and declares every physics signal and actuator input.
+#include <algorithm>
 #include <cmath>
 
+
+#include "dsl/spec/principal_axes.h"
 #include "engine/world/actuator_compile.h"
+#include "engine/world/link_axes.h"
 #include "engine/world/world_model.h"
 
 namespace sp::world {
@@ -11,6 +15,14 @@ namespace {
 bool finite3(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 std::string link_label(const spec::Body& b, const spec::Link& l) { return "body '" + b.name + "', link '" + l.name + "'"; }
+
+// A full inertia tensor: Bullet's link frame goes along its principal axes (Bullet's URDF
+// importer and MuJoCo's compiler do the same). False if I is not symmetric.
+bool principal_axes(const spec::Mat3& I, LinkModel& out) {
+  if (!spec::principal_axes(I, out.inertia, out.axes)) return false;
+  out.rotated = true;
+  return true;
+}
 
 // Checks one link and converts it; reports problems at the link's span.
 bool compile_link(const spec::Body& b, int index, engine::BuildContext& ctx, LinkModel& out) {
@@ -28,16 +40,35 @@ bool compile_link(const spec::Body& b, int index, engine::BuildContext& ctx, Lin
   out.joint = l.joint;
   out.shape = l.shape;
   out.shape_offset = l.shape_offset;
-  if (!(l.mass > 0) || !std::isfinite(l.mass)) fail("mass must be positive and finite");
+  // A fixed base's mass is never used (a URDF's massless root fixed in the world).
+  const bool massless_fixed_base = index == 0 && b.fixed_base && l.mass == 0.0;
+  if (!massless_fixed_base && (!(l.mass > 0) || !std::isfinite(l.mass))) fail("mass must be positive and finite");
   if (!finite3(l.origin) || !finite3(l.com) || !finite3(l.shape_offset)) fail("origin, com and shape_offset must be finite");
   const auto& I = l.inertia;
   const double scale = std::abs(I[0]) + std::abs(I[4]) + std::abs(I[8]);
+  bool diagonal = true;
   for (int k : {1, 2, 3, 5, 6, 7})
-    if (std::abs(I[k]) > 1e-12 * std::max(scale, 1e-12))
-      fail("inertia must be diagonal in the link frame (Bullet's link frames are principal axes)");
-  out.inertia = {I[0], I[4], I[8]};
+    if (std::abs(I[k]) > 1e-12 * std::max(scale, 1e-12)) diagonal = false;
+  for (double v : I)
+    if (!std::isfinite(v)) {
+      fail("inertia must be finite");
+      return false;
+    }
+  if (diagonal) {
+    out.inertia = {I[0], I[4], I[8]};
+  } else if (!principal_axes(I, out)) {
+    fail("inertia must be symmetric");
+  } else {
+    // a principal moment that is zero up to rounding (a point mass): zero
+    const double tol = std::max(1e-12 * std::max({out.inertia[0], out.inertia[1], out.inertia[2]}), 1e-15);
+    for (double& v : out.inertia)
+      if (v < 0 && v >= -tol) v = 0.0;
+  }
   for (double v : out.inertia)
     if (!(v >= 0) || !std::isfinite(v)) fail("inertia moments must be non-negative and finite");
+  if (out.rotated && index > 0 && l.joint.type == spec::Joint::Type::Spherical)
+    fail("a spherical joint's link needs an inertia diagonal in its link frame (its joint quaternion is "
+         "expressed in the principal axes otherwise)");
   if (index == 0) {
     if (l.parent != -1) fail("the first link is the base and has no parent");
     if (!b.fixed_base && !(out.inertia[0] > 0 && out.inertia[1] > 0 && out.inertia[2] > 0))
@@ -117,7 +148,9 @@ bool compile_body(const spec::Body& b, engine::BuildContext& ctx, BodyModel& out
     out.total_mass += b.links[i].mass;
     for (const spec::Point& p : b.links[i].points) {
       const Vec3& c = b.links[i].com;
-      out.points.push_back({p.name, static_cast<int>(i), {p.pos[0] - c[0], p.pos[1] - c[1], p.pos[2] - c[2]}, p.contact});
+      out.points.push_back({p.name, static_cast<int>(i),
+                            to_bullet_axes(out.links[i], Vec3{p.pos[0] - c[0], p.pos[1] - c[1], p.pos[2] - c[2]}),
+                            p.contact});
       if (!p.contact) continue;
       ++out.n_contact_points;
       ContactLink* cl = nullptr;
@@ -160,7 +193,7 @@ bool resolve_end(const WorldModel& m, const spec::Scene& scene, const std::strin
     return false;
   }
   const Vec3& c = sb.links[li].com;
-  r = {point[0] - c[0], point[1] - c[1], point[2] - c[2]};
+  r = to_bullet_axes(m.bodies[bi].links[li], Vec3{point[0] - c[0], point[1] - c[1], point[2] - c[2]});
   return true;
 }
 

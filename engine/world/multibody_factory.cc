@@ -1,5 +1,7 @@
 #include "engine/world/multibody_factory.h"
 
+#include "engine/world/link_axes.h"
+
 namespace sp::world {
 
 std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4) {
@@ -10,24 +12,27 @@ std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4) {
   for (int i = 1; i <= n; ++i) {
     const LinkModel& l = b.links[i];
     const LinkModel& p = b.links[l.parent];
-    // Bullet's link frames sit at the COM; ours at the joint, with the same axes.
-    const btVector3 parent_com_to_pivot = to_bt(l.origin) - to_bt(p.com);
-    const btVector3 pivot_to_com = to_bt(l.com);
+    // Bullet's link frames sit at the COM along the principal axes; ours at the joint, parallel
+    // to the world's in the zero pose. Without a rotated inertia the axes are the same
+    // (link_axes.h: the vectors pass unchanged) and the parent-to-link rotation is the identity.
+    const btVector3 parent_com_to_pivot = to_bullet_axes(p, to_bt(l.origin) - to_bt(p.com));
+    const btVector3 pivot_to_com = to_bullet_axes(l, to_bt(l.com));
     const btVector3 inertia = to_bt(l.inertia);
+    const btVector3 axis = to_bullet_axes(l, to_bt(l.joint.axis));
+    // rotates points in the parent's Bullet frame into this one's, in the zero pose
+    const btQuaternion rot = l.rotated || p.rotated ? axes_quat(l).inverse() * axes_quat(p) : identity;
     switch (l.joint.type) {
       case spec::Joint::Type::Revolute:
-        mb->setupRevolute(i - 1, l.mass, inertia, l.parent - 1, identity, to_bt(l.joint.axis), parent_com_to_pivot,
-                          pivot_to_com, true);
+        mb->setupRevolute(i - 1, l.mass, inertia, l.parent - 1, rot, axis, parent_com_to_pivot, pivot_to_com, true);
         break;
       case spec::Joint::Type::Prismatic:
-        mb->setupPrismatic(i - 1, l.mass, inertia, l.parent - 1, identity, to_bt(l.joint.axis), parent_com_to_pivot,
-                           pivot_to_com, true);
+        mb->setupPrismatic(i - 1, l.mass, inertia, l.parent - 1, rot, axis, parent_com_to_pivot, pivot_to_com, true);
         break;
       case spec::Joint::Type::Spherical:
-        mb->setupSpherical(i - 1, l.mass, inertia, l.parent - 1, identity, parent_com_to_pivot, pivot_to_com, true);
+        mb->setupSpherical(i - 1, l.mass, inertia, l.parent - 1, rot, parent_com_to_pivot, pivot_to_com, true);
         break;
       case spec::Joint::Type::Fixed:
-        mb->setupFixed(i - 1, l.mass, inertia, l.parent - 1, identity, parent_com_to_pivot, pivot_to_com);
+        mb->setupFixed(i - 1, l.mass, inertia, l.parent - 1, rot, parent_com_to_pivot, pivot_to_com);
         break;
     }
   }
@@ -78,8 +83,9 @@ void read_multibody_state(const BodyModel& b, const btMultiBody& mb, std::span<d
 
 void initial_body_state(const BodyModel& b, std::span<double> s) {
   std::fill(s.begin(), s.end(), 0.0);
-  const btQuaternion r(b.base_quat[0], b.base_quat[1], b.base_quat[2], b.base_quat[3]);
-  const btVector3 com = to_bt(b.base_pos) + quatRotate(r, to_bt(b.links[0].com));
+  const btQuaternion spec_r(b.base_quat[0], b.base_quat[1], b.base_quat[2], b.base_quat[3]);
+  const btVector3 com = to_bt(b.base_pos) + quatRotate(spec_r, to_bt(b.links[0].com));
+  const btQuaternion r = bullet_orientation(b.links[0], spec_r);   // the state holds Bullet's base frame
   const double head[13] = {com.x(), com.y(), com.z(), r.x(), r.y(), r.z(), r.w(), 0, 0, 0,
                            b.base_lin_vel[0], b.base_lin_vel[1], b.base_lin_vel[2]};
   std::copy(head, head + 13, s.begin());

@@ -14,13 +14,19 @@ namespace sp::world {
 
 using Vec3 = std::array<double, 3>;
 
-/// One link as Bullet sees it: a centre-of-mass frame parallel to the spec's link frame.
+/// One link as Bullet sees it: a centre-of-mass frame along the principal axes of the link's
+/// inertia. Those axes are the spec link frame's own (rotated = false, the usual case, every
+/// scene-language link) or, for a full inertia tensor, turned by `axes` from them.
 struct LinkModel {
   std::string name;
   int parent = -1;              ///< spec link index of the parent; -1 for the base
   Vec3 origin{};                ///< joint position in the parent's link frame [m]
   Vec3 com{};                   ///< centre of mass in this link's frame [m]
-  Vec3 inertia{};               ///< principal moments about the COM, link axes [kg m^2]
+  Vec3 inertia{};               ///< principal moments about the COM, Bullet link axes [kg m^2]
+  /// true: the principal axes (Bullet's link frame) are turned from the spec link axes by
+  /// `axes` (x, y, z, w; a vector in Bullet link axes -> spec link axes). false: the same axes.
+  bool rotated = false;
+  std::array<double, 4> axes{0, 0, 0, 1};
   double mass = 0.0;
   spec::Joint joint;            ///< copy of the spec joint (ignored for the base)
   spec::Shape shape;
@@ -45,7 +51,7 @@ struct JointModel {
 struct PointModel {
   std::string name;
   int link = 0;                 ///< spec link index
-  Vec3 r_com{};                 ///< position relative to the link's COM, link axes [m]
+  Vec3 r_com{};                 ///< position relative to the link's COM, Bullet link axes [m]
   bool contact = false;
 };
 

@@ -218,20 +218,28 @@ struct Bad {
 TEST(Urdf, EveryProblemNamesTheUrdfLineAndTheSceneLine) {
   const std::string inertial = R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)";
   const Bad cases[] = {
-      {"missing inertial", "<robot name=\"r\">\n  <link name=\"a\"/>\n</robot>\n", "bad.urdf:2:3: error: link 'a' has no <inertial>"},
+      {"missing inertial", "<robot name=\"r\">\n  <link name=\"a\"/>\n</robot>\n",
+       "bad.urdf:2:3: error: link 'a' has no mass (no <inertial>, or mass 0) and is the base of a floating body"},
       {"floating joint",
        "<robot name=\"r\">\n<link name=\"a\">I</link>\n<joint name=\"j\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n<link name=\"b\">I</link>\n</robot>\n",
        "bad.urdf:3:1: error: joint 'j': unsupported joint type"},
-      {"mesh collision",
-       "<robot name=\"r\">\n<link name=\"a\">I\n  <collision><geometry><mesh filename=\"a.stl\"/></geometry></collision>\n</link>\n</robot>\n",
-       "bad.urdf:3:3: error: link 'a': the collision geometry is a mesh"},
+      {"missing mesh",
+       "<robot name=\"r\">\n<link name=\"a\">I\n  <collision><geometry><mesh filename=\"nowhere.stl\"/></geometry></collision>\n</link>\n</robot>\n",
+       "bad.urdf:3:24: error: link 'a': the collision mesh 'nowhere.stl' does not exist"},
       {"bad xml", "<robot name=\"r\">\n<link name=\"a\">\n</robot>\n", "bad.urdf:3:"},
       {"revolute without limit (urdfdom)",
        "<robot name=\"r\">\n<link name=\"a\">I</link>\n<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>\n<link name=\"b\">I</link>\n</robot>\n",
        "bad.urdf:3:1: error: URDF:"},
-      {"off-diagonal inertia",
-       "<robot name=\"r\">\n<link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0.1\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n</robot>\n",
-       "bad.urdf:2:16: error: link 'a': the inertia is not diagonal"},
+      {"inertia violating the triangle inequality",
+       "<robot name=\"r\">\n<link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"3\"/></inertial></link>\n</robot>\n",
+       "bad.urdf:2:16: error: link 'a': the inertia violates the triangle inequality"},
+      {"inertia with a negative principal moment",
+       "<robot name=\"r\">\n<link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"2\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n</robot>\n",
+       "bad.urdf:2:16: error: link 'a': the inertia has a negative principal moment"},
+      {"mimic joint",
+       "<robot name=\"r\">\n<link name=\"a\">I</link>\n<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n<link name=\"b\">I</link>\n"
+       "<joint name=\"k\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/><mimic joint=\"j\"/></joint>\n<link name=\"c\">I</link>\n</robot>\n",
+       "bad.urdf:5:1: error: joint 'k': <mimic> joints are not supported yet"},
   };
   for (const auto& c : cases) {
     std::string text = c.urdf;
@@ -243,11 +251,14 @@ TEST(Urdf, EveryProblemNamesTheUrdfLineAndTheSceneLine) {
     EXPECT_NE(out.find("in the URDF body 'robot' at " + temp_dir() + "/scene.sps:2:14"), std::string::npos)
         << c.what << ":\n" << out;
   }
-  // A mesh is fine once the scene gives the link a shape of its own.
+  // A mesh that exists is drawn, not a contact shape: the link has none unless the scene sets one.
+  write_temp("a.stl", "solid a\nendsolid a\n");
   write_temp("mesh.urdf", "<robot name=\"r\">\n<link name=\"a\">" + inertial +
                               "<collision><geometry><mesh filename=\"a.stl\"/></geometry></collision></link>\n</robot>\n");
   const spec::Body b = load_body("body robot = urdf(\"mesh.urdf\") { link a { shape = box(0.1 m, 0.1 m, 0.1 m) } }\n", temp_dir());
   EXPECT_EQ(b.links.size(), 1u);
+  EXPECT_EQ(b.links[0].shape.kind, spec::Shape::Kind::Box);
+  EXPECT_EQ(load_body("body robot = urdf(\"mesh.urdf\")\n", temp_dir()).links[0].shape.kind, spec::Shape::Kind::None);
   // The scene's own mistakes: a missing file (at the path string), a parent the URDF sets.
   EXPECT_NE(errors_of("body robot = urdf(\"nowhere.urdf\")\n", temp_dir()).find("scene.sps:1:19: error:"), std::string::npos);
   EXPECT_NE(errors_of("body robot = urdf(\"mesh.urdf\") { link a { parent = a; shape = none } }\n", temp_dir())

@@ -1,3 +1,4 @@
-# A URDF body whose file has a joint friction, a non-diagonal inertia, an unsupported joint
-# type and a link without an inertial: each is reported at its URDF line with this line.
+# A URDF body whose file has a joint friction, an inertia violating the triangle inequality,
+# an unsupported joint type, a link without mass on a moving joint and a missing mesh: all
+# are reported in one pass, each at its URDF line with this line.
 body leg = urdf("urdf_problems.urdf") { fixed_base = true }
