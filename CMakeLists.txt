@@ -27,6 +27,7 @@ add_subdirectory(dsl)
 add_subdirectory(engine)
 add_subdirectory(controllers)
 add_subdirectory(cli)
+add_subdirectory(tools)   # robots_table (docs/urdf.md)
 include(cmake/Install.cmake)   # after cli/ (the stylephase target), before examples/ (uses the SDK target)
 add_subdirectory(examples)
 

@@ -15,6 +15,9 @@ if(TARGET test_run)   # tests/run/docs_examples_test.cc compiles scenes with the
   target_sources(test_run PRIVATE ${PROJECT_SOURCE_DIR}/cli/scene_loading.cc)
 endif()
 sp_add_test_dir(test_batch batch stylephase_batch)
+if(TARGET test_world AND TARGET stylephase_robot_check)   # tests/world/robots_test.cc
+  target_link_libraries(test_world PRIVATE stylephase_robot_check)
+endif()
 if(TARGET mujoco::mujoco AND TARGET test_world)
   target_link_libraries(test_world PRIVATE mujoco::mujoco)
   target_compile_definitions(test_world PRIVATE SP_HAVE_MUJOCO=1)

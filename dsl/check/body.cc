@@ -306,6 +306,7 @@ void Checker::link(spec::Body& b, const ast::Stmt& s, const Env& env) {
   });
   if (overriding) {
     if (!parent.empty()) diags_.error(parent_span, "the parent of link '" + *n + "' is given by the URDF");
+    if (has_shape) l.more_shapes.clear();   // the scene's shape replaces all the URDF's
     UrdfSet& set = urdf_set_[*n];
     set.mass = set.mass || l.mass != urdf_mass || has_mass_given;
     set.inertia = set.inertia || inertia_set;

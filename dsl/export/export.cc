@@ -47,8 +47,7 @@ std::string points_block(const spec::Body& b) {
 }
 
 // URDF geometry elements (a capsule is a cylinder capped by two spheres: URDF has no capsule).
-void urdf_geometry(const spec::Link& l, const std::string& element, std::string& out) {
-  const spec::Shape& s = l.shape;
+void urdf_shape(const spec::Shape& s, const spec::Vec3& o, const std::string& element, std::string& out) {
   // A turned shape's rpy (fixed axes x, y, z, URDF's convention) from its quaternion.
   std::string rpy = "0 0 0";
   if (s.turned()) {
@@ -62,7 +61,6 @@ void urdf_geometry(const spec::Link& l, const std::string& element, std::string&
     out += "    <" + element + ">\n      <origin xyz=\"" + vec(at) + "\" rpy=\"" + rpy + "\"/>\n      <geometry>" + geometry +
            "</geometry>\n    </" + element + ">\n";
   };
-  const spec::Vec3& o = l.shape_offset;
   switch (s.kind) {
     case K::None: return;
     case K::Box: one(o, "<box size=\"" + vec(s.size) + "\"/>"); return;
@@ -76,6 +74,11 @@ void urdf_geometry(const spec::Link& l, const std::string& element, std::string&
         one({o[0], o[1], o[2] + sign * s.length / 2}, "<sphere radius=\"" + num(s.radius) + "\"/>");
       return;
   }
+}
+
+void urdf_geometry(const spec::Link& l, const std::string& element, std::string& out) {
+  urdf_shape(l.shape, l.shape_offset, element, out);
+  for (const auto& m : l.more_shapes) urdf_shape(m.shape, m.offset, element, out);
 }
 
 void mjcf_body(const spec::Body& b, int li, const std::vector<std::vector<int>>& children, int depth,
@@ -106,22 +109,28 @@ void mjcf_body(const spec::Body& b, int li, const std::vector<std::vector<int>>&
     // diagonalisation of a fullinertia is good to ~1e-6 rad only: dsl/spec/principal_axes.h).
     out += in + "  <inertial pos=\"" + vec(l.com) + "\" quat=\"" + num(q[3]) + " " + num(q[0]) + " " + num(q[1]) + " " +
            num(q[2]) + "\" mass=\"" + num(l.mass) + "\" diaginertia=\"" + vec(moments) + "\"/>\n";
+  else if (I[0] == 0 && I[4] == 0 && I[8] == 0)   // a point mass (MuJoCo refuses it as fullinertia)
+    out += in + "  <inertial pos=\"" + vec(l.com) + "\" mass=\"" + num(l.mass) + "\" diaginertia=\"0 0 0\"/>\n";
   else
     out += in + "  <inertial pos=\"" + vec(l.com) + "\" mass=\"" + num(l.mass) + "\" fullinertia=\"" + num(I[0]) + " " +
            num(I[4]) + " " + num(I[8]) + " " + num(I[1]) + " " + num(I[2]) + " " + num(I[5]) + "\"/>\n";
-  const spec::Shape& s = l.shape;
-  const std::string geom = in + "  <geom name=\"" + p + l.name + "\" pos=\"" + vec(l.shape_offset) + "\" " +
-                           (s.turned() ? "quat=\"" + num(s.quat[3]) + " " + num(s.quat[0]) + " " + num(s.quat[1]) + " " +
-                                             num(s.quat[2]) + "\" "
-                                       : std::string());
-  switch (s.kind) {
-    case K::None: break;
-    case K::Box: out += geom + "type=\"box\" size=\"" + num(s.size[0] / 2) + " " + num(s.size[1] / 2) + " " +
-                        num(s.size[2] / 2) + "\"/>\n"; break;
-    case K::Sphere: out += geom + "type=\"sphere\" size=\"" + num(s.radius) + "\"/>\n"; break;
-    case K::Capsule: out += geom + "type=\"capsule\" size=\"" + num(s.radius) + " " + num(s.length / 2) + "\"/>\n"; break;
-    case K::Cylinder: out += geom + "type=\"cylinder\" size=\"" + num(s.radius) + " " + num(s.length / 2) + "\"/>\n"; break;
-  }
+  auto geom_of = [&](const spec::Shape& s, const spec::Vec3& at, const std::string& name) {
+    const std::string geom = in + "  <geom name=\"" + name + "\" pos=\"" + vec(at) + "\" " +
+                             (s.turned() ? "quat=\"" + num(s.quat[3]) + " " + num(s.quat[0]) + " " + num(s.quat[1]) + " " +
+                                               num(s.quat[2]) + "\" "
+                                         : std::string());
+    switch (s.kind) {
+      case K::None: break;
+      case K::Box: out += geom + "type=\"box\" size=\"" + num(s.size[0] / 2) + " " + num(s.size[1] / 2) + " " +
+                          num(s.size[2] / 2) + "\"/>\n"; break;
+      case K::Sphere: out += geom + "type=\"sphere\" size=\"" + num(s.radius) + "\"/>\n"; break;
+      case K::Capsule: out += geom + "type=\"capsule\" size=\"" + num(s.radius) + " " + num(s.length / 2) + "\"/>\n"; break;
+      case K::Cylinder: out += geom + "type=\"cylinder\" size=\"" + num(s.radius) + " " + num(s.length / 2) + "\"/>\n"; break;
+    }
+  };
+  geom_of(l.shape, l.shape_offset, p + l.name);
+  for (size_t k = 0; k < l.more_shapes.size(); ++k)
+    geom_of(l.more_shapes[k].shape, l.more_shapes[k].offset, p + l.name + "." + std::to_string(k + 1));
   for (const auto& pt : l.points)
     out += in + "  <site name=\"" + p + pt.name + "\" pos=\"" + vec(pt.pos) + "\" size=\"0.005\"" +
            (pt.contact ? " rgba=\"1 0 0 1\"" : "") + "/>\n";

@@ -51,6 +51,13 @@ struct Link {
   Joint joint;            ///< ignored for the base
   Shape shape;
   Vec3 shape_offset{0, 0, 0};
+  /// Further contact shapes with their offsets in the link frame (a URDF link with several
+  /// collision elements); the scene's `shape` replaces them all.
+  struct MoreShape {
+    Shape shape;
+    Vec3 offset{0, 0, 0};
+  };
+  std::vector<MoreShape> more_shapes;
   double mass = 0.0;      ///< [kg] > 0
   Vec3 com{0, 0, 0};      ///< centre of mass in the link frame [m]
   Mat3 inertia{};         ///< about the COM, link-frame axes [kg m^2]; filled from the shape when not given

@@ -602,7 +602,6 @@ class Importer {
                  UrdfBody& out) {
     std::vector<spec::Shape> shapes;
     std::vector<V3> offsets;
-    std::vector<spec::Span> spans;
     std::string problem;
     spec::Span problem_at;
     for (const urdf::Link* ul : ms) {
@@ -630,7 +629,6 @@ class Importer {
         sh.span = span(at);
         shapes.push_back(sh);
         offsets.push_back(off);
-        spans.push_back(span(at));
       }
     }
     if (!problem.empty()) {
@@ -670,10 +668,10 @@ class Importer {
         }
       }
     }
-    out.shape_problems.push_back(
-        {UrdfProblem::Fix::Shape, l.name, spans[1],
-         "link '" + l.name + "' has " + std::to_string(shapes.size()) +
-             " collision shapes; stylephase's links have one shape (or a cylinder capped by two spheres: a capsule)"});
+    // Several shapes: the first is the link's shape, the others go with it.
+    l.shape = shapes[0];
+    l.shape_offset = offsets[0];
+    for (size_t k = 1; k < shapes.size(); ++k) l.more_shapes.push_back({shapes[k], offsets[k]});
   }
 
   void visual_meshes(const urdf::ModelInterface& model, UrdfBody& out) {

@@ -8,10 +8,10 @@ namespace {
 constexpr int kGroundGroup = 1;
 constexpr int kLinkGroup = 2;
 
-// The link's shape placed at shape_offset in the link frame, as seen from the link's COM.
-std::unique_ptr<btCollisionShape> make_shape(const LinkModel& l, std::vector<std::unique_ptr<btCollisionShape>>& keep) {
+// One shape placed at `at` in the link frame, as seen from the link's COM in Bullet's axes.
+void add_shape(const LinkModel& l, const spec::Shape& s, const Vec3& at, btCompoundShape& compound,
+               std::vector<std::unique_ptr<btCollisionShape>>& keep) {
   std::unique_ptr<btCollisionShape> child;
-  const spec::Shape& s = l.shape;
   switch (s.kind) {
     case spec::Shape::Kind::Box: child = std::make_unique<btBoxShape>(0.5 * to_bt(s.size)); break;
     case spec::Shape::Kind::Sphere: child = std::make_unique<btSphereShape>(s.radius); break;
@@ -19,19 +19,27 @@ std::unique_ptr<btCollisionShape> make_shape(const LinkModel& l, std::vector<std
     case spec::Shape::Kind::Cylinder:
       child = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
       break;
-    case spec::Shape::Kind::None: return nullptr;
+    case spec::Shape::Kind::None: return;
   }
   child->setMargin(0.001);
-  auto compound = std::make_unique<btCompoundShape>();
   btTransform offset;
   offset.setIdentity();
-  offset.setOrigin(to_bullet_axes(l, to_bt(l.shape_offset) - to_bt(l.com)));
+  offset.setOrigin(to_bullet_axes(l, to_bt(at) - to_bt(l.com)));
   // the shape is along the spec link's axes (or turned from them by its quat)
   const btQuaternion turn(s.quat[0], s.quat[1], s.quat[2], s.quat[3]);
   if (l.rotated) offset.setRotation(s.turned() ? axes_quat(l).inverse() * turn : axes_quat(l).inverse());
   else if (s.turned()) offset.setRotation(turn);
-  compound->addChildShape(offset, child.get());
+  compound.addChildShape(offset, child.get());
   keep.push_back(std::move(child));
+}
+
+// The link's shapes (its shape at shape_offset, and any further ones) in one compound; null
+// without a shape.
+std::unique_ptr<btCollisionShape> make_shape(const LinkModel& l, std::vector<std::unique_ptr<btCollisionShape>>& keep) {
+  if (l.shape.kind == spec::Shape::Kind::None && l.more_shapes.empty()) return nullptr;
+  auto compound = std::make_unique<btCompoundShape>();
+  add_shape(l, l.shape, l.shape_offset, *compound, keep);
+  for (const auto& m : l.more_shapes) add_shape(l, m.shape, m.offset, *compound, keep);
   return compound;
 }
 

@@ -40,6 +40,7 @@ bool compile_link(const spec::Body& b, int index, engine::BuildContext& ctx, Lin
   out.joint = l.joint;
   out.shape = l.shape;
   out.shape_offset = l.shape_offset;
+  out.more_shapes = l.more_shapes;
   // A fixed base's mass is never used (a URDF's massless root fixed in the world).
   const bool massless_fixed_base = index == 0 && b.fixed_base && l.mass == 0.0;
   if (!massless_fixed_base && (!(l.mass > 0) || !std::isfinite(l.mass))) fail("mass must be positive and finite");

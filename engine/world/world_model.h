@@ -31,6 +31,7 @@ struct LinkModel {
   spec::Joint joint;            ///< copy of the spec joint (ignored for the base)
   spec::Shape shape;
   Vec3 shape_offset{};
+  std::vector<spec::Link::MoreShape> more_shapes;   ///< further contact shapes (spec::Link)
 };
 
 /// A 1-DOF joint (revolute or prismatic): what PD servos and torque inputs act on.

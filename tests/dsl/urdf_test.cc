@@ -268,5 +268,115 @@ TEST(Urdf, EveryProblemNamesTheUrdfLineAndTheSceneLine) {
             std::string::npos);
 }
 
+
+// The scene's block comes before the URDF's checks it can satisfy; a URDF that did not import
+// gives no follow-on errors; a note pointing into the URDF names it.
+TEST(Urdf, OverridesFixWhatTheyCanAndFailuresDoNotCascade) {
+  const std::string I = R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
+  write_temp("fixable.urdf", "<robot name=\"r\">\n<link name=\"a\">" + I +
+                                 "</link>\n<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+                                 "<link name=\"b\"/>\n"
+                                 "<joint name=\"k\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
+                                 "<link name=\"c\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+                                 "iyy=\"0.01\" iyz=\"0\" izz=\"0.05\"/></inertial></link>\n</robot>\n");
+  // Alone: b has no mass on a moving joint, c's inertia violates the triangle inequality.
+  const std::string alone = errors_of("body robot = urdf(\"fixable.urdf\")\n", temp_dir());
+  EXPECT_NE(alone.find("fixable.urdf:4:1: error: link 'b' has no mass"), std::string::npos) << alone;
+  EXPECT_NE(alone.find("fixable.urdf:6:16: error: link 'c': the inertia violates the triangle inequality"),
+            std::string::npos) << alone;
+  // The block gives b a mass and an inertia and c an inertia: fine.
+  const spec::Body b = load_body(R"(body robot = urdf("fixable.urdf") {
+  link b { mass = 0.5 kg; inertia = [0.001, 0.001, 0.001] kg*m^2 }
+  link c { inertia = [0.01, 0.01, 0.015] kg*m^2 }
+}
+)", temp_dir());
+  ASSERT_EQ(b.links.size(), 3u);
+  EXPECT_EQ(b.links[1].mass, 0.5);
+  // A mass alone does not make b's missing inertia.
+  EXPECT_NE(errors_of("body robot = urdf(\"fixable.urdf\") { link b { mass = 0.5 kg }\n link c { inertia = [0.01, 0.01, 0.015] kg*m^2 } }\n",
+                      temp_dir()).find("link 'b' has no mass"),
+            std::string::npos);
+  // A floating base without mass is fine once the scene fixes it.
+  write_temp("massless_root.urdf", "<robot name=\"r\">\n<link name=\"base\"/>\n"
+                                   "<joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"arm\"/></joint>\n"
+                                   "<link name=\"arm\">" + I + "</link>\n</robot>\n");
+  EXPECT_NE(errors_of("body robot = urdf(\"massless_root.urdf\")\n", temp_dir()).find("is the base of a floating body"),
+            std::string::npos);
+  EXPECT_EQ(load_body("body robot = urdf(\"massless_root.urdf\") { fixed_base = true }\n", temp_dir()).links.size(), 2u);
+  // No cascade: the body's signals recorded and used by a controller are not reported again.
+  write_temp("broken.urdf", "<robot name=\"r\">\n<link name=\"a\">" + I +
+                                "<visual><geometry><mesh filename=\"gone.dae\"/></geometry></visual></link>\n</robot>\n");
+  const std::string cascade = errors_of(R"(body robot = urdf("broken.urdf")
+experiment e { duration = 1 s; step = 1 ms; record = [robot.base.pos, robot.base.height] }
+)", temp_dir());
+  EXPECT_NE(cascade.find("the visual mesh 'gone.dae' does not exist"), std::string::npos) << cascade;
+  EXPECT_EQ(cascade.find("unknown name"), std::string::npos) << cascade;
+  // A merged frame is a point: adding it again is a duplicate whose note names the URDF.
+  write_temp("tool.urdf", "<robot name=\"r\">\n<link name=\"a\">" + I +
+                              "</link>\n<joint name=\"f\" type=\"fixed\"><origin xyz=\"0 0 0.2\"/><parent link=\"a\"/><child link=\"tool0\"/></joint>\n"
+                              "<link name=\"tool0\"/>\n</robot>\n");
+  const spec::Body t = load_body("body robot = urdf(\"tool.urdf\")\n", temp_dir());
+  ASSERT_EQ(t.links.size(), 1u);
+  ASSERT_EQ(t.links[0].points.size(), 1u);
+  EXPECT_EQ(t.links[0].points[0].name, "tool0");
+  EXPECT_EQ(t.links[0].points[0].pos[2], 0.2);
+  const std::string dup = errors_of("body robot = urdf(\"tool.urdf\") { link a { point tool0 = [0, 0, 0] m } }\n", temp_dir());
+  EXPECT_NE(dup.find("first defined at " + temp_dir() + "/tool.urdf:4:1"), std::string::npos) << dup;
+}
+
+// Turned collision shapes keep their rotation (a cylinder along x, a box at 30 degrees), and
+// several collision elements are several shapes; the MJCF export writes them turned.
+TEST(Urdf, TurnedAndSeveralCollisionShapes) {
+  const std::string I = R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
+  write_temp("shapes.urdf", "<robot name=\"r\">\n<link name=\"a\">" + I +
+                                "<collision><origin rpy=\"0 1.5707963267948966 0\"/><geometry><cylinder radius=\"0.05\" length=\"0.4\"/></geometry></collision>"
+                                "<collision><origin xyz=\"0.1 0 0\" rpy=\"0 0 0.5235987755982988\"/><geometry><box size=\"0.1 0.2 0.3\"/></geometry></collision>"
+                                "</link>\n</robot>\n");
+  const std::string scene = "body robot = urdf(\"shapes.urdf\")\n";
+  const spec::Body b = load_body(scene, temp_dir());
+  ASSERT_EQ(b.links.size(), 1u);
+  const spec::Link& l = b.links[0];
+  EXPECT_EQ(l.shape.kind, spec::Shape::Kind::Cylinder);
+  EXPECT_TRUE(l.shape.turned());
+  EXPECT_NEAR(std::abs(l.shape.quat[1]), std::sqrt(0.5), 1e-15);   // pi/2 about y
+  ASSERT_EQ(l.more_shapes.size(), 1u);
+  EXPECT_EQ(l.more_shapes[0].shape.kind, spec::Shape::Kind::Box);
+  EXPECT_NEAR(l.more_shapes[0].shape.quat[2], std::sin(0.5235987755982988 / 2), 1e-15);
+  EXPECT_EQ(l.more_shapes[0].offset[0], 0.1);
+  LoadResult r = load_scene_text(scene, temp_dir() + "/urdf_test.sps");
+  ASSERT_TRUE(r.ok()) << r.rendered();
+  std::string err;
+  const auto xml = scene_to_mjcf(*r.scene, "test", &err);
+  ASSERT_TRUE(xml) << err;
+  EXPECT_NE(xml->find("name=\"robot.a.1\""), std::string::npos) << *xml;
+  EXPECT_NE(xml->find("quat="), std::string::npos) << *xml;
+  // The scene's shape replaces both.
+  const spec::Body c = load_body("body robot = urdf(\"shapes.urdf\") { link a { shape = sphere(0.1 m) } }\n", temp_dir());
+  EXPECT_EQ(c.links[0].shape.kind, spec::Shape::Kind::Sphere);
+  EXPECT_TRUE(c.links[0].more_shapes.empty());
+}
+
+// package:// paths: ROS_PACKAGE_PATH, then the URDF's folder and its parents.
+TEST(Urdf, PackagePathsResolve) {
+  const fs::path root = fs::path(temp_dir()) / "ws";
+  fs::create_directories(root / "src" / "my_robot" / "meshes");
+  fs::create_directories(root / "elsewhere");
+  std::ofstream(root / "src" / "my_robot" / "meshes" / "a.stl") << "solid a\nendsolid a\n";
+  const std::string I = R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
+  const std::string urdf = "<robot name=\"r\">\n<link name=\"a\">" + I +
+                           "<visual><geometry><mesh filename=\"package://my_robot/meshes/a.stl\"/></geometry></visual></link>\n</robot>\n";
+  // Beside the package (a parent of the URDF's folder holds it): found without ROS_PACKAGE_PATH.
+  std::ofstream(root / "src" / "my_robot" / "r.urdf") << urdf;
+  std::ofstream(root / "elsewhere" / "r.urdf") << urdf;
+  unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_EQ(load_body("body robot = urdf(\"ws/src/my_robot/r.urdf\")\n", temp_dir()).links.size(), 1u);
+  // Elsewhere: not found, unless ROS_PACKAGE_PATH names the folder holding the package.
+  EXPECT_NE(errors_of("body robot = urdf(\"ws/elsewhere/r.urdf\")\n", temp_dir()).find("the visual mesh 'package://my_robot/meshes/a.stl' does not exist"),
+            std::string::npos);
+  setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + (root / "src").string()).c_str(), 1);
+  EXPECT_EQ(load_body("body robot = urdf(\"ws/elsewhere/r.urdf\")\n", temp_dir()).links.size(), 1u);
+  unsetenv("ROS_PACKAGE_PATH");
+}
+
 }  // namespace
 }  // namespace sp::dsl

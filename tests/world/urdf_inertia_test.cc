@@ -367,5 +367,88 @@ TEST(UrdfInertia, SkewInertiaBoxRestsOnItsShape) {
   EXPECT_NEAR(std::abs(h.get("slab.base.quat[3]")), 1.0, 1e-4);   // lies flat, unturned
 }
 
+
+// URDF joint damping, as the world applies it: a viscous torque -d' qdot with d' = d / (1 +
+// dt a_ii d), a_ii the joint's inverse-inertia diagonal (the PD's stabilised damping, a_ii
+// refreshed every 40 steps), added to the other torques of the step. MuJoCo's Euler
+// integrator solves (M + dt D) qacc = f - D qdot, implicit in the damping with the whole mass
+// matrix and dividing every force by M + dt D. The two updates differ at first order in dt,
+// even for one joint (the other forces are not divided by 1 + dt a_ii d here). Measured
+// against MuJoCo reading our MJCF export (which writes the damping): halving dt halves it.
+#ifdef SP_HAVE_MUJOCO
+double damped_swing(const std::string& urdf_name, const std::string& body_block, double dt, double seconds) {
+  spec::Scene s = load("body arm = urdf(\"" + urdf_name + "\") {\n" + body_block + "}\n");
+  s.ground.model = spec::Ground::Model::None;
+  s.experiment.step = dt;
+  std::string err;
+  auto xml = dsl::scene_to_mjcf(s, "urdf_inertia_test", &err);
+  EXPECT_TRUE(xml) << err;
+  Mj mj(write("damped.xml", xml ? *xml : ""));
+  if (!mj.d) return -1;
+  mj.m->opt.timestep = dt;
+  Harness h(s);
+  EXPECT_TRUE(h.compile()) << (h.ctx.errors.empty() ? "" : h.ctx.errors[0]);
+  if (!h.sim) return -1;
+  const BodyModel& b = h.model->bodies[0];
+  std::vector<int> adr;
+  for (const auto& j : b.joints) {
+    adr.push_back(mj.m->jnt_qposadr[mj_name2id(mj.m, mjOBJ_JOINT, ("arm." + j.name).c_str())]);
+    mj.d->qpos[adr.back()] = j.initial;
+    EXPECT_GT(mj.m->dof_damping[mj.m->jnt_dofadr[mj_name2id(mj.m, mjOBJ_JOINT, ("arm." + j.name).c_str())]], 0);
+  }
+  double worst = 0;
+  while (h.t < seconds - 1e-12) {
+    mj_step(mj.m, mj.d);
+    EXPECT_TRUE(h.step().ok);
+    for (size_t j = 0; j < b.joints.size(); ++j)
+      worst = std::max(worst, std::abs(h.get("arm." + b.joints[j].name + ".angle") - mj.d->qpos[adr[j]]));
+  }
+  return worst;
+}
+#endif
+
+TEST(UrdfInertia, JointDampingAgainstMujoco) {
+#ifndef SP_HAVE_MUJOCO
+  ci_requires_mujoco();
+  GTEST_SKIP() << "MuJoCo not installed: independent cross-check skipped";
+#else
+  // One joint: a damped pendulum with a skew inertia.
+  write("pendulum.urdf", R"(<robot name="p"><link name="world"/>
+  <joint name="fix" type="fixed"><origin xyz="0 0 1"/><parent link="world"/><child link="mount"/></joint>
+  <link name="mount"/>
+  <joint name="swing" type="continuous"><parent link="mount"/><child link="bob"/><axis xyz="0 1 0"/>
+    <dynamics damping="0.8"/></joint>
+  <link name="bob"><inertial><origin xyz="0.3 0 -0.1" rpy="0.2 0.4 0.1"/><mass value="1.5"/>
+    <inertia ixx="0.01" ixy="0.002" ixz="0.001" iyy="0.02" iyz="0" izz="0.025"/></inertial></link>
+</robot>
+)");
+  const double one = damped_swing("pendulum.urdf", "  link bob { joint = revolute { initial = 1.0 } }\n", 0.5e-3, 2.0);
+  const double one_half = damped_swing("pendulum.urdf", "  link bob { joint = revolute { initial = 1.0 } }\n", 0.25e-3, 2.0);
+  // The arm, every joint damped.
+  std::string arm = kArm;
+  for (const char* j : {"shoulder", "elbow", "wrist"}) {
+    const std::string tag = "<joint name=\"" + std::string(j) + "\" type=\"continuous\">";
+    arm.replace(arm.find(tag), tag.size(), tag + "<dynamics damping=\"0.3\"/>");
+  }
+  write("arm_damped.urdf", arm);
+  const std::string block = "  fixed_base = true\n  link upper { joint = revolute { initial = 0.4 } }\n"
+                            "  link fore { joint = revolute { initial = -0.7 } }\n  link hand { joint = revolute { initial = 1.1 } }\n";
+  const double chain = damped_swing("arm_damped.urdf", block, 0.5e-3, 0.1);
+  const double chain_half = damped_swing("arm_damped.urdf", block, 0.25e-3, 0.1);
+  std::printf("joint damping vs MuJoCo %s (implicit in M + dt D): one damped joint, 2 s: max |dq| %.3g rad at dt "
+              "0.5 ms, %.3g at 0.25 ms (ratio %.2f); damped 3-joint arm, 0.1 s: %.3g rad at 0.5 ms, %.3g at 0.25 ms "
+              "(ratio %.2f)\n",
+              mj_versionString(), one, one_half, one / one_half, chain, chain_half, chain / chain_half);
+  // Not the same update (undamped, the same robots agree to 1e-13: the tests above)...
+  EXPECT_GT(one, 1e-6);
+  EXPECT_GT(chain, 1e-6);
+  // ...but both first order in dt: the difference halves with the step.
+  EXPECT_GT(one / one_half, 1.6);
+  EXPECT_LT(one / one_half, 2.4);
+  EXPECT_GT(chain / chain_half, 1.6);
+  EXPECT_LT(chain / chain_half, 2.4);
+#endif
+}
+
 }  // namespace
 }  // namespace sp::world::testing
