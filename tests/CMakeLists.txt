@@ -6,6 +6,17 @@ sp_add_test_dir(test_network network stylephase_network stylephase_dsl)
 if(TARGET test_network AND TARGET sp_custom_oscillator)
   add_dependencies(test_network sp_custom_oscillator)   # tests/network/plugin_test.cc loads it
 endif()
+# Plugins with a defect each, loaded by tests/network/plugin_test.cc: a misspelt entry point,
+# and one compiled with the old std::string ABI (-D_GLIBCXX_USE_CXX11_ABI=0).
+if(TARGET test_network)
+  foreach(p misspelt_register old_string_abi nan_rate)
+    add_library(sp_bad_${p} MODULE bad_plugins/${p}.cc)
+    target_include_directories(sp_bad_${p} PRIVATE ${PROJECT_SOURCE_DIR})
+    set_target_properties(sp_bad_${p} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bad_plugins)
+    add_dependencies(test_network sp_bad_${p})
+  endforeach()
+  target_compile_definitions(sp_bad_old_string_abi PRIVATE _GLIBCXX_USE_CXX11_ABI=0)
+endif()
 sp_add_test_dir(test_controllers_common controllers_common stylephase_controllers_common)
 sp_add_test_dir(test_pattern pattern stylephase_pattern)
 sp_add_test_dir(test_estimation estimation stylephase_estimation)

@@ -108,6 +108,7 @@ void Checker::oscillator(const ast::Stmt& s, const Env& env) {
     diags_.error(s.value->span, "unknown oscillator kind '" + *kind + "'", notes);
     return;
   }
+  if (schema->from_plugin) outs.clear();   // a plugin kind publishes its schema's outputs only
   for (const auto& out : schema->outputs)
     if (std::find(outs.begin(), outs.end(), out.name) == outs.end()) outs.push_back(out.name);
   schema_params(*schema, *n, s.block, env, o.span, o.params, input);

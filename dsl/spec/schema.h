@@ -47,6 +47,9 @@ struct NodeSchema {
   std::vector<ParamSchema> params;
   std::vector<OutputSchema> outputs;
   std::string doc;
+  /// Registered by a C++ plugin (engine/plugin/plugin_loader.cc sets it): its outputs are
+  /// exactly `outputs` (a built-in oscillator also publishes phase and omega).
+  bool from_plugin = false;
 
   const ParamSchema* param(const std::string& n) const {
     for (const auto& p : params)

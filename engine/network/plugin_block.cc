@@ -61,8 +61,19 @@ class PluginBlock : public Block {
   int rhs(const RhsEnv& e, double* ydot, std::string* error) const override {
     Buffers& b = fill(e);
     int code = kind_.rhs(b.call, {ydot + offset, size_t(size)});
-    if (code != 0) *error = "plugin right-hand side returned " + std::to_string(code);
-    return code;
+    if (code != 0) {
+      *error = "plugin right-hand side returned " + std::to_string(code);
+      return code;
+    }
+    // A NaN or infinite derivative is fatal, named: it would otherwise fill every later
+    // output with NaN while the run "completes".
+    for (int i = 0; i < size; ++i)
+      if (!std::isfinite(ydot[offset + i])) {
+        *error = "plugin kind '" + schema_.kind + "' returned a non-finite derivative (" + std::to_string(ydot[offset + i]) +
+                 ") for state " + std::to_string(i) + " at t = " + std::to_string(e.t) + " s";
+        return -1;
+      }
+    return 0;
   }
   bool has_jacobian() const override { return kind_.has_jacobian(); }
   void jacobian(const RhsEnv& e, const JacobianSink& J) const override {

@@ -17,8 +17,17 @@
 
 namespace sp::plugin {
 
-/// Bumped whenever OscillatorKind or PluginHost change layout.
-inline constexpr int kOscillatorPluginAbi = 1;
+/// The interface's version, bumped whenever OscillatorKind or PluginHost change layout.
+inline constexpr int kOscillatorPluginVersion = 2;
+/// What stylephase_plugin_abi() returns: the version and, in the lowest bit, the libstdc++
+/// string ABI the plugin was compiled with (`_GLIBCXX_USE_CXX11_ABI`, 1 by default): a plugin
+/// built with `-D_GLIBCXX_USE_CXX11_ABI=0` passes std::string with another layout, and the
+/// loader refuses it by name before any string crosses (version 1 aborted in free()).
+#if defined(_GLIBCXX_USE_CXX11_ABI) && !_GLIBCXX_USE_CXX11_ABI
+inline constexpr int kOscillatorPluginAbi = 2 * kOscillatorPluginVersion;
+#else
+inline constexpr int kOscillatorPluginAbi = 2 * kOscillatorPluginVersion + 1;
+#endif
 
 /// What one callback sees. `params` follow the schema's order (SI units); `inputs` are the
 /// values of the instance's `input` lines, with their gains and offsets.

@@ -12,6 +12,7 @@ void OscillatorPlugins::add_oscillator(std::unique_ptr<OscillatorKind> kind) {
   if (!kind) return;
   spec::NodeSchema s = kind->schema();
   s.oscillator = true;
+  s.from_plugin = true;
   std::string name = s.kind;
   spec::schemas().add(std::move(s));
   for (auto& [k, existing] : kinds_)
@@ -58,13 +59,24 @@ std::string load_plugin(const std::string& path) {
   auto reg = reinterpret_cast<RegisterFn>(dlsym(h, "stylephase_plugin_register"));
   if (!abi || !reg) {
     dlclose(h);
-    return "plugin '" + path + "' does not export stylephase_plugin_abi and stylephase_plugin_register"
-           " (declare them extern \"C\"; see engine/plugin/oscillator_plugin.h)";
+    // Name only what is missing: a misspelt registration symbol is not a missing ABI symbol.
+    std::string missing = !abi && !reg ? "stylephase_plugin_abi and stylephase_plugin_register"
+                          : !abi       ? "stylephase_plugin_abi"
+                                       : "stylephase_plugin_register";
+    return "plugin '" + path + "' does not export " + missing +
+           " (declare " + (!abi && !reg ? "them" : "it") + " extern \"C\", spelt exactly so; see "
+           "engine/plugin/oscillator_plugin.h)";
   }
   if (int v = abi(); v != kOscillatorPluginAbi) {
     dlclose(h);
-    return "plugin '" + path + "' was built for plugin ABI " + std::to_string(v) + ", this stylephase has ABI " +
-           std::to_string(kOscillatorPluginAbi) + "; rebuild it against this version's headers";
+    if (v / 2 == kOscillatorPluginVersion)   // the same interface, the other std::string layout
+      return "plugin '" + path + "' was compiled with _GLIBCXX_USE_CXX11_ABI=" + std::to_string(v % 2) +
+             ", this stylephase with _GLIBCXX_USE_CXX11_ABI=" + std::to_string(kOscillatorPluginAbi % 2) +
+             ": their std::string layouts differ; rebuild the plugin without -D_GLIBCXX_USE_CXX11_ABI=" +
+             std::to_string(v % 2) + " (docs/plugins.md)";
+    return "plugin '" + path + "' was built for plugin ABI " + std::to_string(v) + " (interface version " +
+           std::to_string(v / 2) + "), this stylephase has ABI " + std::to_string(kOscillatorPluginAbi) +
+           " (version " + std::to_string(kOscillatorPluginVersion) + "); rebuild it against this version's headers";
   }
   reg(&oscillator_plugins());   // the library stays loaded: its kinds are in use
   loaded.insert(path);

@@ -24,6 +24,44 @@ TEST(Plugin, LibraryWithoutEntryPointsIsAClearError) {
   EXPECT_NE(e.find("does not export stylephase_plugin_abi"), std::string::npos) << e;
 }
 
+// A misspelt registration symbol is named alone (it used to be "does not export
+// stylephase_plugin_abi and stylephase_plugin_register" although the first was there).
+TEST(Plugin, MisspeltRegistrationSymbolIsNamedAlone) {
+  std::string e = plugin::load_plugin(std::string(SP_BINARY_DIR) + "/tests/bad_plugins/libsp_bad_misspelt_register.so");
+  EXPECT_NE(e.find("does not export stylephase_plugin_register (declare it extern"), std::string::npos) << e;
+  EXPECT_EQ(e.find("stylephase_plugin_abi"), std::string::npos) << e;
+}
+
+// A plugin compiled with the old std::string layout is refused by name before its
+// registration runs (that registration traps: reaching it would kill the test).
+TEST(Plugin, OldStdStringAbiIsRefusedBeforeAnythingCrosses) {
+  std::string e = plugin::load_plugin(std::string(SP_BINARY_DIR) + "/tests/bad_plugins/libsp_bad_old_string_abi.so");
+  EXPECT_NE(e.find("was compiled with _GLIBCXX_USE_CXX11_ABI=0, this stylephase with _GLIBCXX_USE_CXX11_ABI=1"),
+            std::string::npos) << e;
+}
+
+// A plugin kind publishes its schema's outputs only: `check` refuses `x.omega` for a kind
+// without it (it used to accept it, and `run` failed at the experiment line). Its NaN rate
+// stops the run with the kind named (it used to run to "completed" with NaN outputs).
+TEST(Plugin, PluginOutputsAreTheSchemasAndNanStopsTheRun) {
+  ASSERT_EQ(plugin::load_plugin(std::string(SP_BINARY_DIR) + "/tests/bad_plugins/libsp_bad_nan_rate.so"), "");
+  auto bad = dsl::load_scene_text("oscillator x = nan_rate {}\nexperiment e { duration = 1 s; step = 1 ms; record = [x.omega] }\n",
+                                  "nan.sps");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.rendered().find("nan.sps:2:"), std::string::npos) << bad.rendered();
+  EXPECT_NE(bad.rendered().find("'x' has no output 'omega'"), std::string::npos) << bad.rendered();
+  auto good = dsl::load_scene_text("oscillator x = nan_rate {}\nexperiment e { duration = 1 s; step = 1 ms; record = [x.phase] }\n",
+                                   "nan.sps");
+  ASSERT_TRUE(good.ok()) << good.rendered();
+  Harness h;
+  h.scene = *good.scene;
+  ASSERT_TRUE(h.build()) << h.errors();
+  const engine::StepStatus st = h.run(1000, 1e-3);
+  EXPECT_FALSE(st.ok);
+  EXPECT_NE(st.message.find("plugin kind 'nan_rate' returned a non-finite derivative"), std::string::npos) << st.message;
+  EXPECT_LT(h.t, 0.2);   // it stopped when the rate turned NaN, at 0.1 s
+}
+
 TEST(Plugin, ExamplePluginRegistersItsSchemaAndMatchesTheBuiltinPhaseOscillator) {
   ASSERT_EQ(plugin::load_plugin(kPlugin), "");
   ASSERT_NE(plugin::oscillator_plugins().find("plugin_phase"), nullptr);
