@@ -188,6 +188,14 @@ void Checker::world(const ast::Stmt& s, const Env& env) {
                                          did_you_mean(*n, {"semi_implicit_euler", "rk4"}));
                      },
                      std::nullopt, true};
+  f["max_joint_speed"] = {[this](const QVal& v) {
+                            auto x = constant(v, spec::dims::frequency, "max_joint_speed");
+                            if (!x) return;
+                            if (!(*x > 0) || !std::isfinite(*x))
+                              diags_.error(v.span, "'max_joint_speed' must be positive and finite");
+                            else scene_.max_joint_speed = *x;
+                          },
+                          spec::dims::frequency};
   assign_block(s.block, env, "world", f, "world", nullptr);
 }
 

@@ -21,6 +21,9 @@ struct Scene {
   /// stabilised PD and contact damping assume) or classical RK4 (forces held over the step).
   enum class PhysicsIntegrator { SemiImplicitEuler, Rk4 };
   PhysicsIntegrator physics_integrator = PhysicsIntegrator::SemiImplicitEuler;
+  /// `world { max_joint_speed }`: Bullet clamps every joint and base speed to this (its
+  /// default, 100, in rad/s for revolute joints, m/s for prismatic ones and the base).
+  double max_joint_speed = 100.0;
   std::vector<Body> bodies;
   Ground ground;
   std::vector<Coupling> couplings;

@@ -352,7 +352,7 @@ class Importer {
       const Place& pl = place.at(ul.name);
       l.name = ul.name;
       l.span = span(link_at(ul.name));
-      if (i > 0) joint(*ul.parent_joint, pl.frame, l, out);
+      if (i > 0) joint(*ul.parent_joint, pl.frame, l);
       inertial(members[i], place, l, i == 0, out);
       collision(members[i], place, l, out);
       for (size_t k = 1; k < members[i].size(); ++k) {
@@ -368,7 +368,7 @@ class Importer {
     return !failed_;
   }
 
-  void joint(const urdf::Joint& uj, const Mat& f, spec::Link& l, UrdfBody& out) {
+  void joint(const urdf::Joint& uj, const Mat& f, spec::Link& l) {
     using T = spec::Joint::Type;
     spec::Joint& j = l.joint;
     const Where at = joint_at(uj.name);
@@ -414,7 +414,6 @@ class Importer {
     if (uj.mimic)
       error(at, "joint '" + uj.name + "': <mimic> joints are not supported yet (stylephase has no gear "
                 "constraint); make the joint independent or fixed");
-    (void)out;
   }
 
   // The mass, centre of mass and inertia of a spec link: its URDF link's, or with links merged
@@ -456,7 +455,7 @@ class Importer {
       const bool moving = !base && l.joint.type != spec::Joint::Type::Fixed;
       if (moving || base)
         out.shape_problems.push_back(
-            {base ? UrdfProblem::Fix::Mass : UrdfProblem::Fix::Mass, name, at,
+            {UrdfProblem::Fix::Mass, name, at,
              "link '" + name + "' has no mass (no <inertial>, or mass 0) and " +
                  (base ? std::string("is the base of a floating body (give it a mass and inertia, or fix the base)")
                        : "is moved by joint '" + (l.joint.name.empty() ? name : l.joint.name) + "'") +
@@ -498,7 +497,7 @@ class Importer {
     if (!(l.mass > 0))
       out.shape_problems.push_back({UrdfProblem::Fix::Mass, name, at, "link '" + name + "': the mass must be positive"});
     std::string why;
-    if (!inertia_ok(l.inertia, l.joint.type == spec::Joint::Type::Fixed && !base, why))
+    if (!inertia_ok(l.inertia, why))
       out.shape_problems.push_back({UrdfProblem::Fix::Inertia, name, at, "link '" + name + "': the inertia " + why});
   }
 
@@ -506,7 +505,7 @@ class Importer {
   // triangle inequality (a + b >= c), as MuJoCo requires, up to rounding. Zero moments (a point
   // mass) are accepted, as Pinocchio does: what a joint needs is that the subtree it moves has
   // inertia about its axis, which the world's divergence checks would catch.
-  static bool inertia_ok(const Mat& I, bool, std::string& why) {
+  static bool inertia_ok(const Mat& I, std::string& why) {
     const Eigen::Vector3d e = moments_of(I);
     if (!e.allFinite()) {
       why = "must be finite";

@@ -207,6 +207,7 @@ std::unique_ptr<WorldModel> compile_world(const spec::Scene& scene, engine::Buil
   m->gravity = scene.gravity;
   m->step = scene.experiment.step;
   m->rk4 = scene.physics_integrator == spec::Scene::PhysicsIntegrator::Rk4;
+  m->max_joint_speed = scene.max_joint_speed;
   m->ground = scene.ground;
   bool ok = check_ground(scene.ground, ctx);
   for (const spec::Body& b : scene.bodies) {

@@ -21,7 +21,7 @@ bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v
 // the margin covers rounding), and joint positions are read from the links directly.
 // Anything doubtful fails here and is left to report().
 bool quick_pass(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin, const spec::Ground& ground) {
-  const double cap = BulletSettings::max_coordinate_velocity * DivergenceLimits::pinned_fraction;
+  const double cap = mb.getMaxCoordinateVelocity() * DivergenceLimits::pinned_fraction;
   const btQuaternion r = mb.getWorldToBaseRot();
   if (!finite(mb.getBasePos()) || !std::isfinite(r.x() + r.y() + r.z() + r.w())) return false;
   const btScalar* v = mb.getVelocityVector();
@@ -49,7 +49,7 @@ bool quick_pass(const BodyModel& b, const btMultiBody& mb, const BodyKinematics&
 
 // Every check, in order, with the message of the first that fails (all links complete).
 std::string report(const BodyModel& b, const btMultiBody& mb, const BodyKinematics& kin, const spec::Ground& ground) {
-  const double cap = BulletSettings::max_coordinate_velocity * DivergenceLimits::pinned_fraction;
+  const double cap = mb.getMaxCoordinateVelocity() * DivergenceLimits::pinned_fraction;
   const btQuaternion r = mb.getWorldToBaseRot();
   if (!finite(mb.getBasePos()) || !std::isfinite(r.x() + r.y() + r.z() + r.w()))
     return where(b, 0) + ": base pose is NaN";
@@ -60,7 +60,7 @@ std::string report(const BodyModel& b, const btMultiBody& mb, const BodyKinemati
     if (!std::isfinite(v[k])) return where(b, 0) + ": base " + base_names[k] + " is NaN";
     if (std::abs(v[k]) >= cap)
       return where(b, 0) + ": base " + base_names[k] + " pinned at Bullet's " +
-             num(BulletSettings::max_coordinate_velocity, "cap") + " (" + num(v[k], ")");
+             num(mb.getMaxCoordinateVelocity(), "cap") + " (" + num(v[k], "); `world { max_joint_speed = ... }` sets the cap");
   }
   for (const JointModel& j : b.joints) {
     const double q = mb.getJointPosMultiDof(j.link - 1)[0];
@@ -69,7 +69,7 @@ std::string report(const BodyModel& b, const btMultiBody& mb, const BodyKinemati
     if (!std::isfinite(qd)) return where(b, j.link) + ": speed of joint '" + j.name + "' is NaN";
     if (std::abs(qd) >= cap)
       return where(b, j.link) + ": speed of joint '" + j.name + "' pinned at the " +
-             num(BulletSettings::max_coordinate_velocity, "rad/s cap") + " (" + num(qd, "rad/s)");
+             num(mb.getMaxCoordinateVelocity(), "rad/s cap") + " (" + num(qd, "rad/s); `world { max_joint_speed = ... }` sets the cap");
   }
   for (int d = 0; d < b.n_dofs; ++d)
     if (!std::isfinite(v[6 + d]) || std::abs(v[6 + d]) >= cap)

@@ -4,7 +4,7 @@
 
 namespace sp::world {
 
-std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4) {
+std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4, double max_speed) {
   const int n = static_cast<int>(b.links.size()) - 1;
   const LinkModel& base = b.links[0];
   auto mb = std::make_unique<btMultiBody>(n, base.mass, to_bt(base.inertia), b.fixed_base, BulletSettings::can_sleep);
@@ -40,7 +40,7 @@ std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4) {
   // Bullet's hidden defaults, set explicitly (docs/physics.md).
   mb->setLinearDamping(BulletSettings::link_damping);
   mb->setAngularDamping(BulletSettings::link_damping);
-  mb->setMaxCoordinateVelocity(BulletSettings::max_coordinate_velocity);
+  mb->setMaxCoordinateVelocity(max_speed);
   mb->setCanSleep(BulletSettings::can_sleep);
   mb->setUseGyroTerm(BulletSettings::gyro_term);
   mb->setHasSelfCollision(false);

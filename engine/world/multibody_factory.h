@@ -11,8 +11,10 @@
 namespace sp::world {
 
 /// Builds the multibody of `b` in its zero pose (link frames parallel to the world's);
-/// rk4: Bullet's RK4 integration instead of its semi-implicit Euler.
-std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4);
+/// rk4: Bullet's RK4 integration instead of its semi-implicit Euler; max_speed: Bullet's cap
+/// on joint and base speeds (world { max_joint_speed }).
+std::unique_ptr<btMultiBody> make_multibody(const BodyModel& b, bool rk4,
+                                            double max_speed = BulletSettings::max_coordinate_velocity);
 
 /// Writes the state block (layout: BodyModel::state_size) into the multibody; the trailing
 /// PD inertia cache is not Bullet's and is left to the caller.

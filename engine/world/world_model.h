@@ -125,6 +125,7 @@ class WorldModel {
   Vec3 gravity{0, 0, -9.81};
   double step = 0.5e-3;         ///< the experiment's step [s]: the implicit dampers assume it
   bool rk4 = false;             ///< Bullet's RK4 instead of semi-implicit Euler
+  double max_joint_speed = 100.0;   ///< Bullet's speed cap (world { max_joint_speed })
   spec::Ground ground;
   std::vector<BodyModel> bodies;
   std::vector<CouplingModel> couplings;
@@ -146,6 +147,7 @@ class WorldModel {
 struct BulletSettings {
   static constexpr double link_damping = 0.0;          ///< Bullet default 0.04 (+ quadratic)
   static constexpr double max_coordinate_velocity = 100.0;  ///< Bullet's default, set explicitly
+                                                            ///< (world { max_joint_speed } changes it)
   static constexpr bool can_sleep = false;             ///< deactivation off
   static constexpr bool gyro_term = true;
   static constexpr int inertia_refresh_steps = 40;     ///< PD inverse-inertia cache refresh

@@ -57,7 +57,7 @@ struct WorldSim::Impl {
   Impl(const WorldModel& m, Stepping stepping) : model(m) {
     world.setGravity(to_bt(m.gravity));
     for (const BodyModel& b : m.bodies) {
-      bodies.push_back(make_multibody(b, m.rk4));
+      bodies.push_back(make_multibody(b, m.rk4, m.max_joint_speed));
       world.addMultiBody(bodies.back().get());
     }
     if (m.ground.model == spec::Ground::Model::Bullet) bullet_ground = std::make_unique<BulletGround>(m, bodies, world);
