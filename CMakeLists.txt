@@ -44,6 +44,7 @@ if(STYLEPHASE_PYTHON)
 else()
   message(STATUS "stylephase: the Python module is not built (pybind11 not found or STYLEPHASE_PYTHON=OFF)")
 endif()
+add_subdirectory(tools)   # robots_table (docs/urdf.md)
 include(cmake/Install.cmake)   # after cli/ (the stylephase target), before examples/ (uses the SDK target)
 add_subdirectory(examples)
 

@@ -6,13 +6,16 @@
 namespace sp::spec {
 
 /// Collision / inertia shape of a link, centred at Link::shape_offset in the link frame.
-/// Capsules and cylinders are along the link frame's z axis.
+/// Capsules and cylinders are along the shape's z axis; the shape's axes are the link
+/// frame's unless `quat` turns them (a URDF's turned collision box or cylinder).
 struct Shape {
   enum class Kind { None, Box, Capsule, Sphere, Cylinder };
   Kind kind = Kind::None;
   Vec3 size{0, 0, 0};    ///< Box: full edge lengths (x, y, z)
   double radius = 0.0;   ///< Sphere, Capsule, Cylinder
   double length = 0.0;   ///< Capsule (between the cap centres), Cylinder
+  std::array<double, 4> quat{0, 0, 0, 1};   ///< shape axes -> link axes (x, y, z, w)
+  bool turned() const { return quat[0] != 0 || quat[1] != 0 || quat[2] != 0 || quat[3] != 1; }
   Span span;
 };
 
@@ -48,6 +51,13 @@ struct Link {
   Joint joint;            ///< ignored for the base
   Shape shape;
   Vec3 shape_offset{0, 0, 0};
+  /// Further contact shapes with their offsets in the link frame (a URDF link with several
+  /// collision elements); the scene's `shape` replaces them all.
+  struct MoreShape {
+    Shape shape;
+    Vec3 offset{0, 0, 0};
+  };
+  std::vector<MoreShape> more_shapes;
   double mass = 0.0;      ///< [kg] > 0
   Vec3 com{0, 0, 0};      ///< centre of mass in the link frame [m]
   Mat3 inertia{};         ///< about the COM, link-frame axes [kg m^2]; filled from the shape when not given

@@ -14,17 +14,24 @@ namespace sp::world {
 
 using Vec3 = std::array<double, 3>;
 
-/// One link as Bullet sees it: a centre-of-mass frame parallel to the spec's link frame.
+/// One link as Bullet sees it: a centre-of-mass frame along the principal axes of the link's
+/// inertia. Those axes are the spec link frame's own (rotated = false, the usual case, every
+/// scene-language link) or, for a full inertia tensor, turned by `axes` from them.
 struct LinkModel {
   std::string name;
   int parent = -1;              ///< spec link index of the parent; -1 for the base
   Vec3 origin{};                ///< joint position in the parent's link frame [m]
   Vec3 com{};                   ///< centre of mass in this link's frame [m]
-  Vec3 inertia{};               ///< principal moments about the COM, link axes [kg m^2]
+  Vec3 inertia{};               ///< principal moments about the COM, Bullet link axes [kg m^2]
+  /// true: the principal axes (Bullet's link frame) are turned from the spec link axes by
+  /// `axes` (x, y, z, w; a vector in Bullet link axes -> spec link axes). false: the same axes.
+  bool rotated = false;
+  std::array<double, 4> axes{0, 0, 0, 1};
   double mass = 0.0;
   spec::Joint joint;            ///< copy of the spec joint (ignored for the base)
   spec::Shape shape;
   Vec3 shape_offset{};
+  std::vector<spec::Link::MoreShape> more_shapes;   ///< further contact shapes (spec::Link)
 };
 
 /// A 1-DOF joint (revolute or prismatic): what PD servos and torque inputs act on.
@@ -45,7 +52,7 @@ struct JointModel {
 struct PointModel {
   std::string name;
   int link = 0;                 ///< spec link index
-  Vec3 r_com{};                 ///< position relative to the link's COM, link axes [m]
+  Vec3 r_com{};                 ///< position relative to the link's COM, Bullet link axes [m]
   bool contact = false;
 };
 
@@ -118,6 +125,7 @@ class WorldModel {
   Vec3 gravity{0, 0, -9.81};
   double step = 0.5e-3;         ///< the experiment's step [s]: the implicit dampers assume it
   bool rk4 = false;             ///< Bullet's RK4 instead of semi-implicit Euler
+  double max_joint_speed = 100.0;   ///< Bullet's speed cap (world { max_joint_speed })
   spec::Ground ground;
   std::vector<BodyModel> bodies;
   std::vector<CouplingModel> couplings;
@@ -139,6 +147,7 @@ class WorldModel {
 struct BulletSettings {
   static constexpr double link_damping = 0.0;          ///< Bullet default 0.04 (+ quadratic)
   static constexpr double max_coordinate_velocity = 100.0;  ///< Bullet's default, set explicitly
+                                                            ///< (world { max_joint_speed } changes it)
   static constexpr bool can_sleep = false;             ///< deactivation off
   static constexpr bool gyro_term = true;
   static constexpr int inertia_refresh_steps = 40;     ///< PD inverse-inertia cache refresh
