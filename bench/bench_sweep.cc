@@ -85,5 +85,12 @@ int main(int argc, char** argv) {
               "%.1f)\n", rest[0].c_str(), a, jobs, b, reps, a / b, sysconf(_SC_NPROCESSORS_ONLN), load[0]);
   std::printf("  CPU time (user + system, all processes): -j 1 %.2f s, -j %d %.2f s: ratio %.2f\n", median(c1), jobs,
               median(cn), median(cn) / median(c1));
+  // How busy the point processes keep the cores: CPU time / (wall time x processes at once).
+  // -j 1 is the baseline (one process, no scheduling gaps but the loop's own); an executor that
+  // idles between points shows as a -j N fraction well below -j 1's.
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  const double par = double(std::min<long>(jobs, cores));
+  std::printf("  busy fraction (CPU / (wall x min(jobs, cores))): -j 1 %.3f, -j %d %.3f: ratio %.3f\n", median(c1) / a,
+              jobs, median(cn) / (b * par), (median(cn) / (b * par)) / (median(c1) / a));
   return 0;
 }

@@ -169,19 +169,24 @@ int status_command(const StatusOptions& o) {
     std::printf("  time per point: median %.2f s, max %.2f s; peak memory %.0f MB\n", walls[walls.size() / 2],
                 walls.back(), rss);
   }
+  // With Slurm: points of tasks squeue lists as pending or running (this submission's and the
+  // earlier ones it names) are not to be resubmitted.
+  bool squeue_ok = true;
+  std::set<long> queued_pts;
+  if (slurm) queued_pts = queued_points(sub, long(grid->points.size()), &squeue_ok);
   std::set<long> tasks;
   for (const char* s : {"failed", "missing", "stale"})
-    for (const auto& st : by[s]) tasks.insert(st.record.point / per_task);
+    for (const auto& st : by[s])
+      if (!queued_pts.count(st.record.point)) tasks.insert(st.record.point / per_task);
   if (slurm) {
-    std::set<long> queued = queued_tasks(sub.array_job);
+    bool ok = true;
+    std::set<long> queued = queued_tasks(sub.array_job, &ok);
     std::string list, q;
-    for (long t : tasks) {
-      if (queued.count(t)) continue;
-      list += (list.empty() ? "" : ",") + std::to_string(t);
-    }
+    for (long t : tasks) list += (list.empty() ? "" : ",") + std::to_string(t);
     for (long t : queued) q += (q.empty() ? "" : ",") + std::to_string(t);
     if (!q.empty()) std::printf("  queued or running array tasks: %s\n", q.c_str());
-    std::printf("tasks to resubmit: %s\n", list.empty() ? "none" : list.c_str());
+    std::printf("tasks to resubmit: %s%s\n", list.empty() ? "none" : list.c_str(),
+                squeue_ok ? "" : " (squeue did not answer: tasks still queued are not excluded)");
     if (!list.empty()) std::printf("  resubmit them with: %s\n", sub.command.c_str());
   } else if (!tasks.empty()) {
     std::string cmd = "stylephase run " + shell_quote(args.file) + " -o " + shell_quote(o.dir);

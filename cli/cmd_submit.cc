@@ -123,7 +123,9 @@ int submit_command(SubmitOptions o) {
     const double task_s = sec * double(per_task);
     std::printf("%s: %ld points; about %.2f s and %.0f MB per point (%s); %ld per task -> %ld array task%s\n",
                 o.out.c_str(), n, sec, mb, how.c_str(), per_task, tasks, tasks == 1 ? "" : "s");
-    std::printf("  sizing: each task about %.0f s; e.g. --time=%ld --mem=%.0fM (3x the time, 2x the memory)\n", task_s,
+    // Short tasks keep their figures (a 0.25 s task is not "about 0 s").
+    std::printf("  sizing: each task about %.*f s; e.g. --time=%ld --mem=%.0fM (3x the time, 2x the memory)\n",
+                task_s < 10 ? 2 : 0, task_s,
                 std::max(1L, long(std::ceil(3 * task_s / 60))), std::max(100.0, std::ceil(2 * mb)));
   } else {
     std::printf("%s: %ld points, %ld per task -> %ld array tasks (time per point unknown)\n", o.out.c_str(), n,
@@ -131,15 +133,34 @@ int submit_command(SubmitOptions o) {
   }
 
   // The tasks with a point that is not done (all of them with --force).
+  // Points of tasks still pending or running in squeue (of this directory's earlier
+  // submissions) count as running: submitting them again would put duplicates in the queue.
+  SlurmSubmission before;
+  const bool resubmission = read_submission(o.out, &before);
+  bool squeue_ok = true;
+  std::set<long> queued;
+  if (resubmission) queued = queued_points(before, n, &squeue_ok);
+  if (!squeue_ok)
+    std::printf("%s: squeue did not answer: tasks of array job %s still queued, if any, are submitted again\n",
+                o.out.c_str(), before.array_job.c_str());
   std::vector<long> todo;
+  long skipped_queued = 0;
   for (long t = 0; t < tasks; ++t) {
-    bool need = o.force;
+    bool need = false, in_queue = false;
     for (long k = t * per_task; k < std::min(n, (t + 1) * per_task) && !need; ++k) {
+      if (queued.count(k)) {
+        in_queue = true;
+        continue;
+      }
       const std::string s = point_state(o.out, grid->points[size_t(k)]).state;
-      need = s != "done" && s != "running";
+      need = o.force || (s != "done" && s != "running");
     }
     if (need) todo.push_back(t);
+    else if (in_queue) ++skipped_queued;
   }
+  if (skipped_queued)
+    std::printf("%s: %ld task%s with points still queued or running in Slurm not submitted again\n", o.out.c_str(),
+                skipped_queued, skipped_queued == 1 ? "" : "s");
   if (!write_batch_json(o.out, o.sweep, per_task)) return 1;
   std::string cwd = std::filesystem::current_path().string();
   std::string args;
@@ -153,12 +174,13 @@ int submit_command(SubmitOptions o) {
                   "+" + std::to_string(per_task - 1) + " of " + std::to_string(n) + ".\n" +
                   "#SBATCH --job-name=" + shell_quote("sp-" + name) + "\n#SBATCH --cpus-per-task=1\n" +
                   "#SBATCH --output=" + shell_quote(log_dir + "/task-%A_%a.log") + "\n" +
+                  "#SBATCH --open-mode=append\n" +   // a requeued task adds to its log
                   "cd " + shell_quote(cwd) + " || exit 1\n" + "exec " + exe + " run " + shell_quote(o.sweep.file) +
                   " -o " + shell_quote(o.out) + " --array-task --per-task " + std::to_string(per_task) +
                   (o.force ? " --force" : "") + args + "\n";
   std::string c = head + "# The collecting job: sweep.json and sweep.csv once the array has ended (afterany).\n" +
                   "#SBATCH --job-name=" + shell_quote("sp-" + name + "-collect") + "\n" +
-                  "#SBATCH --output=" + shell_quote(log_dir + "/collect-%j.log") + "\n" + "cd " + shell_quote(cwd) +
+                  "#SBATCH --output=" + shell_quote(log_dir + "/collect-%j.log") + "\n#SBATCH --open-mode=append\n" + "cd " + shell_quote(cwd) +
                   " || exit 1\n" + "exec " + exe + " run " + shell_quote(o.sweep.file) + " -o " + shell_quote(o.out) +
                   " --collect" + args + "\n";
   std::string err;
@@ -167,6 +189,10 @@ int submit_command(SubmitOptions o) {
   ::chmod(collect_sh.c_str(), 0755);
 
   SlurmSubmission sub;
+  if (resubmission && !queued.empty()) {   // kept while they have tasks in the queue
+    sub.earlier = before.earlier;
+    sub.earlier.emplace_back(before.array_job, before.per_task);
+  }
   sub.per_task = per_task;
   sub.points = n;
   sub.command = "stylephase submit " + shell_quote(o.sweep.file) + " -o " + shell_quote(o.out) + " --slurm --per-task " +
@@ -175,7 +201,10 @@ int submit_command(SubmitOptions o) {
   for (const auto& x : o.sbatch_args) extra += " " + shell_quote(x);
   if (!o.sbatch_args.empty()) sub.command += " --" + extra;
   if (todo.empty()) {
-    std::printf("%s: every point is done; nothing to submit (run --collect writes sweep.json)\n", o.out.c_str());
+    if (skipped_queued)
+      std::printf("%s: every point is done or queued; nothing to submit\n", o.out.c_str());
+    else
+      std::printf("%s: every point is done; nothing to submit (run --collect writes sweep.json)\n", o.out.c_str());
     return 0;
   }
   sub.tasks = index_ranges(todo);

@@ -1,5 +1,7 @@
 #include "cli/sweep.h"
 
+#include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -146,12 +148,21 @@ std::string checkpoint_key(const spec::Scene& scene, const std::vector<std::stri
   return io::sha256_hex(j.dump());
 }
 
+// Files are named by absolute path, so that the key does not depend on the directory the
+// sweep is run, submitted or inspected from (`status` reads absolute paths from batch.json).
+std::string absolute_path(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path a = std::filesystem::absolute(path, ec);
+  return ec ? path : a.lexically_normal().string();
+}
+
 std::string inputs_key(const spec::Scene& scene, const std::vector<std::string>& sets,
                        const std::vector<std::string>& plugins) {
   json files = json::array();
-  for (const auto& f : scene.files) files.push_back({f.path, f.sha256.empty() ? io::sha256_file(f.path) : f.sha256});
+  for (const auto& f : scene.files)
+    files.push_back({absolute_path(f.path), f.sha256.empty() ? io::sha256_file(f.path) : f.sha256});
   json plug = json::array();
-  for (const auto& p : plugins) plug.push_back({p, io::sha256_file(p)});
+  for (const auto& p : plugins) plug.push_back({absolute_path(p), io::sha256_file(p)});
   json j = {{"format", "stylephase-point/1"}, {"build", build_id()}, {"scene_files", files}, {"overrides", sets},
             {"plugins", plug}};
   return io::sha256_hex(j.dump());
@@ -160,7 +171,19 @@ std::string inputs_key(const spec::Scene& scene, const std::vector<std::string>&
 // ---------------------------------------------------------------- signals
 
 volatile sig_atomic_t g_signal = 0;
-void on_parent_signal(int s) { g_signal = s; }
+// The executor's self-pipe: SIGCHLD and the stopping signals write a byte, so that its loop
+// blocks in poll() until a point ends, a signal comes or a waiting point is due (no polling).
+int g_wake[2] = {-1, -1};
+void wake() {
+  const int e = errno;
+  if (g_wake[1] >= 0) (void)!::write(g_wake[1], "x", 1);
+  errno = e;
+}
+void on_parent_signal(int s) {
+  g_signal = s;
+  wake();
+}
+void on_sigchld(int) { wake(); }
 void on_child_signal(int s) {
   g_signal = s;
   run::request_stop(s);
@@ -204,14 +227,16 @@ class Progress {
   }
   /// A point ended: `outcome` as in its record; wall < 0 for a point not run here.
   void finished(const std::string& outcome, double wall) {
-    ++done_;
+    ++ended_;
     if (outcome == "failed" || outcome == "diverged") ++failed_;
     if (wall >= 0) walls_.push_back(wall);
   }
   void set_running(size_t n) { running_ = n; }
+  bool has_bar() const { return tty_; }
   std::string counts() const {
-    std::string s = std::to_string(done_) + "/" + std::to_string(total_) + " done, " + std::to_string(failed_) +
-                    " failed";
+    // Ended points: done (completed or fell) and failed (failed or diverged) counted apart.
+    std::string s = std::to_string(ended_) + "/" + std::to_string(total_) + " ended, " +
+                    std::to_string(ended_ - failed_) + " done, " + std::to_string(failed_) + " failed";
     if (double e = eta(); e >= 0) s += ", ETA " + duration_text(e);
     return s;
   }
@@ -221,7 +246,7 @@ class Progress {
     if (!force && now - last_draw_ < std::chrono::milliseconds(250)) return;
     last_draw_ = now;
     const int width = 30;
-    int filled = total_ ? int(width * done_ / total_) : width;
+    int filled = total_ ? int(width * ended_ / total_) : width;
     std::string bar(size_t(filled), '#');
     bar += std::string(size_t(width - filled), '.');
     std::fprintf(stderr, "\r\033[K[%s] %s, %zu running", bar.c_str(), counts().c_str(), running_);
@@ -240,9 +265,9 @@ class Progress {
     double mean = 0;
     for (double w : walls_) mean += w;
     mean /= double(walls_.size());
-    return mean * double(total_ - done_) / double(std::max(1, jobs_));
+    return mean * double(total_ - ended_) / double(std::max(1, jobs_));
   }
-  size_t total_, done_ = 0, failed_ = 0, running_ = 0;
+  size_t total_, ended_ = 0, failed_ = 0, running_ = 0;
   int jobs_;
   bool quiet_, tty_, drawn_ = false;
   std::vector<double> walls_;
@@ -301,6 +326,11 @@ void trim_error(batch::PointRecord& r) {
                              const std::vector<int>& other_fds, const RunIntoOptions& run_options) {
   SignalScope sig(on_child_signal);
   if (g_signal) run::request_stop();  // a signal that came between fork() and here
+  ::signal(SIGCHLD, SIG_DFL);
+  for (int& fd : g_wake) {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
+  }
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(128 + SIGTERM);
   for (int fd : other_fds) ::close(fd);
@@ -714,6 +744,33 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
   };
   std::vector<Waiting> waiting;
   size_t ended = reused;   // points ended, for on_point
+  // The self-pipe and SIGCHLD handler, for this call (restored at its end).
+  struct WakeScope {
+    struct sigaction old {};
+    WakeScope() {
+      if (::pipe2(g_wake, O_CLOEXEC | O_NONBLOCK) != 0) g_wake[0] = g_wake[1] = -1;
+      struct sigaction sa {};
+      sa.sa_handler = on_sigchld;
+      sa.sa_flags = SA_RESTART | SA_NOCLDSTOP;
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGCHLD, &sa, &old);
+    }
+    ~WakeScope() {
+      sigaction(SIGCHLD, &old, nullptr);
+      for (int& fd : g_wake) {
+        if (fd >= 0) ::close(fd);
+        fd = -1;
+      }
+    }
+  } wake_scope;
+  if (g_wake[0] < 0) {
+    std::fprintf(stderr, "stylephase run: error: cannot create a pipe: %s\n", std::strerror(errno));
+    for (size_t i : pending) {
+      res.records[i].outcome = "failed";
+      res.records[i].error = "not run (cannot create a pipe)";
+    }
+    return res;
+  }
   const SignalScope sig(on_parent_signal);
   g_signal = 0;
   const pid_t self = ::getpid();
@@ -774,11 +831,19 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
     PointState st = state_from_files(o.out, p);
     batch::PointRecord r = st.record;
     const double wall = std::chrono::duration<double>(Clock::now() - a.start).count();
-    if (st.state == "missing" && r.error && *r.error == "not run") {
+    // No record (the process may have written its manifest and rows, but not point.json).
+    if (st.state == "missing" && !std::filesystem::exists(o.out + "/" + p.dir + "/point.json")) {
       r.outcome = "failed";
       r.error = "the point's process " + exit_text(status) + " without a record";
       r.wall_s = wall;
       r.max_rss_mb = double(ru.ru_maxrss) / 1024.0;
+      // The point's record, written here (the claim still held) since its process could not
+      // (kill -9, the OOM killer, a crash): status and collect then say how it ended. It is
+      // not final, so the next run runs the point again.
+      r.inputs_sha256 = p.key;
+      std::string err;
+      if (!io::write_file_atomic(o.out + "/" + p.dir + "/point.json", batch::point_json(r), &err))
+        std::fprintf(stderr, "stylephase run: error: %s\n", err.c_str());
     }
     res.records[a.i] = r;
     a.claim.release();
@@ -808,19 +873,35 @@ ExecResult execute(const SweepArgs& args, const Grid& grid, const std::vector<lo
       (void)started;
     }
     if (active.empty() && pending.empty() && waiting.empty()) break;
+    // Drained before reaping: a child that ends after the reap below leaves a byte in the pipe.
+    char buf[64];
+    while (::read(g_wake[0], buf, sizeof buf) > 0) {
+    }
     int status = 0;
     struct rusage ru {};
     pid_t pid;
+    bool reaped = false;
     while ((pid = ::wait4(-1, &status, WNOHANG, &ru)) > 0) {
       auto it = std::find_if(active.begin(), active.end(), [&](const Active& a) { return a.pid == pid; });
       if (it == active.end()) continue;
       finish(*it, status, ru);
       active.erase(it);
+      reaped = true;
     }
     progress.set_running(active.size());
     progress.draw();
-    struct timespec ts {0, 20 * 1000 * 1000};
-    ::nanosleep(&ts, nullptr);
+    if (reaped || g_signal) continue;   // start the next points at once
+    // Block until a point ends or a signal comes; wake up for a waiting point that is due,
+    // and (progress bar on a terminal) every 250 ms to redraw it.
+    int timeout_ms = -1;
+    const auto now = Clock::now();
+    for (const auto& w : waiting) {
+      const long ms = std::max(0L, long(std::chrono::duration_cast<std::chrono::milliseconds>(w.next_try - now).count()) + 1);
+      if (timeout_ms < 0 || ms < timeout_ms) timeout_ms = int(ms);
+    }
+    if (progress.has_bar() && (timeout_ms < 0 || timeout_ms > 250)) timeout_ms = 250;
+    struct pollfd pfd {g_wake[0], POLLIN, 0};
+    ::poll(&pfd, 1, timeout_ms);   // EINTR (a signal) ends it as well
   }
   if (g_signal) {
     res.signal = g_signal;
@@ -861,8 +942,12 @@ bool write_sweep_records(const std::string& out, const Grid& grid, const std::ve
 }
 
 bool write_batch_json(const std::string& out, const SweepArgs& a, long per_task) {
-  json j = {{"format", "stylephase-batch/1"}, {"scene", a.file}, {"sets", a.sets}, {"sweeps", a.sweeps},
-            {"plugins", a.plugins}, {"per_task", per_task}};
+  // Absolute paths, so that `status DIR` works from any directory (batch.json files written
+  // before kept them as given: read_batch_json takes those relative to the current directory).
+  std::vector<std::string> plugins;
+  for (const auto& p : a.plugins) plugins.push_back(absolute_path(p));
+  json j = {{"format", "stylephase-batch/1"}, {"scene", absolute_path(a.file)}, {"scene_as_given", a.file},
+            {"sets", a.sets}, {"sweeps", a.sweeps}, {"plugins", plugins}, {"per_task", per_task}};
   std::string err;
   if (!io::write_file_atomic(out + "/batch.json", j.dump(2) + "\n", &err)) {
     std::fprintf(stderr, "stylephase: error: %s\n", err.c_str());

@@ -28,7 +28,8 @@ mtimes() { for d in "$@"; do stat -c '%n %Y.%y' "$d"/metrics.json "$d"/signals.c
 # ---- records of a serial sweep: 2 points complete, the largest amplitude falls
 "$sp" run p.sps -o ser > ser.txt 2>&1; rc=$?
 check "serial sweep exits 0 (completed and fell are results)" "[ $rc -eq 0 ]"
-check "progress lines in the log" "grep -q '^\[1/3 done, 0 failed' ser.txt && grep -q '3 points: 2 completed, 1 fell' ser.txt"
+check "progress lines in the log" "grep -q '^\[1/3 ended, 1 done, 0 failed' ser.txt && grep -q '3 points: 2 completed, 1 fell' ser.txt"
+check "progress: a failed point is counted failed, not done" "grep -q '^\[3/3 ended, 3 done, 0 failed' ser.txt"
 check "sweep.csv header: point, swept value with its SI unit, outcome, complete, metrics" \
   "[ \"\$(head -1 ser/sweep.csv)\" = 'point,amp [1],outcome,complete,peak,low,late' ]"
 check "sweep.csv: the fall is a complete 'fell' row; its undefined metric is empty" \
@@ -75,6 +76,20 @@ check "--collect lists the missing points as missing, not run" \
 check "a resumed sweep has the serial sweep's records" "[ $rc -eq 0 ] && same_records res ser"
 "$sp" status res > st.txt; rc=$?
 check "status of a finished sweep: 3 done, exit 0" "[ $rc -eq 0 ] && grep -q 'done        3  (completed 2, fell 1' st.txt"
+(cd / && "$sp" status "$tmp/res") > st_abs.txt 2>&1; rc=$?
+check "status from another directory (cd / && status /abs/dir): absolute paths in batch.json" \
+  "[ $rc -eq 0 ] && grep -q 'done        3  (completed 2, fell 1' st_abs.txt && grep -q '\"scene\": \"$tmp/p.sps\"' res/batch.json"
+cp res/batch.json batch.json.new
+python3 - res/batch.json << 'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+j["scene"] = "p.sps"; del j["scene_as_given"]
+json.dump(j, open(sys.argv[1], "w"))
+PY
+"$sp" status res > st_old.txt 2>&1; rc=$?
+check "... and an older batch.json with a relative scene is read as before (from its directory)" \
+  "[ $rc -eq 0 ] && grep -q 'done        3  (completed 2, fell 1' st_old.txt"
+cp batch.json.new res/batch.json
 
 # ---- stale results are not reused
 sed -i 's/duration = 2 s/duration = 1.5 s/' p.sps
@@ -151,6 +166,28 @@ for how in KILL TERM; do
     "[ \"\$( (for p in $before; do echo \$p; done; done_points $d.log2) | sort | tr '\n' ' ')\" = '0 1 2 3 ' ]"
   check "$how: records identical to an uninterrupted serial run" "same_records $d lref"
 done
+
+# ---- a point's process killed by signal 9 (as by the OOM killer): its parent writes the record
+k9=(--set "experiment.duration=1000 s" --sweep "amp=2,4,6,8deg")   # points of about 2 s
+"$sp" run p.sps -o k9 "${k9[@]}" -j 2 > k9.log 2>&1 &
+pid=$!; pids+=($pid)
+kid=""
+for _ in $(seq 600); do kid=$(pgrep -P $pid | head -1); [ -n "$kid" ] && break; sleep 0.05; done
+sleep 0.3
+kill -9 $kid
+wait $pid; rc=$?
+check "kill -9 of a point: the sweep runs the others, exits 1, counts it failed, not done" \
+  "[ -n \"$kid\" ] && [ $rc -eq 1 ] && grep -q '^\[4/4 ended, 3 done, 1 failed' k9.log"
+check "... its point.json, written by the parent, says how the process ended" \
+  "[ \$(grep -l 'killed by signal 9' k9/*/point.json | wc -l) -eq 1 ]"
+"$sp" status k9 > k9.st 2>&1; rc=$?
+check "... status names it failed, killed by signal 9 (not 'not run')" \
+  "[ $rc -eq 1 ] && grep -q '^  failed      1  point [0-9] (.*killed by signal 9' k9.st && ! grep -q 'not run' k9.st"
+"$sp" run p.sps -o k9 "${k9[@]}" --collect > k9.col 2>&1
+check "... collect lists it failed with that error" \
+  "grep -q '\"outcome\": \"failed\"' k9/sweep.json && grep -q 'killed by signal 9' k9/sweep.json"
+"$sp" run p.sps -o k9 "${k9[@]}" -j 2 > k9.log2 2>&1; rc=$?
+check "... and the same command runs that point again" "[ $rc -eq 0 ] && grep -q '3 reused (same inputs), 1 to run' k9.log2"
 
 # ---- two processes on one directory never run the same point
 "$sp" run p.sps -o two "${long[@]}" > two.a 2>&1 &

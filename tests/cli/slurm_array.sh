@@ -82,7 +82,7 @@ echo "ok   Slurm started (munged, slurmctld, slurmd: PIDs ${daemons[*]})"
 
 cd "$tmp/work"
 cp "$src/tests/cli/batch_pendulum.sps" p.sps
-args=(--set "experiment.duration=300 s" --sweep "amp=2,4,6,8deg")   # 4 points of about 2 s
+args=(--set "experiment.duration=1200 s" --sweep "amp=2,4,6,8deg")   # 4 points of about 2 s (0.5 s at 300 s: too short to scancel one mid-run)
 wait_jobs() {  # until squeue lists none of the jobs $1 (comma-separated), at most 120 s
   for _ in $(seq 600); do
     [ -z "$(squeue -h -j "$1" 2> /dev/null)" ] && return 0
@@ -91,7 +91,7 @@ wait_jobs() {  # until squeue lists none of the jobs $1 (comma-separated), at mo
   return 1
 }
 job_of() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" arr/slurm/submit.json "$1"; }
-completions() { cat arr/slurm/task-*.log | grep -o '\] point [0-9]* ([^)]*): completed' | sed 's/\] point \([0-9]*\).*/\1/' | sort | tr '\n' ' '; }
+completions() { cat "${1:-arr}"/slurm/task-*.log | grep -o '\] point [0-9]* ([^)]*): completed' | sed 's/\] point \([0-9]*\).*/\1/' | sort | tr '\n' ' '; }
 same_as() {  # sweep records and every metrics.json of arr equal those of $1
   cmp -s arr/sweep.json "$1/sweep.json" && cmp -s arr/sweep.csv "$1/sweep.csv" || return 1
   for d in "$1"/*/; do cmp -s "$d/metrics.json" "arr/$(basename "$d")/metrics.json" || return 1; done
@@ -107,6 +107,8 @@ check "submit: 2 tasks of 2 points and a collecting job" "[ $rc -eq 0 ] && grep 
 A=$(job_of array_job); C=$(job_of collect_job)
 check "the array script runs --array-task, the collecting job --collect after afterany" \
   "grep -q -- '--array-task --per-task 2' arr/slurm/array.sh && grep -q -- '--collect' arr/slurm/collect.sh && squeue -h -j $C -o %E | grep -q afterany:${A}"
+check "task and collect logs are opened in append mode (a requeued task adds to its log)" \
+  "grep -qx '#SBATCH --open-mode=append' arr/slurm/array.sh && grep -qx '#SBATCH --open-mode=append' arr/slurm/collect.sh"
 for _ in $(seq 600); do grep -q 'point 2 (amp=6 deg): started' "arr/slurm/task-${A}_1.log" 2> /dev/null && break; sleep 0.05; done
 scancel "${A}_1"
 wait_jobs "$A,$C" || die "the first array did not end within 120 s"
@@ -129,6 +131,26 @@ check "nothing lost, nothing run twice: each point completed exactly once over a
 check "the array's sweep.json, sweep.csv and every metrics.json equal the serial run's" "same_as ser"
 "$sp" status arr > st2.txt; rc=$?
 check "status: 4 done, nothing to resubmit" "[ $rc -eq 0 ] && grep -qx 'tasks to resubmit: none' st2.txt"
+
+# ---- submit again while the tasks are queued or running: nothing is submitted twice
+"$sp" submit p.sps -o q --slurm --per-task 1 "${args[@]}" > q1.txt 2>&1; rc=$?
+check "a 4-task array submitted" "[ $rc -eq 0 ] && grep -q '(tasks 0-3, 1 point each)' q1.txt"
+QA=$(python3 -c "import json; print(json.load(open('q/slurm/submit.json'))['array_job'])")
+QC=$(python3 -c "import json; print(json.load(open('q/slurm/submit.json'))['collect_job'])")
+"$sp" status q > q.st 2>&1
+"$sp" submit p.sps -o q --slurm --per-task 1 "${args[@]}" > q2.txt 2>&1; rc=$?
+cat q2.txt
+check "status while the tasks are queued: none to resubmit" "grep -qx 'tasks to resubmit: none' q.st"
+check "submit while they are queued submits nothing" \
+  "[ $rc -eq 0 ] && grep -q 'every point is done or queued; nothing to submit' q2.txt && [ \$(python3 -c \"import json; print(json.load(open('q/slurm/submit.json'))['array_job'])\") = $QA ]"
+wait_jobs "$QA,$QC" || die "the queued array did not end within 120 s"
+check "each point of it completed exactly once" \
+  "[ \"\$(completions q)\" = '0 1 2 3 ' ]"
+mkdir -p nosq
+printf '#!/bin/sh\necho "squeue: error: Unable to contact slurm controller" >&2\nexit 1\n' > nosq/squeue
+chmod +x nosq/squeue
+PATH="$PWD/nosq:$PATH" "$sp" status q > q.st2 2>&1
+check "without squeue the resubmit line says so" "grep -q '^tasks to resubmit: none (squeue did not answer' q.st2"
 
 # ---- a scene edit: no point may be reused
 sed -i 's/metric low = min(pendulum.arm.angle)/metric low = min(pendulum.arm.angle) from 0.5 s/' p.sps
