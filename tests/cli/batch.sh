@@ -139,7 +139,10 @@ for how in KILL TERM; do
   "$sp" run p.sps -o $d "${long[@]}" -j 2 > $d.log1 2>&1 &
   pid=$!; pids+=($pid)
   wait_completed $d 1
-  kids=$(pgrep -P $pid | tr '\n' ' ')
+  # a point's process running at the moment of the stop (between two points there may be none
+  # for an instant: under load the check below failed on an empty list)
+  kids=""
+  for _ in $(seq 100); do kids=$(pgrep -P $pid | tr '\n' ' '); [ -n "$kids" ] && break; sleep 0.05; done
   kill -$how $pid
   wait $pid; rc=$?
   for k in $kids; do while kill -0 $k 2> /dev/null; do sleep 0.05; done; done
