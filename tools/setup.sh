@@ -23,6 +23,9 @@ PACKAGES=(
   # The HTML report: node (npm ci of engine/io/report's uPlot, three.js and playwright-core)
   # and the browser its test drives (tests/cli/report_browser.sh).
   nodejs chromium
+  # Editors (editors/, docs/editors.md): Neovim, which tests/cli/editor_grammar.sh runs headless
+  # with editors/nvim/sps.lua, and zsh, which tests/cli/completion.sh checks the zsh script with.
+  neovim zsh
   # A real single-node Slurm for the job-array test (tests/cli/slurm_array.sh starts and stops
   # munged, slurmctld and slurmd itself).
   slurm-wlm munge
@@ -64,6 +67,13 @@ lock_sum=$(sha256sum engine/io/report/package-lock.json | cut -d' ' -f1)
 if [ "$(cat engine/io/report/node_modules/.sp-lock-sha256 2>/dev/null)" != "$lock_sum" ]; then
   (cd engine/io/report && npm ci --no-audit --no-fund --loglevel=error)
   echo "$lock_sum" > engine/io/report/node_modules/.sp-lock-sha256
+fi
+# The editor grammar's test libraries (vscode-textmate, vscode-oniguruma), pinned by
+# editors/vscode/test/package-lock.json (tests/cli/editor_grammar.sh; docs/editors.md).
+lock_sum=$(sha256sum editors/vscode/test/package-lock.json | cut -d' ' -f1)
+if [ "$(cat editors/vscode/test/node_modules/.sp-lock-sha256 2>/dev/null)" != "$lock_sum" ]; then
+  (cd editors/vscode/test && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" > editors/vscode/test/node_modules/.sp-lock-sha256
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0
