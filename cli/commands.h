@@ -38,5 +38,9 @@ void add_report_command(CLI::App& app, int* exit_code);
 void add_export_command(CLI::App& app, int* exit_code);
 void add_submit_command(CLI::App& app, int* exit_code);
 void add_status_command(CLI::App& app, int* exit_code);
+void add_completion_command(CLI::App& app, int* exit_code);
+
+/// The subcommand nearest to a mistyped `word` (edit distance, prefixes close), or "".
+std::string nearest_subcommand(const CLI::App& app, const std::string& word);
 
 }  // namespace sp::cli

@@ -1,6 +1,7 @@
 // stylephase: the command-line program. Subcommands live in cmd_*.cc.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/commands.h"
 #include "stylephase_version.h"
@@ -19,6 +20,16 @@ int main(int argc, char** argv) {
   sp::cli::add_export_command(app, &exit_code);
   sp::cli::add_submit_command(app, &exit_code);
   sp::cli::add_status_command(app, &exit_code);
+  sp::cli::add_completion_command(app, &exit_code);
+  // An unknown first word is named, with the nearest subcommand (CLI11 would say only "A
+  // subcommand is required", or print the main help for `study --help`).
+  if (argc > 1 && argv[1][0] != '-' &&
+      app.get_subcommands([&](const CLI::App* s) { return s->check_name(argv[1]); }).empty()) {
+    const std::string near = sp::cli::nearest_subcommand(app, argv[1]);
+    std::fprintf(stderr, "stylephase: unknown subcommand '%s'%s\nRun 'stylephase --help' for the subcommands.\n",
+                 argv[1], near.empty() ? "" : ("; did you mean '" + near + "'?").c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

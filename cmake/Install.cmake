@@ -49,3 +49,24 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/stylephaseConfigVersion.c
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/stylephaseConfig.cmake ${PROJECT_BINARY_DIR}/stylephaseConfigVersion.cmake
         DESTINATION ${STYLEPHASE_INSTALL_CMAKEDIR} COMPONENT sdk)
+
+# Shell completion (docs/editors.md): the scripts `stylephase completion bash|zsh` prints,
+# written by the built program at install time, where bash-completion and zsh look for them:
+# P/share/bash-completion/completions/stylephase and P/share/zsh/vendor-completions/_stylephase.
+install(CODE "
+  set(sp_root \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}\")
+  file(MAKE_DIRECTORY \"\${sp_root}/bash-completion/completions\" \"\${sp_root}/zsh/vendor-completions\")
+  foreach(sp_shell bash zsh)
+    if(sp_shell STREQUAL bash)
+      set(sp_out \"\${sp_root}/bash-completion/completions/stylephase\")
+    else()
+      set(sp_out \"\${sp_root}/zsh/vendor-completions/_stylephase\")
+    endif()
+    message(STATUS \"Installing: \${sp_out}\")
+    execute_process(COMMAND \"$<TARGET_FILE:stylephase>\" completion \${sp_shell}
+                    OUTPUT_FILE \"\${sp_out}\" RESULT_VARIABLE sp_rc)
+    if(NOT sp_rc EQUAL 0)
+      message(FATAL_ERROR \"stylephase completion \${sp_shell} failed: \${sp_rc}\")
+    endif()
+  endforeach()
+" COMPONENT runtime)
