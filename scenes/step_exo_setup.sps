@@ -1,7 +1,8 @@
 # The forward-walking user (scenes/step_user.sps, issue 22) wearing the exoskeleton of Sec. 4.4
 # (issue 23): a second humanoid22 body `exo` of the same kinematics (22 DOF, 1.58 m, 60 kg,
 # Fig. 3), bound to the user by the paper's 11 cuffs (Eq. 19) or, with foot_cuffs = 1, by four
-# sole-corner cuffs per foot that carry moments as a worn exoskeleton's shoe does.
+# cuffs per foot at the corners of the foot's upper face, which carry moments as a worn
+# exoskeleton's shoe does.
 #
 # The user's intention is its stepping walker (lipm_walker) at its own speed omega_h, running
 # free (k_r = 0: not coupled to any CoP phase, the paper's assisted protocol; alone it is not
@@ -64,7 +65,8 @@ param exo_fb = 1                        # scales the exoskeleton's own balance f
 
 # Cuffs (Eq. 19): pelvis, thighs, shanks, upper arms, forearms Kp_cs = 150 N/m, Kd_cs = 5 N s/m,
 # feet 3000 N/m and 100 N s/m at one point ahead of the ankle (foot_cuffs = 0, the paper's) or
-# at the four sole corners, corner_kp and corner_kd each (foot_cuffs = 1); `cuff` scales all.
+# at the four corners of the foot's upper face, corner_kp and corner_kd each (foot_cuffs = 1;
+# explicit dampers: stiffer corners, or stable dampers, diverged at the ankle roll); `cuff` scales all.
 param cuff = 1
 param cuff_kp = 150 N/m
 param cuff_kd = 5 N*s/m
@@ -77,8 +79,8 @@ param foot_point = (1 - foot_cuffs) * cuff
 param foot_corner = foot_cuffs * cuff
 
 # The model and its phase origin against the walker's phase, calibrated with the user alone by
-# scenes/step_calibrate.sps (docs/walking-forward.md) for each family and speed; --set
-# model_phase_offset=... after calibrating in another setting (scenes/step_assist_calibrate.sps).
+# scenes/step_calibrate.sps (docs/walking-forward.md) for each family and speed; the metric
+# est_err of scenes/step_assist.sps checks it in the assisted setting (docs/assist.md).
 param model_file = "models/step26_stacked.model"
 param offset_normal = (speed == 0) * 0.158 + (speed == 1) * 0.151 + (speed == 2) * 0.140
 param offset_running = (speed == 0) * 0.218 + (speed == 1) * 0.213 + (speed == 2) * 0.206
@@ -94,7 +96,8 @@ for (s, sy) in [(l, 1), (r, -1)] {
   coupling cuff_{s}_foot { a = exo.{s}_foot @ [0.07, 0, 0] m; b = user.{s}_foot @ [0.07, 0, 0] m; kp = foot_point * foot_kp; kd = foot_point * foot_kd; damper = stable }
   coupling cuff_{s}_upper_arm { a = exo.{s}_shoulder_yaw @ [0, 0, -0.14] m; b = user.{s}_shoulder_yaw @ [0, 0, -0.14] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
   coupling cuff_{s}_forearm { a = exo.{s}_elbow @ [0, 0, -0.16] m; b = user.{s}_elbow @ [0, 0, -0.16] m; kp = cuff * cuff_kp; kd = cuff * cuff_kd; damper = stable }
-  # the sole's corners (scenes/bodies/humanoid22.sps: x -0.032 and 0.12, y +-0.0275, z -0.039 of the height)
+  # the corners of the foot's upper face, at the ankle's height (scenes/bodies/humanoid22.sps: the
+  # sole's x -0.032 and 0.12, y +-0.0275 of the height 1.58 m; z 0, not the sole's -0.039)
   for (c, cx, cy) in [(heel_out, -0.05056, 1), (heel_in, -0.05056, -1), (toe_out, 0.1896, 1), (toe_in, 0.1896, -1)] {
     coupling cuff_{s}_{c} { a = exo.{s}_foot @ [cx, sy * cy * 0.04345, 0] m; b = user.{s}_foot @ [cx, sy * cy * 0.04345, 0] m
                             kp = foot_corner * corner_kp; kd = foot_corner * corner_kd }
